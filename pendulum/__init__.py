@@ -1,0 +1,23 @@
+"""pendulum: the double pendulum on a cart, derived by the Gibbs-Appell method.
+
+A teaching package that follows Ekman, Martins, Hess and Spinola, *Modeling of a
+double pendulum on a cart using the Gibbs-Appell method and implementing LQR
+control*. The symbolic model lives in :mod:`pendulum.mechanism` and
+:mod:`pendulum.gibbs_appell` (imported on demand: ``import pendulum`` does not
+import SymPy); the numerical functions below are generated from it once.
+"""
+from .dynamics import energy, forcing, mass_matrix, positions, power, rhs
+from .inverse import inverse_dynamics
+from .linearization import HANGING, UPRIGHT, linearize
+from .model import NumericalModel, numerical_model
+from .parameters import PAPER, Loads, Parameters
+from .simulation import IntegrationError, simulate
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "Parameters", "PAPER", "Loads",
+    "mass_matrix", "forcing", "rhs", "energy", "power", "positions",
+    "simulate", "IntegrationError", "inverse_dynamics", "linearize",
+    "UPRIGHT", "HANGING", "numerical_model", "NumericalModel",
+]

@@ -1,0 +1,97 @@
+"""Turn SymPy expressions into straight-line Python functions, once.
+
+``lambdify`` plus ``numpy.linalg.solve`` costs 15-25 us a call for this model,
+mostly in array construction; a straight-line function over Python floats,
+with common subexpressions shared (``cse``) and the small symmetric solve
+``M qdd = f`` unrolled as an LDL^T factorisation, costs a few microseconds.
+The same source is compiled (by :mod:`pendulum.model`) with ``math`` for one
+state and with ``numpy`` for a batch of states: every operation is elementwise.
+"""
+from __future__ import annotations
+
+import sympy as sm
+from sympy.printing.pycode import PythonCodePrinter
+
+__all__ = ["function_source", "ldl_solve_source"]
+
+
+class _Printer(PythonCodePrinter):
+    """Prints ``sin(x)`` rather than ``math.sin(x)``; the namespace decides which."""
+
+    def _print_Function(self, expr):  # pragma: no cover - only for undefined functions
+        return super()._print_Function(expr)
+
+    def _print_known_func(self, expr):
+        name = type(expr).__name__
+        return f"{name}({', '.join(self._print(a) for a in expr.args)})"
+
+    _print_sin = _print_cos = _print_tan = _print_known_func
+
+    def _print_Pow(self, expr, rational=False):
+        base, exp = expr.as_base_exp()
+        if exp == 2:  # x*x is faster than x**2 for floats and arrays alike
+            b = self.parenthesize(base, 1000)
+            return f"{b}*{b}"
+        if exp == -1:
+            return f"1/{self.parenthesize(base, 1000)}"
+        return super()._print_Pow(expr, rational=rational)
+
+
+_printer = _Printer({"fully_qualified_modules": False, "standard": "python3"})
+
+
+def _names(symbols):
+    return [str(s) for s in symbols]
+
+
+def function_source(name, args, outputs, extra_lines=(), returns=None):
+    """Source of ``def name(*args)`` computing ``outputs`` with shared subexpressions.
+
+    Parameters
+    ----------
+    name : str
+    args : list of Symbol
+        Positional arguments, in order.
+    outputs : list of Expr
+        Expressions to compute; stored in variables ``_o0, _o1, ...``.
+    extra_lines : list of str, optional
+        Code appended after the outputs (for example an unrolled solve).
+    returns : str, optional
+        The return expression; default is the tuple of outputs.
+    """
+    replacements, reduced = sm.cse(list(outputs), symbols=sm.numbered_symbols("_c"), order="none")
+    lines = [f"def {name}({', '.join(_names(args))}):"]
+    for sym, expr in replacements:
+        lines.append(f"    {sym} = {_printer.doprint(expr)}")
+    for i, expr in enumerate(reduced):
+        lines.append(f"    _o{i} = {_printer.doprint(expr)}")
+    lines.extend("    " + line for line in extra_lines)
+    if returns is None:
+        returns = "(" + "".join(f"_o{i}, " for i in range(len(reduced))) + ")"
+    lines.append(f"    return {returns}")
+    return "\n".join(lines) + "\n"
+
+
+def ldl_solve_source(d, M, f, out):
+    """Lines solving ``M a = f`` for a symmetric positive definite ``d x d`` ``M``.
+
+    ``M(i, j)`` and ``f(i)`` give the variable names of the entries (lower
+    triangle used); the solution is stored in ``out(i)``. Straight-line LDL^T
+    (no square roots, no pivoting: a mass matrix is positive definite).
+    """
+    lines = []
+    L = lambda i, j: f"_L{i}_{j}"
+    D = lambda i: f"_D{i}"
+    for j in range(d):
+        acc = " - ".join([M(j, j)] + [f"{L(j, k)}*{L(j, k)}*{D(k)}" for k in range(j)])
+        lines.append(f"{D(j)} = {acc}")
+        for i in range(j + 1, d):
+            acc = " - ".join([M(i, j)] + [f"{L(i, k)}*{L(j, k)}*{D(k)}" for k in range(j)])
+            lines.append(f"{L(i, j)} = ({acc})/{D(j)}")
+    for i in range(d):  # forward: L z = f
+        acc = " - ".join([f(i)] + [f"{L(i, k)}*_z{k}" for k in range(i)])
+        lines.append(f"_z{i} = {acc}")
+    for i in reversed(range(d)):  # diagonal and backward: L^T a = D^-1 z
+        acc = " - ".join([f"_z{i}/{D(i)}"] + [f"{L(k, i)}*{out(k)}" for k in range(i + 1, d)])
+        lines.append(f"{out(i)} = {acc}")
+    return lines

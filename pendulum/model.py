@@ -1,0 +1,369 @@
+"""The numerical model of a cart with ``n`` bars, generated once from the Gibbs-Appell equations.
+
+:func:`numerical_model` derives the equations (:mod:`pendulum.gibbs_appell`),
+generates straight-line functions for them (:mod:`pendulum.codegen`) and
+caches the result, so every caller shares one model; the module-level
+functions of :mod:`pendulum` are this model for ``n = 2``.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import os
+from functools import lru_cache
+from importlib import metadata
+from pathlib import Path
+
+import numpy as np
+
+from .parameters import evaluate_loads
+
+__all__ = ["NumericalModel", "numerical_model"]
+
+
+def _plain_symbols(mech):
+    """Map the dynamic symbols to plain symbols usable as Python argument names."""
+    import sympy as sm
+
+    base = ["x"] + [f"gamma{i}" for i in range(1, mech.n + 1)]
+    q = [sm.Symbol(b) for b in base]
+    u = [sm.Symbol(b + "dot") for b in base]
+    a = [sm.Symbol(b + "ddot") for b in base]
+    mapping = {}
+    for dyn, plain in zip(mech.qdd, a):
+        mapping[dyn] = plain
+    for dyn, plain in zip(mech.qd, u):
+        mapping[dyn] = plain
+    for dyn, plain in zip(mech.q, q):
+        mapping[dyn] = plain
+    return q, u, a, mapping
+
+
+def _sources(n):
+    """Generate the source of every numerical function of the ``n``-bar model."""
+    import sympy as sm
+
+    from . import codegen
+    from .gibbs_appell import equations_of_motion
+    from .mechanism import cart_chain
+
+    mech = cart_chain(n)
+    M, f = equations_of_motion(n)
+    q, u, a, plain = _plain_symbols(mech)
+    M = M.xreplace(plain)
+    f = f.xreplace(plain)
+    d = n + 1
+    P, L = list(mech.params), list(mech.inputs)
+    src = {}
+
+    lower = [(i, j) for i in range(d) for j in range(i + 1)]
+    index = {ij: k for k, ij in enumerate(lower)}
+    Mname = lambda i, j: f"_o{index[(max(i, j), min(i, j))]}"
+    fname = lambda i: f"_o{len(lower) + i}"
+    solve = codegen.ldl_solve_source(d, Mname, fname, lambda i: f"_a{i}")
+    src["accelerations"] = codegen.function_source(
+        "accelerations", q + u + L + P, [M[i, j] for i, j in lower] + list(f),
+        extra_lines=solve, returns="(" + "".join(f"_a{i}, " for i in range(d)) + ")")
+    src["mass_matrix"] = codegen.function_source("mass_matrix", q + P, list(M))
+    src["forcing"] = codegen.function_source("forcing", q + u + L + P, list(f))
+
+    T = mech.kinetic_energy().xreplace(plain)
+    V = mech.potential_energy().xreplace(plain)
+    src["energy"] = codegen.function_source("energy", q + u + P, [T + V, T, V])
+    src["power"] = codegen.function_source(
+        "power", q + u + L + P,
+        [mech.load_power().xreplace(plain), mech.damper_power().xreplace(plain)])
+
+    O, N = mech.points["O"], mech.N
+    names = ["A"] + [f"P{i}" for i in range(1, n + 1)] + [f"CM{i}" for i in range(1, n + 1)]
+    coords = []
+    for name in names:
+        r = mech.points[name].pos_from(O)
+        coords += [r.dot(N.x).xreplace(plain), r.dot(N.y).xreplace(plain)]
+    src["positions"] = codegen.function_source("positions", q + P, coords)
+
+    # Linearisation: d(qdd)/dy = M^-1 (df/dy - d(M a)/dy |_a), B = M^-1 df/dinputs.
+    Ma = M * sm.Matrix(a)
+    y = q + u
+    J = f.jacobian(y) - Ma.jacobian(y)
+    Bf = f.jacobian(L)
+    src["jacobians"] = codegen.function_source(
+        "jacobians", q + u + a + L + P, list(M) + list(J) + list(Bf))
+    return src, names
+
+
+_DERIVATION_FILES = ("mechanism.py", "gibbs_appell.py", "codegen.py", "model.py")
+
+
+def _cache_key(n):
+    """Hash of everything the generated code depends on: the derivation's own
+    source files, the SymPy version and ``n``. A change to any of them makes
+    a new key, so a stale cache entry is never used."""
+    h = hashlib.sha256(f"n={n};sympy={metadata.version('sympy')}".encode())
+    here = Path(__file__).parent
+    for name in _DERIVATION_FILES:
+        h.update((here / name).read_bytes())
+    return h.hexdigest()[:20]
+
+
+def cache_dir():
+    """Where generated sources are kept: ``$PENDULUM_CACHE`` or ``~/.cache/pendulum``."""
+    return Path(os.environ.get("PENDULUM_CACHE", Path.home() / ".cache" / "pendulum"))
+
+
+def _cached_sources(n, use_cache=True):
+    """Generated sources for ``n`` bars, from the disk cache when it holds them.
+
+    Deriving and generating takes about a second for ``n = 2`` (SymPy); reading
+    the cache a millisecond. An unwritable cache directory only costs speed.
+    """
+    path = cache_dir() / f"chain{n}-{_cache_key(n)}.json"
+    if use_cache:
+        try:
+            data = json.loads(path.read_text())
+            return data["sources"], data["points"]
+        except (OSError, ValueError, KeyError):
+            pass
+    sources, points = _sources(n)
+    if use_cache:
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            tmp = path.with_suffix(f".{os.getpid()}.tmp")
+            tmp.write_text(json.dumps({"sources": sources, "points": points}))
+            os.replace(tmp, path)
+        except OSError:
+            pass
+    return sources, points
+
+
+_NAMESPACES = {
+    "math": {"sin": math.sin, "cos": math.cos, "tan": math.tan, "pi": math.pi},
+    "numpy": {"sin": np.sin, "cos": np.cos, "tan": np.tan, "pi": np.pi},
+}
+
+
+def compile_source(source, name, backend="math"):
+    """Compile generated ``source`` and return the function ``name``.
+
+    ``backend="math"``: Python floats (fastest for one state); ``"numpy"``:
+    arrays (a batch of states).
+    """
+    namespace = dict(_NAMESPACES[backend])
+    exec(compile(source, f"<pendulum generated {name}>", "exec"), namespace)
+    return namespace[name]
+
+
+class _Compiled(dict):
+    """Generated functions, each compiled on first use (most sessions need few)."""
+
+    def __init__(self, sources, backend):
+        super().__init__()
+        self.sources, self.backend = sources, backend
+
+    def __missing__(self, name):
+        fn = self[name] = compile_source(self.sources[name], name, self.backend)
+        return fn
+
+
+class NumericalModel:
+    """Fast numerical functions of the ``n``-bar cart (``d = n + 1`` coordinates).
+
+    Use :func:`numerical_model` to get one; do not build it yourself.
+    The state is ``y = [q, qdot]`` of length ``2 d``; parameters are anything
+    with ``as_tuple()`` in the order of the mechanism's ``params`` (for
+    ``n = 2``, :class:`pendulum.Parameters`); loads anything with
+    ``as_tuple()`` in the order of its ``inputs`` (for ``n = 2``,
+    :class:`pendulum.Loads`), or ``None`` for no loads.
+    """
+
+    def __init__(self, n, use_cache=True):
+        self.n = n
+        self.d = n + 1
+        self.n_params = 2 + 4 * n
+        self.n_inputs = n + 4
+        self.sources, self.point_names = _cached_sources(n, use_cache)
+        self.input_names = ("Fk", *[f"M{i}" for i in range(1, n + 1)], "Me", "Fex", "Fey")
+        self._math = _Compiled(self.sources, "math")
+        self._numpy = _Compiled(self.sources, "numpy")
+
+    # -- argument handling -------------------------------------------------
+    def _params(self, params):
+        try:
+            p = params.as_tuple()
+        except AttributeError:
+            raise ValueError(f"params must be a Parameters object, got {type(params).__name__}") from None
+        if len(p) != self.n_params:
+            raise ValueError(f"params has {len(p)} values, the {self.n}-bar model needs {self.n_params}")
+        return p
+
+    def _loads(self, loads):
+        if loads is None:
+            return (0.0,) * self.n_inputs
+        if isinstance(loads, (tuple, list)):
+            L = tuple(loads)
+        else:
+            try:
+                L = loads.as_tuple()
+            except AttributeError:
+                raise ValueError(f"loads must be a Loads object, a tuple or None, got {type(loads).__name__}") from None
+        if len(L) != self.n_inputs:
+            raise ValueError(f"loads has {len(L)} entries, the {self.n}-bar model needs {self.n_inputs}")
+        return L
+
+    def _state(self, y, name="y", size=None):
+        size = 2 * self.d if size is None else size
+        y = np.asarray(y, dtype=float)
+        if y.ndim not in (1, 2) or y.shape[0] != size:
+            raise ValueError(f"{name} must have shape ({size},) or ({size}, N), got {y.shape}")
+        if y.ndim == 1:
+            s = y.tolist()
+            if not all(map(math.isfinite, s)):
+                raise ValueError(f"{name} must be finite, got {s}")
+        elif not np.isfinite(y).all():
+            raise ValueError(f"{name} must be finite (non-finite entries at columns "
+                             f"{np.unique(np.nonzero(~np.isfinite(y))[1])[:10].tolist()})")
+        return y
+
+    def _coords(self, q):
+        return self._state(q, "q", self.d)
+
+    def _call(self, name, y, *rest):
+        """Evaluate a generated function on one state (floats) or a batch (arrays)."""
+        if y.ndim == 1:
+            return np.array(self._math[name](*y.tolist(), *rest), dtype=float)
+        out = self._numpy[name](*y, *rest)
+        return np.stack(np.broadcast_arrays(*out, np.empty(y.shape[1:])))[:-1]
+
+    # -- public functions --------------------------------------------------
+    def mass_matrix(self, q, params):
+        """``M(q)``, shape ``(d, d)`` (or ``(d, d, N)`` for a batch)."""
+        q = self._coords(q)
+        out = self._call("mass_matrix", q, *self._params(params))
+        return out.reshape((self.d, self.d) + q.shape[1:])
+
+    def forcing(self, t, y, params, loads=None):
+        """``f(q, qdot, t)`` with ``M qddot = f``; shape ``(d,)`` or ``(d, N)``."""
+        y = self._state(y)
+        L = evaluate_loads(self._loads(loads), t, y)
+        return self._call("forcing", y, *L, *self._params(params))
+
+    def accelerations(self, t, y, params, loads=None):
+        """``qddot = M^-1 f``; shape ``(d,)`` or ``(d, N)``."""
+        y = self._state(y)
+        L = evaluate_loads(self._loads(loads), t, y)
+        return self._call("accelerations", y, *L, *self._params(params))
+
+    def rhs(self, t, y, params, loads=None):
+        """``dy/dt = [qdot, qddot]``; shape ``(2d,)`` or ``(2d, N)``."""
+        y = self._state(y)
+        L = evaluate_loads(self._loads(loads), t, y)
+        p = self._params(params)
+        if y.ndim == 1:
+            s = y.tolist()
+            return np.array(s[self.d:] + list(self._math["accelerations"](*s, *L, *p)))
+        return np.concatenate([y[self.d:], self._call("accelerations", y, *L, *p)])
+
+    def energy(self, y, params, parts=False):
+        """Kinetic + gravitational (zero at the rail) + spring energy.
+
+        With ``parts=True`` returns ``(E, T, V)``.
+        """
+        y = self._state(y)
+        E, T, V = self._call("energy", y, *self._params(params))
+        return (E, T, V) if parts else E
+
+    def power(self, t, y, params, loads=None):
+        """``(P_loads, P_dampers)``: power of the applied loads and the (non-negative)
+        power dissipated in the joint dampers, so ``dE/dt = P_loads - P_dampers``."""
+        y = self._state(y)
+        L = evaluate_loads(self._loads(loads), t, y)
+        return self._call("power", y, *L, *self._params(params))
+
+    def positions(self, q, params):
+        """Coordinates of the cart ``A``, the bar tips ``P1..Pn`` (``Pn`` is the end
+        effector E) and the mass centres ``CM1..CMn``: a dict of arrays ``(2,)`` or ``(2, N)``."""
+        q = self._coords(q)
+        xy = self._call("positions", q, *self._params(params))
+        return {name: xy[2 * k: 2 * k + 2] for k, name in enumerate(self.point_names)}
+
+    def linearize(self, params, y_eq, loads=None, t=0.0):
+        """Jacobians ``A = d rhs/d y`` and ``B = d rhs/d inputs`` at ``y_eq``.
+
+        From the symbolic Jacobians of ``f`` and ``M qddot`` (generated code), not
+        finite differences. ``B`` has one column per input, in the order of the
+        mechanism's inputs (``Fk`` first). ``y_eq`` need not be an equilibrium:
+        the accelerations there are used.
+        """
+        y = self._state(y_eq, "y_eq")
+        if y.ndim != 1:
+            raise ValueError(f"y_eq must have shape ({2 * self.d},), got {y.shape}")
+        p = self._params(params)
+        L = evaluate_loads(self._loads(loads), t, y)
+        a = self._math["accelerations"](*y.tolist(), *L, *p)
+        out = np.array(self._math["jacobians"](*y.tolist(), *a, *L, *p))
+        d = self.d
+        M = out[: d * d].reshape(d, d)
+        J = out[d * d: d * d + 2 * d * d].reshape(d, 2 * d)
+        Bf = out[d * d + 2 * d * d:].reshape(d, self.n_inputs)
+        A = np.zeros((2 * d, 2 * d))
+        A[:d, d:] = np.eye(d)
+        A[d:] = np.linalg.solve(M, J)
+        B = np.zeros((2 * d, self.n_inputs))
+        B[d:] = np.linalg.solve(M, Bf)
+        return A, B
+
+    def rhs_function(self, params, loads=None):
+        """A fast ``f(t, y)`` for ``solve_ivp``: arguments checked once, here.
+
+        Accepts a state of shape ``(2d,)``; with ``batch=N`` use
+        :meth:`batch_rhs_function`.
+        """
+        p = self._params(params)
+        L = self._loads(loads)
+        acc = self._math["accelerations"]
+        d = self.d
+        if all(not callable(v) for v in L):
+            tail = tuple(L) + tuple(p)
+
+            def f(t, y):
+                s = y.tolist()
+                return s[d:] + list(acc(*s, *tail))
+        else:
+            def f(t, y):
+                s = y.tolist()
+                return s[d:] + list(acc(*s, *evaluate_loads(L, t, y), *p))
+        return f
+
+    def batch_rhs_function(self, params, loads, n_states):
+        """``f(t, Y)`` on a flattened batch ``Y`` of ``n_states`` states (shape ``(2d * N,)``)."""
+        p = self._params(params)
+        L = self._loads(loads)
+        acc = self._numpy["accelerations"]
+        d = self.d
+        shape = (2 * d, n_states)
+
+        def f(t, Y):
+            y = Y.reshape(shape)
+            a = acc(*y, *evaluate_loads(L, t, y), *p)
+            out = np.empty(shape)
+            out[:d] = y[d:]
+            for i in range(d):
+                out[d + i] = a[i]
+            return out.ravel()
+
+        return f
+
+
+@lru_cache(maxsize=None)
+def numerical_model(n: int = 2) -> NumericalModel:
+    """The numerical model of a cart with ``n`` bars (built once, then cached).
+
+    Parameters
+    ----------
+    n : int, optional
+        Number of bars; 2 is the paper's double pendulum.
+    """
+    if not isinstance(n, int) or isinstance(n, bool) or n < 1:
+        raise ValueError(f"n (number of bars) must be an integer >= 1, got {n!r}")
+    return NumericalModel(n)
