@@ -5,7 +5,7 @@ import numpy as np
 
 from .parameters import PAPER
 
-__all__ = ["state_labels", "plot_states", "plot_energy", "draw_mechanism"]
+__all__ = ["state_labels", "plot_states", "plot_energy", "draw_mechanism", "use_course_style"]
 
 
 def state_labels(n=2):
@@ -180,3 +180,12 @@ def draw_mechanism(y, params=PAPER, *, ax=None, model=None, cart_width=0.4, cart
     ax.set_xlabel("$x_0$ [m]")
     ax.set_ylabel("$y_0$ [m]")
     return ax
+
+
+def use_course_style():
+    """Matplotlib settings shared by the notebooks: small, readable PNGs (keeps
+    committed notebooks small) and no figure titles cut off."""
+    import matplotlib as mpl
+
+    mpl.rcParams.update({"figure.dpi": 72, "savefig.dpi": 72, "figure.figsize": (8, 4),
+                         "axes.titlesize": "medium", "figure.autolayout": False})
