@@ -1,0 +1,120 @@
+"""The generated numerical model against the symbolic equations and physics."""
+import math
+
+import numpy as np
+import pytest
+import sympy as sm
+from hypothesis import given
+from hypothesis import strategies as st
+
+import pendulum as pd
+from pendulum.gibbs_appell import equations_of_motion
+from pendulum.mechanism import cart_chain
+from pendulum.model import NumericalModel, _cache_key
+
+angles = st.floats(-2 * math.pi, 2 * math.pi)
+speeds = st.floats(-5, 5)
+states = st.tuples(st.floats(-2, 2), angles, angles, speeds, speeds, speeds).map(np.array)
+positive = st.floats(0.1, 5.0)
+params_st = st.builds(pd.Parameters, g=st.floats(0, 12), ma=positive, m1=positive, m2=positive,
+                      l1=positive, l2=positive, k1=st.floats(0, 50), b1=st.floats(0, 5),
+                      k2=st.floats(0, 50), b2=st.floats(0, 5))
+load = st.floats(-20, 20)
+loads_st = st.builds(pd.Loads, Fk=load, M1=load, M2=load, Me=load, Fex=load, Fey=load)
+
+
+def _lambdified():
+    """M and f from SymPy's own lambdify (the slow, obvious route) as the reference."""
+    mech = cart_chain(2)
+    M, f = equations_of_motion(2)
+    qs = sm.symbols("q0:3")
+    us = sm.symbols("u0:3")
+    rep = dict(zip(mech.qd, us)) | dict(zip(mech.q, qs))
+    args = [*qs, *us, *mech.inputs, *mech.params]
+    return (sm.lambdify(args, M.xreplace(rep), "numpy"), sm.lambdify(args, f.xreplace(rep), "numpy"))
+
+
+_REF = _lambdified()
+
+
+@given(states, params_st, loads_st)
+def test_generated_matches_lambdify(y, params, loads):
+    args = [*y, *loads.as_tuple(), *params.as_tuple()]
+    M_ref = np.array(_REF[0](*args), dtype=float)
+    f_ref = np.array(_REF[1](*args), dtype=float).ravel()
+    np.testing.assert_allclose(pd.mass_matrix(y[:3], params), M_ref, rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(pd.forcing(0.0, y, params, loads), f_ref, rtol=1e-10, atol=1e-9)
+    # The unrolled LDL^T solve against LAPACK.
+    acc = pd.rhs(0.0, y, params, loads)[3:]
+    np.testing.assert_allclose(acc, np.linalg.solve(M_ref, f_ref), rtol=1e-8, atol=1e-8)
+
+
+@given(st.lists(states, min_size=1, max_size=8), params_st, loads_st)
+def test_batch_matches_single(ys, params, loads):
+    Y = np.stack(ys, axis=1)
+    np.testing.assert_allclose(pd.rhs(0.0, Y, params, loads),
+                               np.stack([pd.rhs(0.0, y, params, loads) for y in ys], axis=1), rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(pd.energy(Y, params), [pd.energy(y, params) for y in ys], rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(pd.forcing(0.0, Y, params, loads),
+                               np.stack([pd.forcing(0.0, y, params, loads) for y in ys], axis=1), rtol=1e-12, atol=1e-12)
+
+
+@given(states, params_st)
+def test_mass_matrix_symmetric_positive_definite(y, params):
+    M = pd.mass_matrix(y[:3], params)
+    np.testing.assert_allclose(M, M.T, rtol=0, atol=1e-12)
+    assert np.all(np.linalg.eigvalsh(M) > 0)
+
+
+@given(states, params_st)
+def test_kinetic_energy_is_quadratic_form_of_mass_matrix(y, params):
+    # T = 1/2 u^T M u: the energy function and the mass matrix are generated separately.
+    E, T, V = pd.energy(y, params, parts=True)
+    M = pd.mass_matrix(y[:3], params)
+    assert T == pytest.approx(0.5 * y[3:] @ M @ y[3:], rel=1e-12, abs=1e-12)
+    assert E == pytest.approx(T + V, rel=1e-12, abs=1e-12)
+
+
+@given(states, params_st)
+def test_potential_energy_from_positions(y, params):
+    # V = g (m1 y_CM1 + m2 y_CM2) + springs, with the mass centres from the positions function.
+    pos = pd.positions(y[:3], params)
+    _, _, V = pd.energy(y, params, parts=True)
+    g1, g2 = y[1], y[2]
+    expected = params.g * (params.m1 * pos["CM1"][1] + params.m2 * pos["CM2"][1])
+    expected += 0.5 * params.k1 * g1**2 + 0.5 * params.k2 * (g2 - g1) ** 2
+    assert V == pytest.approx(expected, rel=1e-12, abs=1e-12)
+    # The conventions of the issue: CM1 = A + l1/2 (sin g1, -cos g1), E = B + l2 (sin g2, -cos g2).
+    np.testing.assert_allclose(pos["CM1"], [y[0] + params.l1 / 2 * np.sin(g1), -params.l1 / 2 * np.cos(g1)], atol=1e-12)
+    np.testing.assert_allclose(pos["P2"] - pos["P1"], [params.l2 * np.sin(g2), -params.l2 * np.cos(g2)], atol=1e-12)
+
+
+@given(states, params_st, loads_st)
+def test_power_is_the_time_derivative_of_energy(y, params, loads):
+    # dE/dt by the chain rule with the numerical gradient (central differences)
+    # must equal P_loads - P_dampers, the generated power expressions.
+    dy = pd.rhs(0.0, y, params, loads)
+    h = 1e-6
+    dE = (pd.energy(y + h * dy, params) - pd.energy(y - h * dy, params)) / (2 * h)
+    P_loads, P_damp = pd.power(0.0, y, params, loads)
+    assert P_damp >= 0
+    assert dE == pytest.approx(P_loads - P_damp, rel=1e-5, abs=1e-4)
+
+
+def test_cached_sources_equal_fresh_derivation(tmp_path, monkeypatch):
+    # The disk cache must give the same functions as a derivation from scratch.
+    monkeypatch.setenv("PENDULUM_CACHE", str(tmp_path))
+    fresh = NumericalModel(2, use_cache=False)
+    cached_first = NumericalModel(2)   # writes the cache
+    cached_again = NumericalModel(2)   # reads it
+    assert list(tmp_path.iterdir())
+    assert cached_first.sources == fresh.sources == cached_again.sources
+    assert _cache_key(2) != _cache_key(3)
+
+
+def test_unwritable_cache_still_works(tmp_path, monkeypatch):
+    blocker = tmp_path / "file"
+    blocker.write_text("not a directory")
+    monkeypatch.setenv("PENDULUM_CACHE", str(blocker / "sub"))
+    m = NumericalModel(2)
+    assert m.rhs(0.0, np.zeros(6), pd.PAPER).shape == (6,)
