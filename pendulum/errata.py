@@ -16,13 +16,27 @@ __all__ = ["Erratum", "ERRATA", "erratum", "errata_table", "paper_eq21_loads"]
 
 @dataclass(frozen=True)
 class Erratum:
-    """One disagreement between the paper and the derived model."""
+    """One disagreement between the paper and the derived model.
+
+    Attributes
+    ----------
+    key : str
+        Short name tests and notebooks use.
+    equation : str
+        The paper's equation, table or figure.
+    printed, derived, consequence : str
+        What the paper prints, what the package derives, what follows.
+    shown_in : str, optional
+        The notebook whose cells demonstrate the row (each would fail if the
+        erratum were not real).
+    """
 
     key: str
     equation: str
     printed: str
     derived: str
     consequence: str
+    shown_in: str = ""
 
 
 ERRATA = [
@@ -33,6 +47,7 @@ ERRATA = [
         derived="g = 9.81 m/s^2 (standard gravity; 9.98 is not a value of g anywhere on Earth)",
         consequence="Likely a transposition typo. The package keeps 9.98 in pendulum.PAPER so results "
                     "compare with the paper's; it changes the linearised poles by sqrt(9.98/9.81) - 1 = 0.9 %.",
+        shown_in="00-the-system",
     ),
     Erratum(
         key="eq12-angular-acceleration",
@@ -41,6 +56,7 @@ ERRATA = [
         derived="gamma_ddot * l/2 * cos(gamma): the tangential term has the angular acceleration",
         consequence="Typesetting only if the MATLAB code used the angular acceleration; as printed the "
                     "equations are dimensionally wrong (rad/s * m is a velocity).",
+        shown_in="01-kinematics",
     ),
     Erratum(
         key="eq13-l2-for-l1",
@@ -48,13 +64,17 @@ ERRATA = [
         printed="gamma1_dot^2 * l2 * (-sin gamma1) in the x component of a_CM2",
         derived="gamma1_dot^2 * l1 * (-sin gamma1): the centripetal term of the joint B uses bar 1's length",
         consequence="Invisible with the paper's l1 = l2 = 1; wrong for bars of different length.",
+        shown_in="01-kinematics",
     ),
     Erratum(
         key="eq17-18-angular-acceleration",
         equation="(17), (18)",
         printed="H'_CM = J_CM * gamma_dot",
         derived="H'_CM = J_CM * gamma_ddot (eq. 15 itself says J * omega')",
-        consequence="Typesetting; with gamma_dot the bars' rotary inertia would act as a damper.",
+        consequence="Typesetting; as printed, the bars' rotary inertia would drop out of the mass matrix "
+                    "(M[1,1] = m1 l1^2/4 + m2 l1^2 instead of m1 l1^2/3 + m2 l1^2) and come back as a "
+                    "velocity term J gamma_dot of the wrong dimension (kg m^2/s, not N m).",
+        shown_in="02-gibbs-appell-equations",
     ),
     Erratum(
         key="eq21-tip-moment-arm",
@@ -64,6 +84,47 @@ ERRATA = [
         consequence="As printed, the generalized force of the tip load on gamma2 is 1.5 times the true "
                     "one (l2 + l2/2 instead of l2); it changes the all-parameters case (Figure 4b). "
                     "pendulum.errata.paper_eq21_loads gives the paper-as-printed variant.",
+        shown_in="02-gibbs-appell-equations (effect on Figure 4b: 04)",
+    ),
+    Erratum(
+        key="eq13-parentheses",
+        equation="(13)",
+        printed="16 opening and 14 closing parentheses: each component of a_CM2 opens one it never closes",
+        derived="each component is the sum of all its terms (the only reading that balances; the corrected "
+                "eq. 13 then equals the derivation)",
+        consequence="Typesetting only.",
+        shown_in="01-kinematics",
+    ),
+    Erratum(
+        key="eq16-inertia-vector",
+        equation="(16)",
+        printed="J_CM = 1/12 * m * l^2 (k): the moment of inertia written as a vector along k",
+        derived="J_CM = m l^2 / 12, a scalar (the central inertia dyadic is J k k), so H = J omega is a vector",
+        consequence="Notation only; taken literally, neither (J k) . omega (a scalar) nor (J k) x omega (zero) "
+                    "is the angular momentum.",
+        shown_in="02-gibbs-appell-equations",
+    ),
+    Erratum(
+        key="eq19-cart-reaction",
+        equation="(19)",
+        printed="sum M = 0 on the cart",
+        derived="sum M = M1 + Ml1 on the cart: the reaction of motor 1 and spring-damper 1, which eq. (20) "
+                "applies to bar 1 as -M1 - Ml1",
+        consequence="None in eq. (1): the cart does not rotate (w_A^k = 0 for every k), so the couple does "
+                    "no work and the rail takes it. It would matter for a base that can turn.",
+        shown_in="02-gibbs-appell-equations",
+    ),
+    Erratum(
+        key="spring-damper-law",
+        equation="Table 1, (20), (21)",
+        printed="MI1, MI2 in eqs. (20)-(21) (M11, M12 in Table 1; bl1, kl1 in the text) with no law given",
+        derived="package reading: Ml1 = k1 gamma1 + b1 gamma1_dot, Ml2 = k2 (gamma2 - gamma1) + "
+                "b2 (gamma2_dot - gamma1_dot): each acts on its joint's relative angle and is relaxed "
+                "when the chain hangs straight",
+        consequence="An assumption, needed whenever k or b is non-zero (Figure 4b: k1 = 40, k2 = 20, "
+                    "b1 = b2 = 5). The other reading, joint 2 acting on gamma2 alone, gives a "
+                    "non-symmetric stiffness matrix: no potential energy, so not a spring between two bars.",
+        shown_in="02-gibbs-appell-equations",
     ),
 ]
 
@@ -79,7 +140,7 @@ def erratum(key):
 def errata_table():
     """The errata as a list of dicts (for ``pandas``-free display in a notebook)."""
     return [{"equation": r.equation, "printed": r.printed, "derived": r.derived,
-             "consequence": r.consequence} for r in ERRATA]
+             "consequence": r.consequence, "shown in": r.shown_in} for r in ERRATA]
 
 
 def paper_eq21_loads(loads, params):

@@ -12,7 +12,6 @@ import json
 import math
 import os
 from functools import lru_cache
-from importlib import metadata
 from pathlib import Path
 
 import numpy as np
@@ -98,9 +97,10 @@ _DERIVATION_FILES = ("mechanism.py", "gibbs_appell.py", "codegen.py", "model.py"
 
 def _cache_key(n):
     """Hash of everything the generated code depends on: the derivation's own
-    source files, the SymPy version and ``n``. A change to any of them makes
-    a new key, so a stale cache entry is never used."""
-    h = hashlib.sha256(f"n={n};sympy={metadata.version('sympy')}".encode())
+    source files and ``n``. A change to any of them makes a new key, so a stale
+    entry is never used. (The SymPy version is left out on purpose: code that
+    one version generated is correct whichever version runs it.)"""
+    h = hashlib.sha256(f"n={n}".encode())
     here = Path(__file__).parent
     for name in _DERIVATION_FILES:
         h.update((here / name).read_bytes())
@@ -112,19 +112,29 @@ def cache_dir():
     return Path(os.environ.get("PENDULUM_CACHE", Path.home() / ".cache" / "pendulum"))
 
 
+#: Generated sources shipped with the package (``python -m pendulum.regenerate``
+#: rewrites them), so that a fresh install does not need SymPy to start.
+SHIPPED = Path(__file__).parent / "_generated"
+
+
+def _cache_file(n):
+    return f"chain{n}-{_cache_key(n)}.json"
+
+
 def _cached_sources(n, use_cache=True):
-    """Generated sources for ``n`` bars, from the disk cache when it holds them.
+    """Generated sources for ``n`` bars: shipped, else from the disk cache, else derived.
 
     Deriving and generating takes about a second for ``n = 2`` (SymPy); reading
-    the cache a millisecond. An unwritable cache directory only costs speed.
+    a cached copy a millisecond. An unwritable cache directory only costs speed.
     """
-    path = cache_dir() / f"chain{n}-{_cache_key(n)}.json"
+    path = cache_dir() / _cache_file(n)
     if use_cache:
-        try:
-            data = json.loads(path.read_text())
-            return data["sources"], data["points"]
-        except (OSError, ValueError, KeyError):
-            pass
+        for candidate in (SHIPPED / _cache_file(n), path):
+            try:
+                data = json.loads(candidate.read_text())
+                return data["sources"], data["points"]
+            except (OSError, ValueError, KeyError):
+                pass
     sources, points = _sources(n)
     if use_cache:
         try:
@@ -367,3 +377,16 @@ def numerical_model(n: int = 2) -> NumericalModel:
     if not isinstance(n, int) or isinstance(n, bool) or n < 1:
         raise ValueError(f"n (number of bars) must be an integer >= 1, got {n!r}")
     return NumericalModel(n)
+
+
+def write_shipped_sources(ns=(2,)):
+    """Regenerate the sources shipped in ``pendulum/_generated`` (run
+    ``python -m pendulum.regenerate`` after changing the derivation; a test
+    fails while they are stale)."""
+    SHIPPED.mkdir(exist_ok=True)
+    for old in SHIPPED.glob("chain*.json"):
+        old.unlink()
+    for n in ns:
+        sources, points = _sources(n)
+        (SHIPPED / _cache_file(n)).write_text(json.dumps({"sources": sources, "points": points}, indent=1))
+

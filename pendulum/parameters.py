@@ -63,11 +63,14 @@ class Parameters:
         for f in fields(self):
             low, strict = self._RULES[f.name]
             object.__setattr__(self, f.name, check_finite_number(f.name, getattr(self, f.name), low=low, strict=strict))
+        # Kept once: every right-hand-side call needs it.
+        object.__setattr__(self, "_tuple", (self.g, self.ma, self.m1, self.m2, self.l1, self.l2,
+                                            self.k1, self.k2, self.b1, self.b2))
 
     def as_tuple(self):
         """Values in the order of :attr:`pendulum.mechanism.Mechanism.params`:
         ``g, ma, m1, m2, l1, l2, k1, k2, b1, b2``."""
-        return (self.g, self.ma, self.m1, self.m2, self.l1, self.l2, self.k1, self.k2, self.b1, self.b2)
+        return self._tuple
 
     def replace(self, **changes):
         """A copy with some fields changed (validated again)."""
@@ -121,16 +124,20 @@ class Loads:
             value = getattr(self, name)
             if not callable(value):
                 object.__setattr__(self, name, check_finite_number(f"Loads.{name}", value))
+        object.__setattr__(self, "_tuple", tuple(getattr(self, name) for name in _LOAD_NAMES))
 
     def as_tuple(self):
         """The loads in the order of :attr:`pendulum.mechanism.Mechanism.inputs`."""
-        return tuple(getattr(self, name) for name in _LOAD_NAMES)
+        return self._tuple
 
     @property
     def is_constant(self):
-        return not any(callable(v) for v in self.as_tuple())
+        return not any(callable(v) for v in self._tuple)
 
 
 def evaluate_loads(loads, t, y):
     """Evaluate a tuple of numbers and callables at ``(t, y)``."""
-    return tuple(v(t, y) if callable(v) else v for v in loads)
+    for v in loads:
+        if callable(v):
+            return tuple(v(t, y) if callable(v) else v for v in loads)
+    return loads

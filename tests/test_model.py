@@ -104,6 +104,7 @@ def test_power_is_the_time_derivative_of_energy(y, params, loads):
 def test_cached_sources_equal_fresh_derivation(tmp_path, monkeypatch):
     # The disk cache must give the same functions as a derivation from scratch.
     monkeypatch.setenv("PENDULUM_CACHE", str(tmp_path))
+    monkeypatch.setattr("pendulum.model.SHIPPED", tmp_path / "nothing-shipped")
     fresh = NumericalModel(2, use_cache=False)
     cached_first = NumericalModel(2)   # writes the cache
     cached_again = NumericalModel(2)   # reads it
@@ -118,3 +119,29 @@ def test_unwritable_cache_still_works(tmp_path, monkeypatch):
     monkeypatch.setenv("PENDULUM_CACHE", str(blocker / "sub"))
     m = NumericalModel(2)
     assert m.rhs(0.0, np.zeros(6), pd.PAPER).shape == (6,)
+
+
+def test_shipped_sources_are_current():
+    # The generated code shipped with the package must be what the derivation
+    # gives now; if this fails, run `python -m pendulum.regenerate`.
+    from pendulum.model import SHIPPED, _cache_file, _sources
+
+    path = SHIPPED / _cache_file(2)
+    assert path.exists(), "stale or missing pendulum/_generated: run `python -m pendulum.regenerate`"
+    import json
+
+    shipped = json.loads(path.read_text())
+    sources, points = _sources(2)
+    assert shipped["points"] == points
+    # Same functions: compare numerically (the text could differ between SymPy versions).
+    from pendulum.model import compile_source
+
+    rng = np.random.default_rng(7)
+    for name, src in sources.items():
+        fresh = compile_source(src, name)
+        old = compile_source(shipped["sources"][name], name)
+        nargs = fresh.__code__.co_argcount
+        assert old.__code__.co_varnames[:nargs] == fresh.__code__.co_varnames[:nargs]
+        for _ in range(3):
+            args = rng.uniform(0.2, 2.0, nargs)
+            np.testing.assert_allclose(old(*args), fresh(*args), rtol=1e-12, atol=1e-12)

@@ -1,0 +1,335 @@
+"""Where the bars settle under constant loads: statics in the cart's accelerating frame.
+
+Independent of the equations of motion: this module writes the statics by
+hand from the geometry of Figure 1 (mechanism.py's conventions) and solves it
+with ``scipy.optimize.root``.
+
+Once the bars stop moving relative to the cart, the three bodies move as one
+rigid body, and the only horizontal forces on it are ``Fk`` and ``Fex`` (the
+rail pushes vertically; gravity, ``Fey`` and the torques have no horizontal
+resultant). So the whole system accelerates at
+
+    a = (Fk + Fex) / (ma + m1 + m2).
+
+In the cart's frame each bar then feels, besides gravity, the inertial force
+``-m_i a`` at its mass centre. All loads are constant, so the statics is
+stationarity of the potential-like function (relative coordinates, cart at 0)
+
+    U(g1, g2) = sum_i m_i (g y_CMi + a x_CMi) + k1 g1^2 / 2 + k2 (g2 - g1)^2 / 2
+                + M1 g1 - M2 (g1 - g2) - Me g2 - Fex x_E - Fey y_E,
+
+whose terms are, in order: gravity and the inertial force; the springs; the
+motors (bar i receives ``-M_i``, its predecessor ``+M_i``) and the couple
+``Me`` on bar 2; the force at the end effector E. With the paper's eq. (21)
+as printed (``reading="paper"``) the tip force has the arm ``l2`` about CM2
+instead of ``l2/2``, which adds the couple ``(l2/2)(Fey sin g2 + Fex cos g2)``
+on bar 2, i.e. the term ``-(l2/2)(Fex sin g2 - Fey cos g2)`` in ``U``
+(see :func:`pendulum.errata.paper_eq21_loads`).
+
+An equilibrium is stable for bars on a cart of *prescribed* acceleration
+``a`` when the Hessian of ``U`` is positive definite; the simulation of the
+free cart is the dynamic check of where the motion actually settles.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .parameters import PAPER, Loads
+
+__all__ = ["Equilibrium", "READINGS", "cart_acceleration", "potential", "gradient", "hessian",
+           "equilibria", "settled"]
+
+#: Readings of the tip force's moment in eq. (21): as derived (force applied at
+#: E) or as printed in the paper.
+READINGS = ("derived", "paper")
+
+
+@dataclass(frozen=True)
+class Equilibrium:
+    """A relative equilibrium of the bars in the cart's frame.
+
+    Attributes
+    ----------
+    gamma : ndarray, shape (2,)
+        ``[gamma1, gamma2]`` [rad] (absolute angles, 0 hanging).
+    acceleration : float
+        The cart's (and the whole system's) acceleration [m/s^2].
+    U : float
+        The potential-like function at ``gamma`` [J].
+    eigenvalues : ndarray, shape (2,)
+        Of the Hessian of ``U`` [J/rad^2], ascending.
+    """
+
+    gamma: np.ndarray
+    acceleration: float
+    U: float
+    eigenvalues: np.ndarray
+
+    @property
+    def stable(self):
+        """Whether ``U`` has a strict minimum here."""
+        return bool(self.eigenvalues[0] > 0)
+
+    def state(self, x=0.0, xdot=0.0):
+        """The full state ``[x, gamma1, gamma2, xdot, 0, 0]``."""
+        return np.array([x, self.gamma[0], self.gamma[1], xdot, 0.0, 0.0])
+
+
+def _constant_loads(loads):
+    loads = Loads() if loads is None else loads
+    if not isinstance(loads, Loads):
+        raise ValueError(f"loads must be a Loads object or None, got {type(loads).__name__}")
+    for name in ("Fk", "M1", "M2", "Me", "Fex", "Fey"):
+        if callable(getattr(loads, name)):
+            raise ValueError(f"loads.{name} must be a constant number for a static equilibrium, "
+                             "got a callable")
+    return loads
+
+
+def _check_reading(reading):
+    if reading not in READINGS:
+        raise ValueError(f"reading must be one of {READINGS}, got {reading!r}")
+    return reading
+
+
+def cart_acceleration(params=PAPER, loads=None):
+    """``(Fk + Fex) / (ma + m1 + m2)`` [m/s^2]: the acceleration once the bars are at rest
+    relative to the cart (Newton's second law for the whole system along x).
+
+    Parameters
+    ----------
+    params : Parameters
+    loads : Loads or None
+        Constant loads.
+
+    Returns
+    -------
+    float
+    """
+    loads = _constant_loads(loads)
+    return (loads.Fk + loads.Fex) / (params.ma + params.m1 + params.m2)
+
+
+def _terms(gamma, params, loads, reading):
+    p, L = params, _constant_loads(loads)
+    g1, g2 = (float(v) for v in gamma)
+    a = cart_acceleration(p, L)
+    arm2 = 1.5 * p.l2 if _check_reading(reading) == "paper" else p.l2
+    return p, L, g1, g2, a, arm2
+
+
+def _check_gamma(gamma):
+    gamma = np.asarray(gamma, dtype=float)
+    if gamma.shape != (2,) or not np.all(np.isfinite(gamma)):
+        raise ValueError(f"gamma must be two finite angles [gamma1, gamma2], got {gamma!r}")
+    return gamma
+
+
+def potential(gamma, params=PAPER, loads=None, reading="derived"):
+    """The potential-like function ``U(gamma1, gamma2)`` of the cart-frame statics [J].
+
+    Parameters
+    ----------
+    gamma : array_like, shape (2,)
+        ``[gamma1, gamma2]`` [rad].
+    params : Parameters
+    loads : Loads or None
+        Constant loads.
+    reading : {"derived", "paper"}
+        The moment of the tip force in eq. (21): as derived or as printed.
+
+    Returns
+    -------
+    float
+    """
+    p, L, g1, g2, a, _ = _terms(_check_gamma(gamma), params, loads, reading)
+    s1, c1, s2, c2 = math.sin(g1), math.cos(g1), math.sin(g2), math.cos(g2)
+    xc1, yc1 = p.l1 / 2 * s1, -p.l1 / 2 * c1
+    xc2, yc2 = p.l1 * s1 + p.l2 / 2 * s2, -p.l1 * c1 - p.l2 / 2 * c2
+    xe, ye = p.l1 * s1 + p.l2 * s2, -p.l1 * c1 - p.l2 * c2
+    U = p.m1 * (p.g * yc1 + a * xc1) + p.m2 * (p.g * yc2 + a * xc2)
+    U += p.k1 * g1**2 / 2 + p.k2 * (g2 - g1) ** 2 / 2
+    U += L.M1 * g1 - L.M2 * (g1 - g2) - L.Me * g2 - L.Fex * xe - L.Fey * ye
+    if reading == "paper":
+        U -= p.l2 / 2 * (L.Fex * s2 - L.Fey * c2)
+    return float(U)
+
+
+def gradient(gamma, params=PAPER, loads=None, reading="derived"):
+    """``dU/dgamma``: minus the generalized forces on ``gamma1, gamma2`` in the cart's
+    frame at rest. Zero at an equilibrium.
+
+    Parameters
+    ----------
+    gamma, params, loads, reading
+        As for :func:`potential`.
+
+    Returns
+    -------
+    ndarray, shape (2,)
+    """
+    p, L, g1, g2, a, arm2 = _terms(_check_gamma(gamma), params, loads, reading)
+    s1, c1, s2, c2 = math.sin(g1), math.cos(g1), math.sin(g2), math.cos(g2)
+    w1 = (p.m1 / 2 + p.m2) * p.l1  # first moment of mass about joint 1 (bar 2 acts at B)
+    w2 = p.m2 * p.l2 / 2
+    d1 = (p.g * w1 * s1 + a * w1 * c1 + p.k1 * g1 - p.k2 * (g2 - g1) + L.M1 - L.M2
+          - p.l1 * (L.Fex * c1 + L.Fey * s1))
+    d2 = (p.g * w2 * s2 + a * w2 * c2 + p.k2 * (g2 - g1) + L.M2 - L.Me
+          - arm2 * (L.Fex * c2 + L.Fey * s2))
+    return np.array([d1, d2])
+
+
+def hessian(gamma, params=PAPER, loads=None, reading="derived"):
+    """Second derivatives of ``U`` [J/rad^2].
+
+    Parameters
+    ----------
+    gamma, params, loads, reading
+        As for :func:`potential`.
+
+    Returns
+    -------
+    ndarray, shape (2, 2)
+    """
+    p, L, g1, g2, a, arm2 = _terms(_check_gamma(gamma), params, loads, reading)
+    s1, c1, s2, c2 = math.sin(g1), math.cos(g1), math.sin(g2), math.cos(g2)
+    w1 = (p.m1 / 2 + p.m2) * p.l1
+    w2 = p.m2 * p.l2 / 2
+    h11 = p.g * w1 * c1 - a * w1 * s1 + p.k1 + p.k2 + p.l1 * (L.Fex * s1 - L.Fey * c1)
+    h22 = p.g * w2 * c2 - a * w2 * s2 + p.k2 + arm2 * (L.Fex * s2 - L.Fey * c2)
+    return np.array([[h11, -p.k2], [-p.k2, h22]])
+
+
+def _search_box(params, loads, reading):
+    """Ranges of ``gamma1`` and of ``phi = gamma2 - gamma1`` that hold every equilibrium.
+
+    The equations are ``k1 g1 - k2 phi + R1 = 0`` and ``k2 phi + R2 = 0`` with
+    ``R1, R2`` bounded (trigonometric terms and constant torques), so
+    ``|g1| <= (max|R1| + max|R2|) / k1`` and ``|phi| <= max|R2| / k2``. Without a
+    spring the equations are 2 pi-periodic in that direction and one period is
+    enough.
+    """
+    p, L = params, _constant_loads(loads)
+    a = cart_acceleration(p, L)
+    arm2 = 1.5 * p.l2 if reading == "paper" else p.l2
+    F = math.hypot(L.Fex, L.Fey)
+    r1 = math.hypot(p.g, a) * (p.m1 / 2 + p.m2) * p.l1 + abs(L.M1 - L.M2) + p.l1 * F
+    r2 = math.hypot(p.g, a) * p.m2 * p.l2 / 2 + abs(L.M2 - L.Me) + arm2 * F
+    g1 = (r1 + r2) / p.k1 if p.k1 > 0 else math.pi
+    phi = r2 / p.k2 if p.k2 > 0 else math.pi
+    return g1, phi
+
+
+def _wrap(v):
+    """Angle(s) reduced to (-pi, pi]."""
+    return math.pi - (math.pi - v) % (2 * math.pi)
+
+
+def _reduce(gamma, params):
+    """One representative of a root in the directions without a spring, where the
+    equations are periodic: ``gamma1`` (both bars turned together) if ``k1 = 0``,
+    ``phi = gamma2 - gamma1`` if ``k2 = 0``."""
+    if params.k1 == 0 and params.k2 == 0:
+        return np.array([_wrap(gamma[0]), _wrap(gamma[1])])
+    g1, phi = gamma[0], gamma[1] - gamma[0]
+    if params.k1 == 0:
+        g1 = _wrap(g1)
+    if params.k2 == 0:
+        phi = _wrap(phi)
+    return np.array([g1, g1 + phi])
+
+
+def _distance(u, v, params):
+    d1, dphi = u[0] - v[0], (u[1] - u[0]) - (v[1] - v[0])
+    if params.k1 == 0:
+        d1 = _wrap(d1)
+    if params.k2 == 0:
+        dphi = _wrap(dphi)
+    return max(abs(d1), abs(dphi))
+
+
+def equilibria(params=PAPER, loads=None, reading="derived", *, spacing=0.5):
+    """All relative equilibria of the bars in the cart's frame, lowest ``U`` first.
+
+    Starts ``scipy.optimize.root`` (with the analytic Hessian as Jacobian) from
+    a grid over a box proven to contain every equilibrium (see
+    :func:`_search_box`), keeps the converged roots and merges duplicates.
+    Directions without a spring are periodic, so each root is reported once:
+    with ``gamma1`` in ``(-pi, pi]`` if ``k1 = 0``, with ``gamma2 - gamma1`` in
+    ``(-pi, pi]`` if ``k2 = 0``, with both angles in ``(-pi, pi]`` if both are 0.
+
+    Parameters
+    ----------
+    params : Parameters
+    loads : Loads or None
+        Constant loads.
+    reading : {"derived", "paper"}
+        The moment of the tip force in eq. (21): as derived or as printed.
+    spacing : float, optional
+        Grid spacing of the starting points [rad], ``0 < spacing <= 1``.
+
+    Returns
+    -------
+    list of Equilibrium
+    """
+    from scipy.optimize import root
+
+    _check_reading(reading)
+    loads = _constant_loads(loads)
+    if isinstance(spacing, bool) or not isinstance(spacing, (int, float)) or not 0 < spacing <= 1:
+        raise ValueError(f"spacing must be a number with 0 < spacing <= 1, got {spacing!r}")
+    box1, boxphi = _search_box(params, loads, reading)
+    n1 = int(math.ceil(2 * box1 / spacing)) + 1
+    nphi = int(math.ceil(2 * boxphi / spacing)) + 1
+    found = []
+    a = cart_acceleration(params, loads)
+    for g1 in np.linspace(-box1, box1, n1):
+        for phi in np.linspace(-boxphi, boxphi, nphi):
+            sol = root(gradient, [g1, g1 + phi], args=(params, loads, reading),
+                       jac=lambda g, *args: hessian(g, *args), method="hybr", tol=1e-13)
+            if not sol.success or np.max(np.abs(gradient(sol.x, params, loads, reading))) > 1e-9:
+                continue
+            gam = _reduce(np.array(sol.x, dtype=float), params)
+            if any(_distance(gam, e.gamma, params) < 1e-7 for e in found):
+                continue
+            eig = np.linalg.eigvalsh(hessian(gam, params, loads, reading))
+            found.append(Equilibrium(gam, a, potential(gam, params, loads, reading), eig))
+    return sorted(found, key=lambda e: e.U)
+
+
+def settled(params=PAPER, loads=None, reading="derived", near=None):
+    """The stable relative equilibrium: the one of lowest ``U``, or the stable one
+    nearest to ``near``.
+
+    Parameters
+    ----------
+    params : Parameters
+    loads : Loads or None
+        Constant loads.
+    reading : {"derived", "paper"}
+        The moment of the tip force in eq. (21).
+    near : array_like, shape (2,), optional
+        Angles ``[gamma1, gamma2]`` to pick the nearest stable equilibrium to
+        (for example where a simulation ended); default: the lowest ``U``.
+
+    Returns
+    -------
+    Equilibrium
+
+    Raises
+    ------
+    ValueError
+        If there is no stable equilibrium (for example motor torques that
+        gravity and springs cannot hold).
+    """
+    stable = [e for e in equilibria(params, loads, reading) if e.stable]
+    if not stable:
+        raise ValueError("no stable equilibrium: the constant loads cannot be held "
+                         "by gravity and the springs")
+    if near is None:
+        return stable[0]
+    near = _check_gamma(near)
+    return min(stable, key=lambda e: float(np.max(np.abs(e.gamma - near))))

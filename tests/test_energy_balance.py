@@ -1,0 +1,114 @@
+"""Energy bookkeeping E(t) - E(0) = W(t) - D(t) along simulated motions."""
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.integrate import solve_ivp
+
+import pendulum as pd
+from pendulum.energy_balance import energy_balance
+from pendulum.errata import paper_eq21_loads
+
+ALL_PARAMS = pd.PAPER.replace(b1=5, b2=5, k1=40, k2=20)
+ALL_LOADS = pd.Loads(M1=-15, M2=15, Me=15, Fex=10, Fey=-30)
+UP = [1.0, np.pi, np.pi, 0.0, 0.0, 0.0]
+
+
+def _augmented(y0, t_end, params, loads):
+    """The other way to get the integrals: integrate W and D with the state."""
+    def f(t, z):
+        y = z[:6]
+        P_loads, P_damp = pd.power(t, y, params, loads)
+        return np.concatenate([pd.rhs(t, y, params, loads), [P_loads, P_damp]])
+
+    sol = solve_ivp(f, (0, t_end), np.concatenate([y0, [0.0, 0.0]]), method="DOP853",
+                    rtol=1e-11, atol=1e-11)
+    return sol.y[6:, -1]
+
+
+@pytest.mark.parametrize("case", ["damped", "all", "all-paper-eq21", "time-dependent"])
+def test_quadrature_matches_augmented_state_integration(case):
+    y0 = np.array(UP)
+    if case == "damped":
+        params, loads, y0 = pd.PAPER.replace(b1=0.7, b2=0.7), None, np.array([0, 2.8, 3.1, 0, 0, 0.0])
+    elif case == "all":
+        params, loads = ALL_PARAMS, ALL_LOADS
+    elif case == "all-paper-eq21":
+        params, loads = ALL_PARAMS, paper_eq21_loads(ALL_LOADS, ALL_PARAMS)
+    else:
+        params = pd.PAPER.replace(b1=0.3, b2=0.2, k1=2.0)
+        loads = pd.Loads(Fk=lambda t, y: 3 * np.sin(2 * t), M1=lambda t, y: np.cos(t) + 0.2 * y[4])
+        y0 = np.array([0, 0.5, -0.3, 0, 0, 0.0])
+    t_end = 4.0
+    sol = pd.simulate(y0, (0, t_end), params, loads, dense_output=True)
+    b = energy_balance(sol, params, loads)
+    W, D = _augmented(y0, t_end, params, loads)
+    # Both are integrals of the same power along (two integrations of) the same
+    # motion at tolerance 1e-10: they agree to about that, relative to the scale.
+    assert abs(b.work[-1] - W) < 1e-8 * b.scale
+    assert abs(b.dissipated[-1] - D) < 1e-8 * b.scale
+    assert b.relative_residual < 1e-9
+
+
+def test_work_of_a_constant_cart_force_is_force_times_displacement():
+    # P_loads = Fk xdot for a force on the cart alone, so W(t) = Fk (x(t) - x(0))
+    # exactly: checks the quadrature against the fundamental theorem of calculus.
+    params = pd.PAPER.replace(b1=0.4, b2=0.4)
+    loads = pd.Loads(Fk=2.5)
+    sol = pd.simulate([0, 1.0, -0.5, 0, 0, 0], (0, 6), params, loads, dense_output=True)
+    b = energy_balance(sol, params, loads)
+    x = sol.sol(b.t)[0]
+    np.testing.assert_allclose(b.work, 2.5 * (x - x[0]), rtol=0, atol=1e-9)
+
+
+def test_free_motion_conserves_energy_and_loses_nothing():
+    sol = pd.simulate([0, 2.0, 1.0, 0, 0, 0], (0, 10), dense_output=True)
+    b = energy_balance(sol)
+    assert np.all(b.work == 0) and np.all(b.dissipated == 0)
+    # Conservation law: the residual is the energy drift, ~1e-9 of the motion's
+    # kinetic energy at the default tolerance 1e-10.
+    assert b.relative_residual < 1e-8
+    assert b.scale == pytest.approx(b.T.max())
+
+
+def test_damped_energy_never_increases():
+    params = pd.PAPER.replace(b1=0.7, b2=0.7)
+    sol = pd.simulate([1, np.pi - 0.2, np.pi, 0, 0, 0], (0, 20), params, dense_output=True)
+    b = energy_balance(sol, params)
+    # dE/dt = -P_dampers <= 0; allow the integrator's tolerance per step.
+    assert np.all(np.diff(b.E) <= 1e-9 * b.scale)
+    assert np.all(np.diff(b.dissipated) >= 0)
+    np.testing.assert_allclose(b.E[0] - b.E, b.dissipated, rtol=0, atol=1e-8 * b.scale)
+
+
+@settings(max_examples=15, deadline=None)
+@given(st.floats(0, 3), st.floats(0, 3), st.floats(0, 10), st.floats(-5, 5), st.floats(-5, 5),
+       st.floats(-5, 5), st.floats(-5, 5))
+def test_balance_holds_for_any_constant_loads_and_damping(b1, b2, k1, Fk, M2, Fex, Fey):
+    params = pd.PAPER.replace(b1=b1, b2=b2, k1=k1)
+    loads = pd.Loads(Fk=Fk, M2=M2, Fex=Fex, Fey=Fey)
+    sol = pd.simulate([0, 0.7, 2.0, 0.1, -0.5, 1.0], (0, 1.5), params, loads, dense_output=True)
+    b = energy_balance(sol, params, loads)
+    assert b.relative_residual < 1e-9
+
+
+def test_more_nodes_do_not_change_the_result():
+    # The dense output is smooth on each step: 4 Gauss nodes already integrate
+    # it to rounding, so 4 and 12 nodes agree far below the tolerance.
+    params, loads = ALL_PARAMS, ALL_LOADS
+    sol = pd.simulate(UP, (0, 3), params, loads, dense_output=True)
+    b4, b12 = energy_balance(sol, params, loads, nodes=4), energy_balance(sol, params, loads, nodes=12)
+    np.testing.assert_allclose(b4.work, b12.work, rtol=0, atol=1e-10 * b12.scale)
+
+
+def test_bad_input():
+    sol = pd.simulate([0, 1.0, 0, 0, 0, 0], (0, 1))
+    with pytest.raises(ValueError, match="dense_output"):
+        energy_balance(sol)
+    sol = pd.simulate([0, 1.0, 0, 0, 0, 0], (0, 1), dense_output=True)
+    for nodes in (0, 31, 2.5, True):
+        with pytest.raises(ValueError, match="nodes"):
+            energy_balance(sol, nodes=nodes)
+    batch = pd.simulate(np.array([[0, 1.0, 0, 0, 0, 0]] * 2).T, (0, 1), dense_output=True)
+    with pytest.raises(ValueError, match="batch"):
+        energy_balance(batch)
