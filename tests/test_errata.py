@@ -16,7 +16,7 @@ from hypothesis import strategies as st
 import pendulum as pd
 from pendulum import paper as P
 from pendulum.errata import ERRATA, erratum, errata_table, paper_eq21_loads
-from pendulum.gibbs_appell import equations_of_motion, generalized_active_forces
+from pendulum.gibbs_appell import equations_of_motion, generalized_active_forces, partial_velocities
 from pendulum.tables import errata_markdown, markdown_table, vector_latex
 
 NOTEBOOKS = Path(__file__).resolve().parent.parent / "notebooks"
@@ -134,7 +134,7 @@ def test_eq13_parentheses_do_not_balance():
     i_part, j_part = text.split("(i)")
     # One unclosed parenthesis in each component.
     assert i_part.count("(") - i_part.count(")") == 1
-    assert j_part.count("(") - j_part.replace("(j)", "").count(")") == 2  # "(j)" itself opens one
+    assert j_part.count("(") - j_part.count(")") == 1
 
 
 def test_eq10_as_printed_gives_the_derived_accelerations():
@@ -200,7 +200,7 @@ def test_derived_wrenches_give_the_generalized_active_forces():
 def test_eq19_reaction_on_the_cart_does_no_work():
     M_A = P.derived("M_A")
     assert P.agrees((P.M1 + P.Ml1) * P.N.z, M_A)  # the reaction of eq. 20's -M1 - Ml1
-    _, w = P.partial_velocities(P.MECH)
+    _, w = partial_velocities(P.MECH)
     assert all(wk.dot(M_A) == 0 for wk in w[0])  # w_A^k = 0: the cart does not turn
     # So the printed ΣM = 0 gives the same generalized forces as the derived one.
     printed = P.wrench_route_forces(_printed_wrenches(P.equation("M_CM2").corrected))
