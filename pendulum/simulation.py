@@ -3,9 +3,10 @@
 Default method and tolerances come from the work-precision comparison in
 ``benchmarks/work_precision.py`` (also shown in notebook 03): for the free
 double pendulum over 20 s, SciPy's defaults (RK45, ``rtol=1e-3``) make the
-energy wrong by more than 100 %; DOP853 at ``rtol = atol = 1e-10`` keeps the
-relative energy drift near 1e-10 for a few thousand right-hand-side
-evaluations (a few tens of milliseconds), which is what we use.
+energy wrong by 14 % to more than 100 % (depending on the start); DOP853 at
+``rtol = atol = 1e-10`` keeps the energy drift near 1e-9 of the motion's energy
+for about 20k right-hand-side evaluations (0.1-0.3 s per 20 s of chaotic
+motion), 4 to 11 times less drift than RK45 at equal work. That is what we use.
 """
 from __future__ import annotations
 
