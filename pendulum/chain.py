@@ -103,6 +103,8 @@ class ChainParameters:
             strict = name in ("m", "l")
             set_(name, tuple(check_finite_number(f"{name}{i}", v, low=0, strict=strict)
                              for i, v in enumerate(seq, start=1)))
+        # Kept once: every right-hand-side call needs it.
+        set_("_tuple", (self.g, self.ma, *self.m, *self.l, *self.k, *self.b))
 
     @property
     def n(self):
@@ -112,7 +114,7 @@ class ChainParameters:
     def as_tuple(self):
         """Values in the order of :attr:`pendulum.mechanism.Mechanism.params`:
         ``g, ma, m1..mn, l1..ln, k1..kn, b1..bn``."""
-        return (self.g, self.ma, *self.m, *self.l, *self.k, *self.b)
+        return self._tuple
 
     def replace(self, **changes):
         """A copy with some values changed, validated again.
@@ -204,11 +206,12 @@ class ChainLoads:
         set_("Me", _load("ChainLoads.Me", Me))
         set_("Fex", _load("ChainLoads.Fex", Fex))
         set_("Fey", _load("ChainLoads.Fey", Fey))
+        set_("_tuple", (self.Fk, *self.M, self.Me, self.Fex, self.Fey))
 
     def as_tuple(self):
         """The loads in the order of :attr:`pendulum.mechanism.Mechanism.inputs`:
         ``Fk, M1..Mn, Me, Fex, Fey``."""
-        return (self.Fk, *self.M, self.Me, self.Fex, self.Fey)
+        return self._tuple
 
     def for_bars(self, n):
         """The same loads with ``M`` padded to ``n`` zeros if it is empty.

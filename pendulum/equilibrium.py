@@ -40,7 +40,7 @@ import numpy as np
 from .parameters import PAPER, Loads
 
 __all__ = ["Equilibrium", "READINGS", "cart_acceleration", "potential", "gradient", "hessian",
-           "equilibria", "settled"]
+           "generalized_forces", "equilibria", "settled"]
 
 #: Readings of the tip force's moment in eq. (21): as derived (force applied at
 #: E) or as printed in the paper.
@@ -128,6 +128,26 @@ def _check_gamma(gamma):
     return gamma
 
 
+def _grad(g1, g2, p, L, a, arm2):
+    s1, c1, s2, c2 = math.sin(g1), math.cos(g1), math.sin(g2), math.cos(g2)
+    w1 = (p.m1 / 2 + p.m2) * p.l1  # first moment of mass about joint 1 (bar 2 acts at B)
+    w2 = p.m2 * p.l2 / 2
+    d1 = (p.g * w1 * s1 + a * w1 * c1 + p.k1 * g1 - p.k2 * (g2 - g1) + L.M1 - L.M2
+          - p.l1 * (L.Fex * c1 + L.Fey * s1))
+    d2 = (p.g * w2 * s2 + a * w2 * c2 + p.k2 * (g2 - g1) + L.M2 - L.Me
+          - arm2 * (L.Fex * c2 + L.Fey * s2))
+    return np.array([d1, d2])
+
+
+def _hess(g1, g2, p, L, a, arm2):
+    s1, c1, s2, c2 = math.sin(g1), math.cos(g1), math.sin(g2), math.cos(g2)
+    w1 = (p.m1 / 2 + p.m2) * p.l1
+    w2 = p.m2 * p.l2 / 2
+    h11 = p.g * w1 * c1 - a * w1 * s1 + p.k1 + p.k2 + p.l1 * (L.Fex * s1 - L.Fey * c1)
+    h22 = p.g * w2 * c2 - a * w2 * s2 + p.k2 + arm2 * (L.Fex * s2 - L.Fey * c2)
+    return np.array([[h11, -p.k2], [-p.k2, h22]])
+
+
 def potential(gamma, params=PAPER, loads=None, reading="derived"):
     """The potential-like function ``U(gamma1, gamma2)`` of the cart-frame statics [J].
 
@@ -172,14 +192,7 @@ def gradient(gamma, params=PAPER, loads=None, reading="derived"):
     ndarray, shape (2,)
     """
     p, L, g1, g2, a, arm2 = _terms(_check_gamma(gamma), params, loads, reading)
-    s1, c1, s2, c2 = math.sin(g1), math.cos(g1), math.sin(g2), math.cos(g2)
-    w1 = (p.m1 / 2 + p.m2) * p.l1  # first moment of mass about joint 1 (bar 2 acts at B)
-    w2 = p.m2 * p.l2 / 2
-    d1 = (p.g * w1 * s1 + a * w1 * c1 + p.k1 * g1 - p.k2 * (g2 - g1) + L.M1 - L.M2
-          - p.l1 * (L.Fex * c1 + L.Fey * s1))
-    d2 = (p.g * w2 * s2 + a * w2 * c2 + p.k2 * (g2 - g1) + L.M2 - L.Me
-          - arm2 * (L.Fex * c2 + L.Fey * s2))
-    return np.array([d1, d2])
+    return _grad(g1, g2, p, L, a, arm2)
 
 
 def hessian(gamma, params=PAPER, loads=None, reading="derived"):
@@ -195,12 +208,42 @@ def hessian(gamma, params=PAPER, loads=None, reading="derived"):
     ndarray, shape (2, 2)
     """
     p, L, g1, g2, a, arm2 = _terms(_check_gamma(gamma), params, loads, reading)
+    return _hess(g1, g2, p, L, a, arm2)
+
+
+def generalized_forces(gamma, params=PAPER, loads=None, reading="derived"):
+    """The generalized forces on ``gamma1, gamma2`` at rest in the cart's frame, term by term.
+
+    Each entry is ``-dU/dgamma`` of one term of :func:`potential` [N m]; they
+    sum to ``-gradient(...)``, so at an equilibrium they cancel.
+
+    Parameters
+    ----------
+    gamma, params, loads, reading
+        As for :func:`potential`.
+
+    Returns
+    -------
+    dict of str -> ndarray, shape (2,)
+        Keys ``"gravity"``, ``"inertial force -m a"``, ``"springs k1, k2"``,
+        ``"motors M1, M2"``, ``"couple Me"``, ``"tip force Fex, Fey"`` and, for
+        ``reading="paper"``, ``"extra couple of printed eq. (21)"``.
+    """
+    p, L, g1, g2, a, arm2 = _terms(_check_gamma(gamma), params, loads, reading)
     s1, c1, s2, c2 = math.sin(g1), math.cos(g1), math.sin(g2), math.cos(g2)
     w1 = (p.m1 / 2 + p.m2) * p.l1
     w2 = p.m2 * p.l2 / 2
-    h11 = p.g * w1 * c1 - a * w1 * s1 + p.k1 + p.k2 + p.l1 * (L.Fex * s1 - L.Fey * c1)
-    h22 = p.g * w2 * c2 - a * w2 * s2 + p.k2 + arm2 * (L.Fex * s2 - L.Fey * c2)
-    return np.array([[h11, -p.k2], [-p.k2, h22]])
+    out = {
+        "gravity": -p.g * np.array([w1 * s1, w2 * s2]),
+        "inertial force -m a": -a * np.array([w1 * c1, w2 * c2]),
+        "springs k1, k2": np.array([-p.k1 * g1 + p.k2 * (g2 - g1), -p.k2 * (g2 - g1)]),
+        "motors M1, M2": np.array([-L.M1 + L.M2, -L.M2]),
+        "couple Me": np.array([0.0, L.Me]),
+        "tip force Fex, Fey": np.array([p.l1 * (L.Fex * c1 + L.Fey * s1), p.l2 * (L.Fex * c2 + L.Fey * s2)]),
+    }
+    if reading == "paper":
+        out["extra couple of printed eq. (21)"] = np.array([0.0, (arm2 - p.l2) * (L.Fex * c2 + L.Fey * s2)])
+    return out
 
 
 def _search_box(params, loads, reading):
@@ -286,11 +329,15 @@ def equilibria(params=PAPER, loads=None, reading="derived", *, spacing=0.5):
     nphi = int(math.ceil(2 * boxphi / spacing)) + 1
     found = []
     a = cart_acceleration(params, loads)
+    const = (params, loads, a, 1.5 * params.l2 if reading == "paper" else params.l2)
     for g1 in np.linspace(-box1, box1, n1):
         for phi in np.linspace(-boxphi, boxphi, nphi):
-            sol = root(gradient, [g1, g1 + phi], args=(params, loads, reading),
-                       jac=lambda g, *args: hessian(g, *args), method="hybr", tol=1e-13)
-            if not sol.success or np.max(np.abs(gradient(sol.x, params, loads, reading))) > 1e-9:
+            # The raw functions: a start where the Hessian is singular can send
+            # the iteration to non-finite values, which just means no root here.
+            sol = root(lambda g: _grad(g[0], g[1], *const), [g1, g1 + phi],
+                       jac=lambda g: _hess(g[0], g[1], *const), method="hybr", tol=1e-13)
+            if (not sol.success or not np.all(np.isfinite(sol.x))
+                    or np.max(np.abs(_grad(sol.x[0], sol.x[1], *const))) > 1e-9):
                 continue
             gam = _reduce(np.array(sol.x, dtype=float), params)
             if any(_distance(gam, e.gamma, params) < 1e-7 for e in found):

@@ -110,11 +110,11 @@ DEFAULT_SETTINGS = (
     Setting("LSODA", 1e-3, 1e-6),
     Setting("LSODA", 1e-6, 1e-9),
     Setting("LSODA", 1e-9, 1e-12),
-    # Radau is implicit and, in SciPy, pure Python around LAPACK: a second
+    # Radau is implicit and, in SciPy, Python around LAPACK: about a second
     # per setting here, so only loose tolerances (tighter ones are in the
     # benchmark script).
     Setting("Radau", 1e-3, 1e-6),
-    Setting("Radau", 1e-5, 1e-8),
+    Setting("Radau", 1e-4, 1e-7),
 )
 
 
@@ -254,8 +254,11 @@ def plot_work_precision(runs, *, highlight=None):
     axes[0].set_xlabel("right-hand-side evaluations")
     axes[1].set_xlabel("wall time [s]")
     axes[0].set_ylabel(r"max $|E(t) - E(0)|\,/\,(E(0) - E_{rest})$")
+    from matplotlib.ticker import NullFormatter
+
     for ax in axes:
         ax.grid(True, which="both", alpha=0.3)
+        ax.xaxis.set_minor_formatter(NullFormatter())  # minor labels collide on a short log axis
     axes[0].legend(fontsize="small")
     fig.tight_layout()
     return fig

@@ -379,7 +379,7 @@ def numerical_model(n: int = 2) -> NumericalModel:
     return NumericalModel(n)
 
 
-def write_shipped_sources(ns=(2,)):
+def write_shipped_sources(ns=(1, 2, 3, 4, 5)):
     """Regenerate the sources shipped in ``pendulum/_generated`` (run
     ``python -m pendulum.regenerate`` after changing the derivation; a test
     fails while they are stale)."""
@@ -388,5 +388,5 @@ def write_shipped_sources(ns=(2,)):
         old.unlink()
     for n in ns:
         sources, points = _sources(n)
-        (SHIPPED / _cache_file(n)).write_text(json.dumps({"sources": sources, "points": points}, indent=1))
+        (SHIPPED / _cache_file(n)).write_text(json.dumps({"sources": sources, "points": points}, indent=1) + "\n")
 

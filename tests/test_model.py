@@ -126,8 +126,11 @@ def test_shipped_sources_are_current():
     # gives now; if this fails, run `python -m pendulum.regenerate`.
     from pendulum.model import SHIPPED, _cache_file, _sources
 
+    # Every shipped file must carry the current key (a hash of the derivation's source).
+    shipped_names = sorted(p.name for p in SHIPPED.glob("chain*.json"))
+    assert shipped_names == sorted(_cache_file(n) for n in (1, 2, 3, 4, 5)), \
+        "stale or missing pendulum/_generated: run `python -m pendulum.regenerate`"
     path = SHIPPED / _cache_file(2)
-    assert path.exists(), "stale or missing pendulum/_generated: run `python -m pendulum.regenerate`"
     import json
 
     shipped = json.loads(path.read_text())
