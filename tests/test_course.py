@@ -1,0 +1,277 @@
+"""pendulum.course on a tiny series made here: the handout strips solutions and
+executes, the site renders linked pages, the lint finds broken exercise cells."""
+from html.parser import HTMLParser
+from pathlib import Path
+
+import nbformat
+import pytest
+
+from pendulum import course
+
+v4 = nbformat.v4
+
+SOLUTION = "answer_00_1 = 5.0  # ma + m1 + m2"
+
+
+def _notebook(cells):
+    nb = v4.new_notebook()
+    nb.cells = cells
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+    return nb
+
+
+def _animation_html():
+    """A real two-frame ``to_jshtml`` animation (what pendulum.animation.animation_html returns)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.animation import FuncAnimation
+
+    fig, ax = plt.subplots(figsize=(1, 1), dpi=20)
+    (line,) = ax.plot([0, 1], [0, 0])
+    anim = FuncAnimation(fig, lambda i: line.set_data([0, 1], [0, i]), frames=2)
+    text = anim.to_jshtml()
+    plt.close(fig)
+    return text
+
+
+def _exercise_notebook(check_output=None):
+    """Notebook 00 with exercise 00.1 (a real registered id) in the cell convention."""
+    cells = [v4.new_markdown_cell("# The system: Table 1 and Figure 1\n\nThree bodies, three coordinates.")]
+    cells += course.new_exercise("00.1", "**Exercise 00.1.** What is the total mass [kg]?", SOLUTION)
+    if check_output is not None:
+        cells[-1].outputs = [v4.new_output("stream", name="stdout", text=check_output)]
+        cells[-1].execution_count = 1
+    return _notebook(cells)
+
+
+def _series(folder):
+    """Three notebooks with stored outputs (no kernel needed to render them)."""
+    folder.mkdir()
+    nb0 = _exercise_notebook("[00.1] correct.\n")
+    widget = {"application/vnd.jupyter.widget-view+json": {"model_id": "0", "version_major": 2,
+                                                           "version_minor": 0}, "text/plain": "VBox()"}
+    nb1 = _notebook([
+        v4.new_markdown_cell("Preface without a heading."),
+        v4.new_markdown_cell("## Kinematics: eqs. (2)-(13), Table 2\n\nVelocities $v_{CM1}$."),
+        v4.new_code_cell("anim", execution_count=1, outputs=[
+            v4.new_output("display_data", data={"text/html": _animation_html(), "text/plain": "HTML"})]),
+        v4.new_code_cell("# NBVAL_IGNORE_OUTPUT\nexplorer", execution_count=2,
+                         outputs=[v4.new_output("display_data", data=widget)]),
+    ])
+    nb1.metadata["widgets"] = {"application/vnd.jupyter.widget-state+json": {"state": {}}}
+    nb2 = _notebook([v4.new_markdown_cell("# LQR: eq. (24)"),
+                     v4.new_code_cell("1 + 1", execution_count=1,
+                                      outputs=[v4.new_output("execute_result", data={"text/plain": "2"},
+                                                             execution_count=1)])])
+    names = ["00-the-system", "01-kinematics", "02-lqr"]
+    for name, nb in zip(names, (nb0, nb1, nb2)):
+        nbformat.write(nb, str(folder / f"{name}.ipynb"))
+    (folder / "notes.txt").write_text("support file")
+    return names
+
+
+class _Links(HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.links, self.sources, self.title, self._in_title = [], [], "", False
+
+    def handle_starttag(self, tag, attrs):
+        attrs = dict(attrs)
+        if tag == "a" and "href" in attrs:
+            self.links.append((attrs.get("rel"), attrs["href"]))
+        for key in ("src", "href"):
+            if key in attrs and tag in ("script", "link", "img", "iframe"):
+                self.sources.append(attrs[key])
+        self._in_title = tag == "title"
+
+    def handle_endtag(self, tag):
+        self._in_title = False
+
+    def handle_data(self, data):
+        if self._in_title:
+            self.title += data
+
+
+def _parse(path):
+    parser = _Links()
+    parser.feed(Path(path).read_text(encoding="utf-8"))
+    return parser
+
+
+# --------------------------------------------------------------------------- handout
+
+def test_strip_solutions_removes_only_solution_cells():
+    nb = _exercise_notebook()
+    stripped, removed = course.strip_solutions(nb)
+    assert removed == 1
+    assert len(stripped.cells) == len(nb.cells) - 1
+    assert all("solution" not in c.metadata.get("tags", []) for c in stripped.cells)
+    assert any("answer" in c.metadata.get("tags", []) for c in stripped.cells)
+    assert len(nb.cells) == 5, "the original is left alone"
+
+
+def test_handout_strips_and_executes(tmp_path):
+    src, out = tmp_path / "notebooks", tmp_path / "handout"
+    src.mkdir()
+    nbformat.write(_exercise_notebook(), str(src / "00-the-system.ipynb"))
+    (src / "sanitize.cfg").write_text("[x]\nregex: a\nreplace: b\n")
+    written = course.make_handout(src, out, timeout=120, log=None)
+    assert written == [out / "00-the-system.ipynb"]
+    assert (out / "sanitize.cfg").exists(), "support files travel with the notebooks"
+    nb = nbformat.read(str(written[0]), as_version=4)
+    assert SOLUTION not in "".join(c.source for c in nb.cells)
+    check_cell = nb.cells[-1]
+    text = "".join(o.get("text", "") for o in check_cell.outputs)
+    assert text.startswith("[00.1] no answer yet"), text
+    report = course.lint(written, handout=True)
+    assert report.ids == ["00.1"] and report.problems == []
+
+
+def test_handout_reports_a_notebook_that_needs_its_solution(tmp_path):
+    src = tmp_path / "notebooks"
+    src.mkdir()
+    nb = _exercise_notebook()
+    nb.cells.append(v4.new_code_cell("assert answer_00_1 is not None"))  # breaks the convention
+    nbformat.write(nb, str(src / "00-the-system.ipynb"))
+    with pytest.raises(course.CourseError, match="does not run without its solutions"):
+        course.make_handout(src, tmp_path / "out", timeout=120, log=None)
+
+
+# --------------------------------------------------------------------------- site
+
+def test_site_pages_link_to_each_other(tmp_path):
+    names = _series(tmp_path / "notebooks")
+    index = course.build_site(tmp_path / "notebooks", tmp_path / "site", mathjax="none", log=None)
+    site = tmp_path / "site"
+    assert index == site / "index.html"
+    pages = [f"{name}.html" for name in names]
+    assert sorted(p.name for p in site.glob("*.html")) == sorted(pages + ["index.html"])
+
+    top = _parse(index)
+    assert [href for _, href in top.links] == pages
+    titles = ["The system: Table 1 and Figure 1", "Kinematics: eqs. (2)-(13), Table 2", "LQR: eq. (24)"]
+    for k, page in enumerate(pages):
+        parsed = _parse(site / page)
+        assert parsed.title == titles[k], "each page names its paper section (first heading)"
+        navigation = {(rel, href) for rel, href in parsed.links if rel}
+        expected = {("index", "index.html")}
+        if k > 0:
+            expected.add(("prev", pages[k - 1]))
+        if k + 1 < len(pages):
+            expected.add(("next", pages[k + 1]))
+        assert navigation == expected
+        for rel, href in parsed.links:
+            if not href.startswith("#"):
+                assert (site / href).exists(), f"{page} links to a missing {href}"
+        # Nothing is loaded from elsewhere: figures, CSS and scripts are inline.
+        assert parsed.sources == [] or all(s.startswith("data:") for s in parsed.sources), parsed.sources
+
+
+def test_site_content_works_offline(tmp_path):
+    _series(tmp_path / "notebooks")
+    course.build_site(tmp_path / "notebooks", tmp_path / "site", mathjax="none", log=None)
+    page0 = (tmp_path / "site" / "00-the-system.html").read_text(encoding="utf-8")
+    page1 = (tmp_path / "site" / "01-kinematics.html").read_text(encoding="utf-8")
+    solution = page0.split('<details class="pendulum-solution">', 1)[1].split("</details>", 1)[0]
+    assert "# ma + m1 + m2" in solution, "the solution is rendered, collapsed"
+    # The animation's player is inline JavaScript with its frames as data URIs;
+    # its icon font (a CDN link) is replaced by text symbols.
+    assert "new Animation(" in page1 and "data:image/png;base64" in page1
+    assert "font-awesome" not in page1 and ".fa-play::before" in page1
+    assert "pendulum-widget-note" in page1 and "widget-state+json" not in page1
+    assert "require.min.js" not in page1 and "MathJax.Hub" not in page1
+
+
+def test_site_with_cdn_mathjax_loads_only_mathjax(tmp_path):
+    _series(tmp_path / "notebooks")
+    course.build_site(tmp_path / "notebooks", tmp_path / "site", mathjax="cdn", log=None)
+    parsed = _parse(tmp_path / "site" / "02-lqr.html")
+    remote = [s for s in parsed.sources if s.startswith(("http:", "https:", "//"))]
+    assert len(remote) == 1 and "mathjax" in remote[0].lower()
+
+
+def test_site_rejects_an_empty_source(tmp_path):
+    (tmp_path / "empty").mkdir()
+    with pytest.raises(ValueError, match="no .* notebooks"):
+        course.build_site(tmp_path / "empty", tmp_path / "site", log=None)
+    with pytest.raises(ValueError, match="source must be a folder"):
+        course.build_site(tmp_path / "missing", tmp_path / "site", log=None)
+
+
+def test_command_line(tmp_path, capsys):
+    _series(tmp_path / "notebooks")
+    status = course.main(["site", "--source", str(tmp_path / "notebooks"), "--out", str(tmp_path / "s"),
+                          "--mathjax", "none"])
+    assert status == 0 and (tmp_path / "s" / "index.html").exists()
+    assert course.main(["handout", "--source", str(tmp_path / "missing")]) == 1
+    assert "error: source must be a folder" in capsys.readouterr().err
+    assert course.main(["lint", str(tmp_path / "notebooks" / "00-the-system.ipynb")]) == 0
+    assert "1 exercise(s) in 1 notebook(s), 0 problem(s)" in capsys.readouterr().out
+
+
+# --------------------------------------------------------------------------- lint
+
+def test_first_heading():
+    nb = _notebook([v4.new_markdown_cell("no heading"),
+                    v4.new_markdown_cell("text\n\n## 03 · **Free** and `damped` [motion](x.md) ##\n")])
+    assert course.first_heading(nb) == "03 · Free and damped motion"
+    assert course.first_heading(_notebook([v4.new_code_cell("# a comment")])) is None
+
+
+def test_lint_accepts_the_convention():
+    report = course.exercise_cells(_exercise_notebook("[00.1] correct.\n"), "00-the-system.ipynb")
+    assert report.ids == ["00.1"] and report.problems == []
+
+
+def _problems(nb, name="00-the-system.ipynb", **kw):
+    return " | ".join(course.exercise_cells(nb, name, **kw).problems)
+
+
+def test_lint_finds_broken_exercises():
+    nb = _exercise_notebook("[00.1] correct.\n")
+    assert "does not say '[00.1] correct'" in _problems(_exercise_notebook("[00.1] not yet: ...\n"))
+    assert "does not say" in _problems(_exercise_notebook())
+    assert "belongs in notebook 00" in _problems(nb, "03-free.ipynb")
+
+    hidden = _exercise_notebook("[00.1] correct.\n")
+    hidden.cells[3].metadata.pop("jupyter")
+    assert "source_hidden" in _problems(hidden)
+
+    no_solution = _exercise_notebook("[00.1] correct.\n")
+    del no_solution.cells[3]
+    assert "no cell tagged 'solution'" in _problems(no_solution)
+    assert _problems(no_solution, require_outputs=False, handout=True) == ""
+
+    unregistered = _exercise_notebook("[00.9] correct.\n")
+    unregistered.cells[-1].source = unregistered.cells[-1].source.replace('"00.1"', '"00.9"')
+    text = _problems(unregistered)
+    assert "00.9 is not registered" in text and "must be given answer_00_9" in text
+    assert "but no check('00.1', answer_00_1) cell" in text
+
+    ignored = _exercise_notebook("[00.1] correct.\n")
+    ignored.cells[-1].source = "# NBVAL_IGNORE_OUTPUT\n" + ignored.cells[-1].source
+    assert "a check cell is a check" in _problems(ignored)
+
+    semicolon = _exercise_notebook("[00.1] correct.\n")
+    semicolon.cells[-1].source += ";"
+    assert "no ';' after check" in _problems(semicolon)
+
+    order = _exercise_notebook("[00.1] correct.\n")
+    order.cells[2], order.cells[3] = order.cells[3], order.cells[2]
+    assert "must follow its markdown question" in _problems(order)
+
+
+def test_lint_finds_an_id_checked_in_two_notebooks(tmp_path):
+    for name in ("00-a.ipynb", "00-b.ipynb"):
+        nbformat.write(_exercise_notebook("[00.1] correct.\n"), str(tmp_path / name))
+    report = course.lint(sorted(tmp_path.glob("*.ipynb")))
+    assert any("also checked in 00-a.ipynb" in p for p in report.problems)
+
+
+def test_new_exercise_validates():
+    with pytest.raises(ValueError, match="registered"):
+        course.new_exercise("42.1", "?", "answer_42_1 = 1")
+    with pytest.raises(ValueError, match="must assign answer_00_1"):
+        course.new_exercise("00.1", "?", "x = 5")

@@ -1,0 +1,298 @@
+"""pendulum.exercises: check() accepts right answers, explains wrong ones, never raises;
+the registered expected values agree with independent sources."""
+import math
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+import sympy as sm
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from hypothesis.extra import numpy as hnp
+
+import pendulum as pd
+from pendulum import exercises as ex
+
+
+def _check(capsys, id_, answer):
+    ok = ex.check(id_, answer)
+    out = capsys.readouterr().out
+    return ok, out
+
+
+# --------------------------------------------------------------------------- the registry
+
+@pytest.mark.parametrize("id_", ex.ids())
+def test_every_exercise_accepts_its_own_answer(id_, capsys):
+    value = ex.expected(id_)
+    item = ex.REGISTRY[id_]
+    if item.kind == "number":
+        assert isinstance(value, float) and math.isfinite(value)
+    elif item.kind == "integer":
+        assert isinstance(value, int) and not isinstance(value, bool)
+    elif item.kind == "array":
+        assert isinstance(value, np.ndarray) and value.shape == item.shape
+    elif item.kind == "bool":
+        assert isinstance(value, bool)
+    elif item.kind == "expression":
+        assert isinstance(value, sm.Expr)
+    elif item.kind == "choice":
+        assert value in item.choices
+    assert item.question, "every exercise says what it asks"
+    ok, out = _check(capsys, id_, value)
+    assert ok is True and out.startswith(f"[{id_}] correct")
+    for empty in (None, ...):
+        ok, out = _check(capsys, id_, empty)
+        assert ok is False and out.startswith(f"[{id_}] no answer yet")
+        assert ex.answer_variable(id_) in out
+
+
+@pytest.mark.parametrize("id_", [i for i in ex.ids() if ex.REGISTRY[i].mistakes])
+def test_known_mistakes_are_wrong_and_named(id_, capsys):
+    for wrong, message in ex.REGISTRY[id_].mistakes:
+        ok, out = _check(capsys, id_, wrong())
+        assert ok is False
+        assert out.startswith(f"[{id_}] not yet") and message in out
+
+
+def test_registered_values_against_independent_sources():
+    p = pd.PAPER
+    # 00.1: the mass matrix entry of x is the total mass (all bodies move with the cart).
+    assert ex.expected("00.1") == pytest.approx(pd.mass_matrix(np.zeros(3), p)[0, 0], rel=1e-12)
+    # 00.2: the one-bar model's mass matrix entry of gamma1 is the bar's inertia about its end.
+    one = pd.numerical_model(1)
+    one_bar = SimpleNamespace(as_tuple=lambda: (p.g, p.ma, p.m1, p.l1, 0.0, 0.0))  # mechanism.params order
+    M1 = one.mass_matrix(np.array([0.0, 0.3]), one_bar)
+    assert ex.expected("00.2") == pytest.approx(M1[1, 1], rel=1e-12)
+    # 01.1: E = A + l1 (sin g1, -cos g1) + l2 (sin g2, -cos g2) (mechanism.py's conventions).
+    x, g1, g2 = ex._Q01
+    E = [x + p.l1 * math.sin(g1) + p.l2 * math.sin(g2), -p.l1 * math.cos(g1) - p.l2 * math.cos(g2)]
+    assert ex.expected("01.1") == pytest.approx(E, abs=1e-12)
+    # 01.2: both bars horizontal, turning at 1 rad/s: v_E = (0, l1 + l2) (eq. 4 carried to the tip).
+    assert ex.expected("01.2") == pytest.approx(p.l1 + p.l2, rel=1e-8)
+    # 02.1: hanging, Table 2's partial velocities give M by hand.
+    M = [[p.ma + p.m1 + p.m2, (p.m1 / 2 + p.m2) * p.l1, p.m2 * p.l2 / 2],
+         [(p.m1 / 2 + p.m2) * p.l1, (p.m1 / 3 + p.m2) * p.l1 ** 2, p.m2 * p.l1 * p.l2 / 2],
+         [p.m2 * p.l2 / 2, p.m2 * p.l1 * p.l2 / 2, p.m2 * p.l2 ** 2 / 3]]
+    assert ex.expected("02.1") == pytest.approx(np.array(M), abs=1e-12)
+    # 03.1: CM1 at the rail's height, CM2 l2/2 below it: E = V = -m2 g l2 / 2.
+    assert ex.expected("03.1") == pytest.approx(-p.m2 * p.g * p.l2 / 2, rel=1e-12)
+    # 04.1: Newton for the total mass.
+    assert ex.expected("04.1") == pytest.approx(10.0 / (p.ma + p.m1 + p.m2), rel=1e-12)
+    # 05.1: statics by hand: bar 2 about B, both bars about A (bar i receives -M_i).
+    M2 = -p.m2 * p.g * p.l2 / 2
+    M1 = -(p.m1 * p.g * p.l1 / 2 + p.m2 * p.g * (p.l1 + p.l2 / 2))
+    assert ex.expected("05.1") == pytest.approx([M1, M2], rel=1e-9)
+    # 06.1: upright, gravity's stiffness is negative in both bar coordinates:
+    # two real pairs +-lambda, one unstable per bar; the free cart adds a double zero.
+    assert ex.expected("06.1") == 2
+
+
+def test_expression_exercise_accepts_the_hand_form(capsys):
+    # 02.2 by hand: m2 v_CM2^(gamma1) . v_CM2^(gamma2) + J2 w^1 . w^2 (= 0)
+    #             = m2 (l1 cos g1, l1 sin g1) . (l2/2 cos g2, l2/2 sin g2).
+    m2, l1, l2, g1, g2 = sm.symbols("m_2 l_1 l_2 gamma_1 gamma_2", positive=True)
+    ok, out = _check(capsys, "02.2", m2 * l1 * l2 * sm.cos(g1 - g2) / 2)
+    assert ok, out
+    ok, out = _check(capsys, "02.2", "m_2*l_1*l_2*cos(gamma_1 - gamma_2)/2")
+    assert ok, out
+    ok, out = _check(capsys, "02.2", m2 * l1 * sm.cos(g1 - g2) / 2)
+    assert not ok and "l_2" in out
+
+
+def test_energy_dissipated_by_simulation():
+    # 03.2 by simulation: after 60 s of damped motion the energy has fallen to
+    # the hanging value (conservation of horizontal momentum, which starts at 0).
+    p = pd.PAPER.replace(b1=0.7, b2=0.7)
+    y0 = np.array(ex._Y03_2)
+    sol = pd.simulate(y0, (0, 60), p, rtol=1e-9, atol=1e-9)
+    dissipated = pd.energy(y0, p) - pd.energy(sol.y[:, -1], p)
+    assert ex.expected("03.2") == pytest.approx(dissipated, rel=1e-6)
+
+
+def test_paper_gain_by_simulation():
+    # 06.2 by the nonlinear model: the paper's Fk = -K (y - Xd) brings a
+    # perturbed upright state back (the slowest pole, about -0.33 1/s, sets 40 s).
+    Xd = np.array(pd.UPRIGHT)
+    # eq. (24) as printed: K = [1 320.59 -347.43 4.05 6.75 -54.07].
+    K = np.array([1.0, 320.59, -347.43, 4.05, 6.75, -54.07])
+    loads = pd.Loads(Fk=lambda t, y: -K @ (y - Xd))
+    sol = pd.simulate(Xd + np.array([0.0, 0.05, -0.05, 0.0, 0.0, 0.0]), (0, 40), pd.PAPER, loads)
+    assert ex.expected("06.2") is True
+    assert np.max(np.abs(sol.y[:, -1] - Xd)) < 1e-4
+    # 06.3: the poles' sum and product are trace and determinant of A - B K.
+    A, B = pd.linearize(pd.PAPER, pd.UPRIGHT)
+    poles = ex.expected("06.3")
+    assert np.sum(poles) == pytest.approx(np.trace(A - B @ K[None, :]), rel=1e-9)
+    assert np.prod(poles).real == pytest.approx(np.linalg.det(A - B @ K[None, :]), rel=1e-6)
+
+
+# --------------------------------------------------------------------------- wrong answers
+
+@pytest.mark.parametrize("answer, words", [
+    ("5", "text"), (True, "boolean"), ([5.0], "single number"), (5 + 1j, "complex"),
+    (float("nan"), "finite"), (sm.Symbol("m"), "SymPy expression"), (object(), "expected a number"),
+])
+def test_number_rejects_wrong_types(answer, words, capsys):
+    ok, out = _check(capsys, "00.1", answer)
+    assert ok is False and out.startswith("[00.1] not yet") and words in out
+
+
+def test_number_reports_how_far_off(capsys):
+    right = ex.expected("03.1")
+    ok, out = _check(capsys, "03.1", right * 1.1)
+    # 10 % more negative than expected: "too small by about 10 %".
+    assert not ok and "too small by about 10 %" in out and "Hint:" in out
+    ok, out = _check(capsys, "03.1", -right)
+    assert not ok and "sign" in out
+    ok, out = _check(capsys, "03.1", right * (1 + 1e-9))  # inside rtol = 1e-6
+    assert ok
+
+
+def test_number_accepts_numpy_and_sympy_scalars(capsys):
+    total = ex.expected("00.1")
+    for answer in (np.float32(total), np.array(total), sm.Integer(int(total)), int(total)):
+        ok, out = _check(capsys, "00.1", answer)
+        assert ok, out
+
+
+@pytest.mark.parametrize("answer, words", [
+    ([1.0, 2.0, 3.0], "expected shape (2,), got shape (3,)"),
+    ([[1.0, 2.0]], "arranged differently"),
+    ("ab", "expected an array"),
+    ([1.0, "a"], "not numbers"),
+    ([[1.0, 2.0], [3.0]], "different lengths"),
+])
+def test_array_rejects_wrong_shape_and_type(answer, words, capsys):
+    ok, out = _check(capsys, "01.1", answer)
+    assert ok is False and out.startswith("[01.1] not yet") and words in out
+
+
+def test_array_reports_the_worst_entry(capsys):
+    right = ex.expected("02.1")
+    wrong = right.copy()
+    wrong[1, 2] += 0.5
+    ok, out = _check(capsys, "02.1", wrong)
+    assert not ok and "1 of 9 entries" in out and "(1, 2)" in out and "off by 0.5" in out
+    ok, out = _check(capsys, "02.1", right.tolist())
+    assert ok, out
+
+
+def test_unordered_array_accepts_any_order(capsys):
+    poles = ex.expected("06.3")
+    rng = np.random.default_rng(1)
+    ok, out = _check(capsys, "06.3", rng.permutation(poles))
+    assert ok, out
+    ok, out = _check(capsys, "06.3", poles.real)  # the imaginary parts dropped
+    assert not ok and "do not match" in out
+
+
+@pytest.mark.parametrize("id_, answer, words", [
+    ("06.1", 2.5, "whole number"), ("06.1", "2", "text"), ("06.1", True, "boolean"),
+    ("06.1", 3, "too many"), ("06.2", 1, "True or False"), ("06.2", "True", "True or False"),
+    ("02.2", 3, "should also contain"), ("02.2", "m_2*(", "could not read"), ("02.2", [1], "SymPy expression"),
+])
+def test_other_kinds_reject_with_a_reason(id_, answer, words, capsys):
+    ok, out = _check(capsys, id_, answer)
+    assert ok is False and out.startswith(f"[{id_}] not yet") and words in out
+
+
+def test_unknown_ids_are_reported(capsys):
+    for bad in ("09.9", 3.1, None, ["x"]):
+        ok, out = _check(capsys, bad, 1.0)
+        assert ok is False and "unknown exercise" in out and "00.1" in out
+
+
+class _Hostile:
+    """An answer whose every conversion raises."""
+
+    def __repr__(self):
+        raise RuntimeError("repr")
+
+    def __float__(self):
+        raise RuntimeError("float")
+
+    def __complex__(self):
+        raise RuntimeError("complex")
+
+    def __array__(self, *args, **kwargs):
+        raise RuntimeError("array")
+
+    def __eq__(self, other):
+        raise RuntimeError("eq")
+
+    __hash__ = object.__hash__
+
+
+@pytest.mark.parametrize("id_", ex.ids())
+def test_hostile_answer_does_not_raise(id_, capsys):
+    ok, out = _check(capsys, id_, _Hostile())
+    assert ok is False and out.startswith(f"[{id_}] not yet")
+
+
+_ANSWERS = st.one_of(
+    st.none(), st.booleans(), st.integers(), st.floats(allow_nan=True, allow_infinity=True),
+    st.complex_numbers(), st.text(max_size=8), st.binary(max_size=4),
+    st.lists(st.floats(allow_nan=True), max_size=7),
+    st.lists(st.lists(st.integers(-3, 3), max_size=3), max_size=3),
+    st.dictionaries(st.text(max_size=2), st.integers(), max_size=2),
+    hnp.arrays(np.float64, hnp.array_shapes(min_dims=0, max_dims=2, max_side=6)),
+    hnp.arrays(np.complex128, st.sampled_from([(6,), (2,), (3, 3)])),
+)
+
+
+@settings(max_examples=40, deadline=None)
+@given(id_=st.sampled_from(ex.ids()), answer=_ANSWERS)
+def test_check_never_raises(id_, answer):
+    import contextlib
+    import io
+
+    buf = io.StringIO()
+    with contextlib.redirect_stdout(buf):
+        ok = ex.check(id_, answer)
+    out = buf.getvalue()
+    assert isinstance(ok, bool)
+    assert out.count("\n") == 1 and out.startswith(f"[{id_}] ")
+    assert ("correct." in out) == ok
+
+
+# --------------------------------------------------------------------------- registering
+
+def test_register_validates_and_an_exercise_is_a_few_lines(capsys):
+    try:
+        ex.register("99.1", lambda: 2.0 * 3.0, "number", hint="multiply", rtol=1e-9)
+        assert ex.check("99.1", 6.0) and not ex.check("99.1", 7.0)
+        assert "Hint: multiply" in capsys.readouterr().out
+        with pytest.raises(ValueError, match="already registered"):
+            ex.register("99.1", lambda: 1.0, "number")
+    finally:
+        ex.REGISTRY.pop("99.1", None)
+    with pytest.raises(ValueError, match="NN.K"):
+        ex.register("3.1", lambda: 1.0, "number")
+    with pytest.raises(ValueError, match="kind must be one of"):
+        ex.register("99.2", lambda: 1.0, "float")
+    with pytest.raises(ValueError, match="rtol"):
+        ex.register("99.3", lambda: 1.0, "number", rtol=-1)
+    with pytest.raises(ValueError, match="choices"):
+        ex.register("99.4", lambda: "a", "choice")
+    try:
+        ex.register("99.6", lambda: "Radau", "choice", choices=("RK45", "Radau"))
+        assert ex.check("99.6", "  radau ") and not ex.check("99.6", "RK45")
+        assert not ex.check("99.6", "Euler") and not ex.check("99.6", 3)
+        out = capsys.readouterr().out
+        assert "'RK45' is not right" in out and "is not one of" in out and "expected text" in out
+    finally:
+        ex.REGISTRY.pop("99.6", None)
+    assert not {"99.2", "99.3", "99.4"} & set(ex.REGISTRY)
+
+
+def test_broken_solver_is_reported_not_raised(capsys):
+    def broken():
+        raise ZeroDivisionError("boom")
+
+    try:
+        ex.register("99.5", broken, "number")
+        ok, out = _check(capsys, "99.5", 1.0)
+        assert ok is False and "bug in the course" in out and "boom" in out
+    finally:
+        ex.REGISTRY.pop("99.5", None)

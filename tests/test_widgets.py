@@ -1,0 +1,113 @@
+"""pendulum.widgets: the static figures show what their explorers start with, and say true things."""
+import inspect
+import math
+import re
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+
+import pendulum as pd  # noqa: E402
+from pendulum import widgets  # noqa: E402
+
+EXPLORERS = [(widgets.free_motion_explorer, widgets.free_motion_figure),
+             (widgets.circle_speed_explorer, widgets.circle_speed_figure),
+             (widgets.lqr_explorer, widgets.lqr_figure)]
+
+
+def _controls(box):
+    return {c.description: c for c in box.children[0].children}
+
+
+@pytest.mark.parametrize("explorer, figure", EXPLORERS)
+def test_sliders_start_at_the_static_figure(explorer, figure):
+    box = explorer()
+    defaults = {k: v.default for k, v in inspect.signature(figure).parameters.items()
+                if v.kind is inspect.Parameter.POSITIONAL_OR_KEYWORD}
+    values = [c.value for c in box.children[0].children]
+    assert values == pytest.approx(list(defaults.values()))
+    assert all(getattr(c, "continuous_update", False) is False for c in box.children[0].children
+               if hasattr(c, "continuous_update"))
+
+
+def test_explorer_redraws_with_the_slider_values(monkeypatch):
+    import ipywidgets
+
+    calls = []
+
+    def fake_figure(a=1.0, *, fixed=None):
+        calls.append((a, fixed))
+        fig, _ = plt.subplots()
+        return fig
+
+    slider = ipywidgets.FloatSlider(value=1.0)
+    widgets._explorer(fake_figure, {"a": slider}, {"fixed": "kept"})
+    slider.value = 2.5
+    assert calls[0] == (1.0, "kept") and calls[-1] == (2.5, "kept")
+    assert plt.get_fignums() == [], "each redraw closes its figure"
+
+
+def _title(fig):
+    return " ".join(t.get_text() for t in fig.texts) + " ".join(ax.get_title() for ax in fig.axes)
+
+
+def test_free_motion_figure_energy():
+    # Undamped: the energy in the title is the same at both ends (conservation);
+    # damped: it falls (the dampers only take energy).
+    fig = widgets.free_motion_figure(b1=0.0, b2=0.0, t_end=3.0, samples=61)
+    E = [float(v) for v in re.findall(r"E = (-?\d+\.\d+) J at t = 0, (-?\d+\.\d+) J", _title(fig))[0]]
+    assert E[0] == pytest.approx(E[1], abs=0.01)
+    assert E[0] == pytest.approx(pd.energy(np.array([0, math.pi / 2, math.pi / 2, 0, 0, 0])), abs=0.01)
+    plt.close(fig)
+    fig = widgets.free_motion_figure(t_end=3.0, samples=61)
+    E = [float(v) for v in re.findall(r"E = (-?\d+\.\d+) J at t = 0, (-?\d+\.\d+) J", _title(fig))[0]]
+    assert E[1] < E[0] - 1.0
+    assert "-0.00" not in _title(fig)
+    plt.close(fig)
+
+
+def test_circle_speed_figure_tends_to_statics():
+    # At omega -> 0 the feed-forward is the static holding torque, whatever the
+    # phase: bar 2 at gamma2 = pi/4 is held by M2 = -m2 g (l2/2) sin(gamma2)
+    # (gravity's moment about B; bar 2 receives -M2).
+    p = pd.PAPER
+    fig = widgets.circle_speed_figure(omega=1e-3)
+    M2 = fig.axes[1].lines[2].get_ydata()
+    assert M2 == pytest.approx(-p.m2 * p.g * p.l2 / 2 * math.sin(math.pi / 4), rel=1e-5)
+    plt.close(fig)
+
+
+def test_lqr_figure_verdicts():
+    from scipy.linalg import solve_continuous_are
+
+    fig = widgets.lqr_figure(q_x=2.0, R=0.5, t_end=20.0)
+    assert "recovers" in _title(fig)
+    # The poles drawn are those of A - B K with K = R^-1 B' P from the Riccati
+    # equation solved here (scipy), not through pendulum.lqr / control.
+    A, B = pd.linearize(pd.PAPER, pd.UPRIGHT)
+    Q = np.diag([2.0, 1, 1, 1, 1, 1])
+    P = solve_continuous_are(A, B, Q, np.array([[0.5]]))
+    poles = np.linalg.eigvals(A - B @ (B.T @ P / 0.5))
+    drawn = fig.axes[0].lines[1]
+    drawn = np.asarray(drawn.get_xdata()) + 1j * np.asarray(drawn.get_ydata())
+    assert np.sort_complex(drawn) == pytest.approx(np.sort_complex(poles), rel=1e-6)
+    assert f"slowest pole Re = {poles.real.max():.3f}" in _title(fig)
+    plt.close(fig)
+    fig = widgets.lqr_figure(tilt_deg=60.0, t_end=4.0)
+    assert "falls" in _title(fig)
+    plt.close(fig)
+
+
+@pytest.mark.parametrize("call, field", [
+    (lambda: widgets.free_motion_figure(b1=-1), "b1"),
+    (lambda: widgets.free_motion_figure(t_end=0), "t_end"),
+    (lambda: widgets.circle_speed_figure(omega=0), "omega"),
+    (lambda: widgets.lqr_figure(R=0), "R"),
+    (lambda: widgets.lqr_figure(q_x=-1), "q_x"),
+])
+def test_bad_values_raise_naming_the_field(call, field):
+    with pytest.raises(ValueError, match=field):
+        call()
