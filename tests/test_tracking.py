@@ -1,0 +1,182 @@
+"""Feed-forward, open-loop departure, Floquet analysis and computed-torque tracking."""
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import pendulum as pd
+from pendulum import tracking as tr
+from pendulum.trajectory import SIMULATION_1, SIMULATION_2, CircleTrajectory
+
+P = pd.PAPER
+finite = st.floats(-3, 3)
+
+
+@settings(max_examples=30, deadline=None)
+@given(q=st.lists(finite, min_size=3, max_size=3), qd=st.lists(finite, min_size=3, max_size=3),
+       qdd=st.lists(finite, min_size=3, max_size=3), k=st.floats(0, 50), b=st.floats(0, 5),
+       m=st.floats(0.5, 3))
+def test_fast_inverse_matches_package(q, qd, qdd, k, b, m):
+    # pendulum.inverse_dynamics is a separate implementation (arrays, np.linalg.solve).
+    params = P.replace(m1=m, k1=k, b1=b, k2=k / 2, b2=b / 2)
+    fast = tr._FastInverse(params)(q, qd, qdd)
+    ref = pd.inverse_dynamics(np.array(q), np.array(qd), np.array(qdd), params)
+    np.testing.assert_allclose(fast, ref, rtol=1e-12, atol=1e-10)
+
+
+@pytest.mark.parametrize("gamma2", [SIMULATION_1, SIMULATION_2])
+def test_feedforward_makes_reference_a_solution(gamma2):
+    # The forward model driven by the feed-forward must reproduce the SymPy
+    # accelerations of eq. (23) at every reference state.
+    traj = CircleTrajectory(gamma2)
+    ff = tr.FeedForward(traj)
+    loads = ff.loads()
+    for t in np.linspace(0, traj.period, 17):
+        _, qd, qdd = traj(t)
+        np.testing.assert_allclose(pd.rhs(t, traj.state(t), P, loads), np.r_[qd, qdd], atol=1e-11)
+    np.testing.assert_allclose(ff.batch([0.3, 1.7])[:, 1], ff(1.7), rtol=1e-12)
+
+
+def test_feedforward_is_periodic():
+    # The reference repeats each revolution, so must the loads.
+    traj = CircleTrajectory(SIMULATION_1, omega=1.7)
+    ff = tr.FeedForward(traj)
+    t = np.linspace(0, traj.period, 9)
+    np.testing.assert_allclose(ff.batch(t), ff.batch(t + traj.period), atol=1e-9)
+
+
+def test_computed_torque_linearises_exactly():
+    # With the plant's own model the computed torque gives qdd = v exactly (analytic).
+    traj = CircleTrajectory(SIMULATION_2)
+    ct = tr.ComputedTorque(traj, bandwidth=7.0, damping=0.8)
+    rng = np.random.default_rng(3)
+    for t in (0.0, 1.1, 4.0):
+        y = traj.state(t) + 0.1 * rng.standard_normal(6)
+        q_r, qd_r, qdd_r = traj(t)
+        v = qdd_r + ct.kd * (qd_r - y[3:]) + ct.kp * (q_r - y[:3])
+        np.testing.assert_allclose(pd.rhs(t, y, P, ct.loads())[3:], v, atol=1e-10)
+    assert ct.kp == pytest.approx(49.0) and ct.kd == pytest.approx(2 * 0.8 * 7.0)
+
+
+def test_computed_torque_error_is_critically_damped():
+    # e'' + 2 wc e' + wc^2 e = 0 (zeta = 1), e(0) = e0, e'(0) = 0 has the analytic
+    # solution e0 (1 + wc t) exp(-wc t): the x error must follow it.
+    traj = CircleTrajectory(SIMULATION_1)
+    wc, e0 = 4.0, 0.02
+    ct = tr.ComputedTorque(traj, bandwidth=wc)
+    y0 = traj.state(0.0) + np.r_[e0, 0, 0, 0, 0, 0]
+    run = tr.track(traj, ct.loads(), P, t_max=2.0, y0=y0, rtol=1e-11, dt=0.05, chunk=2.0)
+    x_ref = traj(run.t)[0][0]
+    np.testing.assert_allclose(run.y[0] - x_ref, e0 * (1 + wc * run.t) * np.exp(-wc * run.t), atol=1e-9)
+
+
+def test_floquet_symmetries_and_growth():
+    traj = CircleTrajectory(SIMULATION_1)
+    ff = tr.FeedForward(traj)
+    mu = tr.floquet_multipliers(ff)
+    # No force depends on x or xdot (the loads are functions of t only, the cart has
+    # no damper): shifting x or xdot gives another solution, so 1 is a double multiplier.
+    assert np.sum(np.abs(mu - 1) < 1e-6) == 2
+    # Undamped mechanics with time-dependent loads is Hamiltonian: the monodromy is
+    # similar to a symplectic matrix, so multipliers pair as mu, 1/mu, and det = 1.
+    assert abs(mu[0] * mu[-1] - 1) < 1e-4
+    assert abs(np.prod(mu) - 1) < 1e-4
+    assert abs(mu[0]) > 10  # simulation 1 is unstable
+
+
+def test_floquet_matches_finite_difference_monodromy():
+    # An independent monodromy: central differences of the nonlinear flow over one period.
+    traj = CircleTrajectory(SIMULATION_1)
+    ff = tr.FeedForward(traj)
+    y0 = traj.state(0.0)
+    h = 1e-6
+    Y0 = np.concatenate([y0[:, None] + h * np.eye(6), y0[:, None] - h * np.eye(6)], axis=1)
+    sol = pd.simulate(Y0, (0.0, traj.period), P, ff.loads(), rtol=1e-12, atol=1e-12)
+    Yt = sol.y[:, :, -1]
+    Phi = (Yt[:, :6] - Yt[:, 6:]) / (2 * h)
+    mu_fd = np.linalg.eigvals(Phi)
+    mu = tr.floquet_multipliers(ff)
+    assert np.max(np.abs(mu_fd)) == pytest.approx(abs(mu[0]), rel=1e-4)
+
+
+def test_frozen_eigenvalues_match_finite_difference_jacobian():
+    traj = CircleTrajectory(SIMULATION_2)
+    ff = tr.FeedForward(traj)
+    t = 0.9
+    y = traj.state(t)
+    held = ff.held(t)
+    h = 1e-6
+    J = np.column_stack([(pd.rhs(t, y + h * e, P, held) - pd.rhs(t, y - h * e, P, held)) / (2 * h)
+                         for e in np.eye(6)])
+    ev_fd = np.sort(np.linalg.eigvals(J).real)
+    ev = tr.frozen_eigenvalues(ff, [t])[0]
+    np.testing.assert_allclose(np.sort(ev.real), ev_fd, atol=1e-6)
+    # Bar 2 above its joint: an unstable real eigenvalue, first in the sorted row.
+    assert ev[0].real > 1 and abs(ev[0].imag) < 1e-9
+
+
+def test_departure_grows_with_tighter_tolerance():
+    # The open-loop departure is amplified integration error: less error, later departure.
+    traj = CircleTrajectory(SIMULATION_2)
+    loads = tr.FeedForward(traj).loads()
+    loose = tr.divergence_time(traj, loads, P, rtol=1e-6, t_max=20)
+    tight = tr.divergence_time(traj, loads, P, rtol=1e-11, t_max=20)
+    assert math.isfinite(loose.time) and tight.time > loose.time + 1.0
+
+
+def test_closed_loop_does_not_depart():
+    traj = CircleTrajectory(SIMULATION_2)
+    ct = tr.ComputedTorque(traj)
+    d = tr.divergence_time(traj, ct.loads(), P, threshold=1e-3, t_max=12.0, rtol=1e-9)
+    assert d.time == math.inf
+    # The same span open loop leaves (simulation 2 departs in a few seconds).
+    d_open = tr.divergence_time(traj, tr.FeedForward(traj).loads(), P, threshold=1e-3, t_max=12.0, rtol=1e-9)
+    assert d_open.time < 12.0
+
+
+def test_run_departure_and_stop():
+    traj = CircleTrajectory(SIMULATION_2)
+    run = tr.track(traj, tr.FeedForward(traj).loads(), P, t_max=30.0, stop=0.01, rtol=1e-8)
+    # Stops within one piece (1 s) after the first sample above 'stop'.
+    assert run.t[-1] < run.departure(0.01) + 1.0 + 1e-9
+    assert run.departure(10.0) == math.inf
+    assert np.all(np.diff(run.t) > 0)
+    with pytest.raises(ValueError, match="threshold"):
+        run.departure(-1)
+
+
+def test_random_force():
+    f = tr.random_force(7, rms=0.3)
+    t = np.linspace(0, 2000, 200001)
+    values = np.array([f(tk, None) for tk in t[::10]])
+    # Mean square of incommensurate sines: sum a^2 / 2 = rms^2 (analytic); a long
+    # but finite window leaves a few per cent of beating.
+    assert np.sqrt(np.mean(values**2)) == pytest.approx(0.3, rel=0.05)
+    g = tr.random_force(7, rms=0.3)
+    assert f(1.234, None) == g(1.234, None)
+    assert f(1.234, None) != tr.random_force(8, rms=0.3)(1.234, None)
+
+
+def test_disturbance_composes_with_loads():
+    traj = CircleTrajectory(SIMULATION_1)
+    loads = dataclasses.replace(tr.ComputedTorque(traj).loads(), Fex=tr.random_force(1, 0.1))
+    assert callable(loads.Fex)
+
+
+@pytest.mark.parametrize("call, field", [
+    (lambda tj: tr.ComputedTorque(tj, bandwidth=0), "bandwidth"),
+    (lambda tj: tr.ComputedTorque(tj, damping=-1), "damping"),
+    (lambda tj: tr.FeedForward(tj, params="paper"), "params"),
+    (lambda tj: tr.track(tj, pd.Loads(), P, t_max=-1), "t_max"),
+    (lambda tj: tr.track(tj, pd.Loads(), P, stop=0), "stop"),
+    (lambda tj: tr.track(tj, pd.Loads(), P, dt=0), "dt"),
+    (lambda tj: tr.divergence_time(tj, pd.Loads(), P, threshold=0), "threshold"),
+    (lambda tj: tr.random_force(0, rms=-1), "rms"),
+    (lambda tj: tr.random_force(0, rms=1, n_modes=0), "n_modes"),
+])
+def test_bad_input(call, field):
+    with pytest.raises(ValueError, match=field):
+        call(CircleTrajectory(SIMULATION_1))
