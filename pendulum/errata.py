@@ -126,6 +126,49 @@ ERRATA = [
                     "non-symmetric stiffness matrix: no potential energy, so not a spring between two bars.",
         shown_in="02-gibbs-appell-equations",
     ),
+    Erratum(
+        key="fig4a-initial-state",
+        equation="Damped Free Fall, Figure 4a",
+        printed="b1 = b2 = 0.7, no springs or loads; no initial state given (eq. 22 is for the "
+                "all-parameters case)",
+        derived="notebook 03 uses y0 = [1, pi - 0.2, pi, 0, 0, 0] (pendulum.integrators.FREE_STATE): "
+                "eq. (22)'s state with bar 1 tipped by 0.2 rad, released from rest; eq. (22) itself is an "
+                "equilibrium (both bars upright), from which nothing would fall",
+        consequence="Figure 4a cannot be reproduced curve by curve, only its claim: the motion converges "
+                    "to hanging (energy decays as exp(2 Re(lambda) t) of the slowest linearised mode), "
+                    "with the cart under the initial mass centre, not back at x = 1.",
+        shown_in="03-free-and-damped-motion",
+    ),
+    Erratum(
+        key="circle-centres",
+        equation="Inverse dynamics, simulations 1 and 2, with eq. (23)",
+        printed="end-effector circles of radius 0.5 centred (1 + sqrt2/2, +sqrt2/2) for gamma2 = pi/4 and "
+                "(1 + sqrt2/2, -sqrt2/2) for gamma2 = 3 pi/4; no angular speed omega given",
+        derived="eq. (23) with Table 2's convention puts the joint B, not E, on the circle centred (C1, 0); "
+                "E = B + l2 (sin g2, -cos g2) then runs on circles centred (1 + sqrt2/2, -sqrt2/2) for "
+                "pi/4 and (1 + sqrt2/2, +sqrt2/2) for 3 pi/4: the printed y signs are swapped",
+        consequence="The package follows eq. (23) and the angles (pendulum.trajectory.CircleTrajectory); "
+                    "simulation 2 (3 pi/4) has bar 2 above its joint, which is what makes it the more "
+                    "unstable case. omega is chosen (1 rad/s, angle = t) and can be changed.",
+        shown_in="05-inverse-dynamics",
+    ),
+    Erratum(
+        key="eq24-lqr-gain",
+        equation="LQR section, eq. (24)",
+        printed="Q = C * C' with C the controllability matrix, R = 1; K = [1 320.59 -347.43 4.05 6.75 -54.07]",
+        derived="with C = ctrb(A, B), Q = C C' gives |K_x| = sqrt(Q_xx / R) ~ 1390 (the x column of A is "
+                "zero, so the Riccati equation fixes K_x alone), not 1; C read as the output matrix of "
+                "ss(A, B, eye(6), 0), i.e. Q = I, gives K = [1 306.71 -334.70 4.08 9.29 -58.71]: K_x exact, "
+                "every sign, the angle gains within 4.3 %, xdot 0.6 %, gamma2dot 8.6 %, gamma1dot 38 %",
+        consequence="No reading reproduces eq. (24) exactly. g = 9.81 moves the gains further away; no "
+                    "single parameter 10 % off brings every entry within 10 % (a heavier cart or upper bar "
+                    "fixes the angle gains but pushes gamma1dot's further off), nor do eqs. (17)-(18) as "
+                    "typeset: the authors' model or linearisation differed in a way the paper does not "
+                    "print. pendulum.lqr_gain uses Q = I, R = 1; the printed gain is "
+                    "pendulum.lqr.PAPER_K. It too stabilises the package's model, and the two gains recover "
+                    "nearly the same region of initial states.",
+        shown_in="06-lqr",
+    ),
 ]
 
 

@@ -30,7 +30,8 @@ __all__ = [
     "MECH", "N", "SPRING_DAMPER", "ABSOLUTE_SPRING_DAMPER", "Ml1", "Ml2",
     "TABLE1", "table1_rows", "TABLE2", "TABLE2_ROWS", "derived_table2",
     "Equation", "EQUATIONS", "equation", "derived", "derived_wrenches",
-    "wrench_route_forces", "inertia_route_forces", "term_units", "eq10", "EQ13_LATEX", "EQ13_RATES_ONLY", "components", "difference", "agrees",
+    "eq1_terms", "wrench_route_forces", "inertia_route_forces", "term_units", "eq10",
+    "EQ13_LATEX", "EQ13_RATES_ONLY", "tidy", "components", "difference", "agrees",
 ]
 
 #: The paper's mechanism: a cart and two bars.
@@ -208,8 +209,9 @@ def _a_cm2(rate1, rate2, l_centripetal):
 
 def _tip_moment(arm):
     # eq. (21)'s moment about CM2
-    return (-M2 - Ml2 + Me + arm * Fey * sm.sin(sm.pi - gamma2)
-            + arm * Fex * sm.sin(sm.pi / 2 - gamma2)) * _k
+    # unevaluated, so that the print is displayed as printed (SymPy would write sin(gamma2), cos(gamma2))
+    return (-M2 - Ml2 + Me + arm * Fey * sm.sin(sm.pi - gamma2, evaluate=False)
+            + arm * Fex * sm.sin(sm.pi / 2 - gamma2, evaluate=False)) * _k
 
 
 #: Every printed equation of the paper's kinematics and kinetics (eqs. 2-7,
@@ -330,6 +332,43 @@ def derived_wrenches(mech: Mechanism = MECH):
     return [tuple(w) for w in wrench]
 
 
+def eq1_terms(Hdots=None, wrenches=None, mech: Mechanism = MECH):
+    """Eq. (1) term by term: each body's contribution to each of the ``n+1`` equations.
+
+    Parameters
+    ----------
+    Hdots : list of Vector, optional
+        ``H'`` of each body about its mass centre, in the order of
+        ``mech.bodies``; default the derived ones (pass the printed eqs. 17-18
+        to see what they imply).
+    wrenches : list of (Vector, Vector), optional
+        ``(F_i, M_i)`` about each mass centre; default :func:`derived_wrenches`.
+    mech : Mechanism
+
+    Returns
+    -------
+    inertia, force : list of list of Expr
+        ``inertia[i][k] = v_Gi^k . m_i a_Gi + w_i^k . H'_Gi`` (left-hand side)
+        and ``force[i][k] = v_Gi^k . F_i + w_i^k . M_Gi`` (right-hand side).
+    """
+    N = mech.N
+    if Hdots is None:
+        Hdots = [angular_momentum_derivative(b, N) for b in mech.bodies]
+    if wrenches is None:
+        wrenches = derived_wrenches(mech)
+    for name, value in (("Hdots", Hdots), ("wrenches", wrenches)):
+        if len(value) != len(mech.bodies):
+            raise ValueError(f"{name} must have one entry per body ({len(mech.bodies)}), got {len(value)}")
+    v, w = partial_velocities(mech)
+    d = len(mech.qd)
+    inertia, force = [], []
+    for i, (body, Hd, (F, M)) in enumerate(zip(mech.bodies, Hdots, wrenches)):
+        ma = body.mass * body.masscenter.acc(N)
+        inertia.append([v[i][k].dot(ma) + w[i][k].dot(Hd) for k in range(d)])
+        force.append([v[i][k].dot(F) + w[i][k].dot(M) for k in range(d)])
+    return inertia, force
+
+
 def wrench_route_forces(wrenches, mech: Mechanism = MECH):
     """The right-hand side of eq. (1): ``sum_i v_Gi^k . F_i + w_i^k . M_Gi`` for each ``k``.
 
@@ -343,14 +382,8 @@ def wrench_route_forces(wrenches, mech: Mechanism = MECH):
     -------
     sympy.Matrix, shape (n+1, 1)
     """
-    if len(wrenches) != len(mech.bodies):
-        raise ValueError(f"wrenches must have one (F, M) per body ({len(mech.bodies)}), got {len(wrenches)}")
-    v, w = partial_velocities(mech)
-    Fr = [sm.S.Zero] * len(mech.qd)
-    for i, (F, M) in enumerate(wrenches):
-        for k in range(len(Fr)):
-            Fr[k] += v[i][k].dot(F) + w[i][k].dot(M)
-    return sm.Matrix(Fr)
+    _, force = eq1_terms(wrenches=wrenches, mech=mech)
+    return sm.Matrix([sum(col, sm.S.Zero) for col in zip(*force)])
 
 
 def inertia_route_forces(Hdots, mech: Mechanism = MECH):
@@ -359,23 +392,15 @@ def inertia_route_forces(Hdots, mech: Mechanism = MECH):
     Parameters
     ----------
     Hdots : list of Vector
-        ``H'`` of each body about its mass centre, in the order of
-        ``mech.bodies`` (pass the printed eqs. 17-18 to see what they imply).
+        ``H'`` of each body about its mass centre, in the order of ``mech.bodies``.
     mech : Mechanism
 
     Returns
     -------
     sympy.Matrix, shape (n+1, 1)
     """
-    if len(Hdots) != len(mech.bodies):
-        raise ValueError(f"Hdots must have one vector per body ({len(mech.bodies)}), got {len(Hdots)}")
-    v, w = partial_velocities(mech)
-    lhs = [sm.S.Zero] * len(mech.qd)
-    for i, (body, Hd) in enumerate(zip(mech.bodies, Hdots)):
-        ma = body.mass * body.masscenter.acc(mech.N)
-        for k in range(len(lhs)):
-            lhs[k] += v[i][k].dot(ma) + w[i][k].dot(Hd)
-    return sm.Matrix(lhs)
+    inertia, _ = eq1_terms(Hdots=Hdots, mech=mech)
+    return sm.Matrix([sum(col, sm.S.Zero) for col in zip(*inertia)])
 
 
 def term_units(expr, mech: Mechanism = MECH):
@@ -453,18 +478,49 @@ def derived(quantity, mech: Mechanism = MECH):
 
 # -- Comparing -------------------------------------------------------------
 
+def tidy(expr, mech: Mechanism = MECH):
+    """A readable form of an expression of the mechanism, for display (fast, unlike ``trigsimp``).
+
+    Expands, then folds ``cos a cos b + sin a sin b`` into ``cos(a - b)`` and
+    ``sin a cos b - cos a sin b`` into ``sin(a - b)`` for every pair of bar
+    angles, then collects the accelerations. The result equals ``expr``.
+
+    Parameters
+    ----------
+    expr : Expr
+    mech : Mechanism
+
+    Returns
+    -------
+    Expr
+    """
+    expr = sm.expand(expr)
+    angles = mech.q[1:]
+    for i, a in enumerate(angles):
+        for b in angles[i + 1:]:
+            # exact rewrites; the leftover products cancel on expansion when the terms pair up
+            expr = sm.expand(expr.subs(sm.cos(a) * sm.cos(b), sm.cos(a - b) - sm.sin(a) * sm.sin(b)))
+            expr = sm.expand(expr.subs(sm.sin(a) * sm.cos(b), sm.sin(a - b) + sm.cos(a) * sm.sin(b)))
+    return sm.collect(expr, mech.qdd)
+
+
 def components(vector, frame=N):
     """``[x, y, z]`` components of a vector in ``frame``, expanded and trig-simplified."""
     return sm.Matrix([sm.trigsimp(sm.expand(vector.dot(u))) for u in (frame.x, frame.y, frame.z)])
 
 
 def difference(printed, derived_value, reading=None):
-    """``printed - derived``, simplified: components for vectors, an expression for scalars.
+    """``printed - derived``: components for vectors, an expression for scalars.
+
+    Each entry is exactly ``0`` when the two agree identically (proved by
+    expansion or ``sm.simplify``), and a non-zero expression when they do not
+    (proved by its value at a generic point), so ``difference(...) == 0``
+    decides what ``sm.simplify(printed - derived) == 0`` would.
 
     Parameters
     ----------
-    printed, derived_value : Vector or Expr
-        Both vectors or both scalars.
+    printed, derived_value : Vector, Matrix or Expr
+        Both vectors, both matrices of the same shape, or both scalars.
     reading : dict, optional
         Substitution for the paper's spring-damper symbols ``Ml1, Ml2``
         (default :data:`SPRING_DAMPER`, the package's reading).
@@ -472,6 +528,7 @@ def difference(printed, derived_value, reading=None):
     Returns
     -------
     sympy.Matrix or Expr
+        ``(3, 1)`` components for vectors, the shape of the inputs for matrices.
 
     Raises
     ------
@@ -483,9 +540,48 @@ def difference(printed, derived_value, reading=None):
         raise ValueError("printed and derived_value must both be vectors or both scalars, got "
                          f"{type(printed).__name__} and {type(derived_value).__name__}")
     if isinstance(printed, me.Vector):
-        d = components(printed - derived_value)
-        return d.xreplace(reading).applyfunc(lambda e: sm.simplify(sm.expand(e)))
-    return sm.simplify(sm.expand(sm.sympify(printed - derived_value).xreplace(reading)))
+        diff = printed - derived_value
+        return sm.Matrix([_simplified(diff.dot(u).xreplace(reading)) for u in (N.x, N.y, N.z)])
+    if isinstance(printed, sm.MatrixBase) or isinstance(derived_value, sm.MatrixBase):
+        a, b = sm.Matrix(printed), sm.Matrix(derived_value)
+        if a.shape != b.shape:
+            raise ValueError(f"printed and derived_value must have the same shape, got {a.shape} and {b.shape}")
+        diff = a - b
+        return diff.applyfunc(lambda e: _simplified(e.xreplace(reading)))
+    return _simplified(sm.sympify(printed - derived_value).xreplace(reading))
+
+
+def _simplified(expr):
+    """``expr`` expanded: exactly ``0`` if it is identically zero, else a non-zero expression.
+
+    Most differences vanish on expansion. For the others a numerical value at
+    one generic point decides: a value clearly away from zero proves the
+    expression is not identically zero (no need for ``simplify``'s time);
+    only a value near zero calls ``sm.simplify`` to prove it is zero.
+    """
+    # doit evaluates the print's sin(pi - gamma2); trig=True opens cos(g1 - g2) into products
+    expr = sm.expand(expr.doit(), trig=True)
+    if expr == 0:
+        return expr
+    try:
+        value = _value_at_generic_point(expr)
+    except TypeError:  # something left that is not a number: let simplify decide
+        return sm.simplify(expr)
+    if abs(value) > 1e-9:
+        return sm.factor_terms(expr)
+    return sm.simplify(expr)
+
+
+def _value_at_generic_point(expr):
+    from sympy.core.function import AppliedUndef
+
+    values = (0.31 + 0.173 * k for k in range(10**6))
+    # Derivatives before the functions they contain; xreplace matches whole subtrees.
+    derivatives = sorted(expr.atoms(sm.Derivative), key=str)
+    expr = expr.xreplace({d: next(values) for d in derivatives})
+    expr = expr.xreplace({f: next(values) for f in sorted(expr.atoms(AppliedUndef), key=str)})
+    expr = expr.xreplace({s: next(values) for s in sorted(expr.free_symbols, key=str)})
+    return complex(expr.evalf())
 
 
 def agrees(printed, derived_value, reading=None):
@@ -494,4 +590,4 @@ def agrees(printed, derived_value, reading=None):
         d = difference(printed, derived_value, reading)
     except ValueError:
         return False
-    return d == sm.zeros(3, 1) if isinstance(d, sm.MatrixBase) else d == 0
+    return d == sm.zeros(*d.shape) if isinstance(d, sm.MatrixBase) else d == 0

@@ -168,14 +168,17 @@ def draw_mechanism(y, params=PAPER, *, ax=None, model=None, cart_width=0.4, cart
             if loads.get(name):
                 cx, cy = joints[j] if name != "Me" else cms[-1]
                 s = np.sign(loads[name]) * sign
-                th0, th1 = (0.2, 1.6) if s > 0 else (1.6, 0.2)
-                r = 0.12
-                ax.add_patch(FancyArrowPatch((cx + r * np.cos(th0), cy + r * np.sin(th0)),
-                                             (cx + r * np.cos(th1), cy + r * np.sin(th1)),
-                                             connectionstyle="arc3,rad=0.5", arrowstyle="-|>",
-                                             mutation_scale=10, color="C4"))
-                ax.annotate(f"${name[0]}_{{{name[1:]}}}$", (cx + r, cy + r), color="C4",
-                            xytext=(2, 2), textcoords="offset points")
+                # Three quarters of a circle, scaled to the chain so it stays readable,
+                # arrowhead at the end that shows the sense of rotation.
+                r = 0.09 * float(np.sum(np.hypot(*np.diff(joints, axis=0).T)))
+                th = np.linspace(0.25 * np.pi, 1.75 * np.pi, 40)[:: 1 if s > 0 else -1]
+                ax.plot(cx + r * np.cos(th[:-2]), cy + r * np.sin(th[:-2]), color="C4", lw=1.3, zorder=5)
+                ax.add_patch(FancyArrowPatch((cx + r * np.cos(th[-3]), cy + r * np.sin(th[-3])),
+                                             (cx + r * np.cos(th[-1]), cy + r * np.sin(th[-1])),
+                                             arrowstyle="-|>", mutation_scale=12, color="C4", lw=1.3,
+                                             zorder=5))
+                ax.annotate(f"${name[0]}_{{{name[1:]}}}$", (cx - 0.7 * r, cy + 0.7 * r), color="C4",
+                            xytext=(-2, 2), textcoords="offset points", ha="right", va="bottom")
     ax.set_aspect("equal")
     ax.set_xlabel("$x_0$ [m]")
     ax.set_ylabel("$y_0$ [m]")

@@ -1,12 +1,12 @@
 """Tables for the notebooks as Markdown text (no pandas): rows of strings, LaTeX allowed in cells."""
 from __future__ import annotations
 
-__all__ = ["markdown_table", "vector_latex", "errata_markdown"]
+__all__ = ["markdown_table", "vector_latex", "errata_markdown", "equations_markdown"]
 
 
 def _cell(value):
     text = str(value).replace("\n", " ")
-    # A bare "|" would end the cell; inside $...$ MathJax reads \vert the same way.
+    # A bare "|" would end the cell. (Inside LaTeX write \vert instead: there "\|" would read as a double bar.)
     return text.replace("|", r"\|")
 
 
@@ -76,7 +76,12 @@ def vector_latex(vector, frame, names=(r"\,\mathbf{i}", r"\,\mathbf{j}", r"\,\ma
         elif isinstance(c, sm.Add):
             text = rf"\left({text}\right)"
         parts.append(text + name)
-    return " + ".join(parts) if parts else "0"
+    if not parts:
+        return "0"
+    text = parts[0]
+    for part in parts[1:]:
+        text += " - " + part[1:].lstrip() if part.startswith("-") else " + " + part
+    return text
 
 
 def errata_markdown(errata):
@@ -93,3 +98,43 @@ def errata_markdown(errata):
     return markdown_table(
         ["eq.", "as printed", "as derived", "consequence", "shown in"],
         [[r.equation, r.printed, r.derived, r.consequence, r.shown_in] for r in errata])
+
+
+def _latex(value, frame, simplify=True):
+    import sympy as sm
+    import sympy.physics.mechanics as me
+
+    # expand is enough for these polynomials in sin and cos (trigsimp costs seconds here)
+    how = sm.expand if simplify else (lambda e: e)
+    if isinstance(value, me.Vector):
+        return vector_latex(value, frame, simplify=how)
+    return me.vlatex(how(value))
+
+
+def equations_markdown(equations, derived, frame, agrees):
+    """Printed against derived, one row per equation: eq. | quantity | as printed | as derived | agree?
+
+    Parameters
+    ----------
+    equations : sequence of pendulum.paper.Equation
+    derived : callable
+        ``derived(quantity)`` -> the package's value (:func:`pendulum.paper.derived`).
+    frame : ReferenceFrame
+        Frame whose unit vectors are printed as i, j, k.
+    agrees : callable
+        ``agrees(printed, derived_value)`` -> bool (:func:`pendulum.paper.agrees`).
+
+    Returns
+    -------
+    str
+        Markdown; the last column says "yes" or "no" and names the errata rows.
+    """
+    rows = []
+    for eq in equations:
+        value = derived(eq.quantity)
+        ok = agrees(eq.printed, value)
+        verdict = "yes" if ok else "**no**: " + ", ".join(f"`{k}`" for k in eq.errata)
+        # The print is shown as typed; only the derivation is tidied up.
+        rows.append([eq.label, f"${eq.latex}$", f"${_latex(eq.printed, frame, simplify=False)}$",
+                     f"${_latex(value, frame)}$", verdict])
+    return markdown_table(["eq.", "quantity", "as printed", "as derived", "agree?"], rows)

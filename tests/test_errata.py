@@ -190,6 +190,19 @@ def _printed_wrenches(moment_cm2):
             (P.equation("F_CM2").printed, moment_cm2)]
 
 
+def test_eq1_terms_sum_to_the_packages_eq1():
+    # pendulum.gibbs_appell assembles eq. 1 with its own loop; the two must agree.
+    from pendulum.gibbs_appell import generalized_inertia_forces
+
+    inertia, force = P.eq1_terms()
+    lhs = sm.Matrix([sum(c) for c in zip(*inertia)])
+    rhs = sm.Matrix([sum(c) for c in zip(*force)])
+    assert sm.simplify(lhs - generalized_inertia_forces(P.MECH)) == sm.zeros(3, 1)
+    assert sm.simplify(rhs - generalized_active_forces(P.MECH)) == sm.zeros(3, 1)
+    with pytest.raises(ValueError, match="wrenches must have one entry per body"):
+        P.eq1_terms(wrenches=[])
+
+
 def test_derived_wrenches_give_the_generalized_active_forces():
     # Two routes to eq. 1's right-hand side: wrenches at the mass centres
     # (the paper's), and each load on its own point's partial velocity.
@@ -280,8 +293,39 @@ def test_vector_latex():
     assert vector_latex(P.N.z, P.N) == r"\,\mathbf{k}"
 
 
+def test_tidy_only_rewrites():
+    # tidy folds products into cos(a - b), sin(a - b) for display; the value must not change.
+    M, f = equations_of_motion(2)
+    for e in list(M) + list(f):
+        t = P.tidy(e)
+        assert sm.expand(sm.expand_trig(t - e)) == 0
+    assert P.tidy(sm.cos(P.gamma1) * sm.cos(P.gamma2) + sm.sin(P.gamma1) * sm.sin(P.gamma2)) == sm.cos(
+        P.gamma1 - P.gamma2)
+
+
+def test_difference_proves_zero_and_non_zero():
+    g1 = P.gamma1
+    # zero only through sin^2 + cos^2 = 1: needs more than expansion
+    assert P.difference(sm.sin(g1) ** 2, 1 - sm.cos(g1) ** 2) == 0
+    assert P.difference(sm.cos(g1 - P.gamma2), sm.cos(g1) * sm.cos(P.gamma2) + sm.sin(g1) * sm.sin(P.gamma2)) == 0
+    assert P.difference(sm.sin(g1), sm.cos(g1)) != 0
+    assert P.difference(sm.Matrix([P.l1, 0]), sm.Matrix([P.l1, P.l2])) == sm.Matrix([0, -P.l2])
+    with pytest.raises(ValueError, match="same shape"):
+        P.difference(sm.Matrix([1, 2]), sm.Matrix([1, 2, 3]))
+
+
+def test_term_units():
+    from sympy.physics import units as u
+
+    assert P.term_units(P.xdd + P.l1 * P.gamma1dd) == (u.m / u.s**2,)
+    assert P.term_units(P.m1 * P.l1 * P.gamma1d**2 + P.m1 * P.l1 * P.gamma1d) == (
+        u.kg * u.m / u.s, u.kg * u.m / u.s**2)
+    # Loads have no unit in term_units: a load symbol is reported as it is.
+    assert P.term_units(P.g * P.m1 + P.Fk) == (P.Fk, u.kg * u.m / u.s**2)
+
+
 def test_difference_rejects_a_vector_against_a_scalar():
-    with pytest.raises(ValueError, match="both vectors or both scalars"):
+    with pytest.raises(ValueError, match="must both be vectors or both scalars"):
         P.difference(P.N.x, sm.S.One)
     assert not P.agrees(P.N.x, sm.S.One)
     with pytest.raises(ValueError, match="unknown quantity"):
