@@ -27,10 +27,13 @@ content without one:
 * Font Awesome (maxcdn), which matplotlib's ``to_jshtml`` links for its
   buttons' icons: the link is removed and the icons are drawn with text
   symbols (the animations play offline);
-* MathJax 2.7 (cdnjs) typesets the formulas when the page is online; offline
-  the formulas stay as their readable TeX source (``$\\gamma_1$``). Pass
-  ``--mathjax none`` to leave MathJax out, or ``--mathjax URL`` to use a local
-  copy of MathJax 2.7 (``.../MathJax.js?config=TeX-AMS_CHTML``).
+* MathJax 2.7: by default (``--mathjax auto``) copied into the site from the
+  ``jupyter-server-mathjax`` package (12 MB, installed with the project's
+  ``notebooks`` and ``test`` extras), so formulas are typeset offline too;
+  without that package, nbconvert's CDN copy is linked, and offline the formulas
+  stay as their readable TeX source (``$\\gamma_1$``). ``--mathjax local``
+  insists on the copy, ``--mathjax cdn`` on the CDN, ``--mathjax none`` leaves
+  MathJax out, and ``--mathjax URL`` uses another MathJax 2.7.
 
 Solution cells are rendered inside a collapsed ``<details>`` element, and
 every page has links to the previous and next notebook and to the index. A
@@ -364,9 +367,38 @@ _TEMPLATE = r"""
 _TEMPLATE_NAME = "pendulum_site.html.j2"
 
 
-def _mathjax_url(choice):
+_LOCAL_MATHJAX = "mathjax/MathJax.js?config=TeX-AMS-MML_HTMLorMML-full,Safe"
+
+
+def _local_mathjax_source():
+    """The MathJax 2.7 files shipped by ``jupyter-server-mathjax``, or None."""
+    try:
+        import jupyter_server_mathjax
+    except ImportError:
+        return None
+    static = Path(jupyter_server_mathjax.__file__).parent / "static"
+    return static if (static / "MathJax.js").exists() else None
+
+
+def _mathjax_url(choice, out=None, log=None):
+    """The MathJax URL for the pages; for ``local``/``auto`` copies MathJax into ``out``."""
     if choice in (None, "", "none"):
         return ""
+    if choice in ("local", "auto"):
+        static = _local_mathjax_source()
+        if static is None:
+            if choice == "local":
+                raise CourseError("--mathjax local needs the jupyter-server-mathjax package "
+                                  "(pip install jupyter-server-mathjax)")
+            if log:
+                log("note: jupyter-server-mathjax is not installed, linking MathJax from its CDN "
+                    "(offline, formulas show as TeX)")
+            choice = "cdn"
+        else:
+            target = Path(out) / "mathjax"
+            if not (target / "MathJax.js").exists():
+                shutil.copytree(static, target, dirs_exist_ok=True)
+            return _LOCAL_MATHJAX
     if choice == "cdn":
         from nbconvert import HTMLExporter
 
@@ -424,7 +456,7 @@ open the notebooks in Jupyter or on Binder to use them.</p>
 """
 
 
-def build_site(source=DEFAULT_SOURCE, out=DEFAULT_SITE, *, execute=False, mathjax="cdn", timeout=600,
+def build_site(source=DEFAULT_SOURCE, out=DEFAULT_SITE, *, execute=False, mathjax="auto", timeout=600,
                kernel_name=None, log=print):
     """Render the executed series to a static site: ``out/index.html`` and one page per notebook.
 
@@ -438,8 +470,10 @@ def build_site(source=DEFAULT_SOURCE, out=DEFAULT_SITE, *, execute=False, mathja
     execute : bool
         Execute each notebook (in memory, in ``source``) before rendering.
     mathjax : str
-        ``"cdn"`` (nbconvert's MathJax 2.7 URL; offline, formulas stay TeX),
-        ``"none"`` (no MathJax), or the URL of a MathJax 2.7 copy.
+        ``"auto"`` (default: a local copy from ``jupyter-server-mathjax`` if
+        installed, else the CDN), ``"local"``, ``"cdn"`` (nbconvert's MathJax 2.7
+        URL; offline, formulas stay TeX), ``"none"`` (no MathJax), or the URL of
+        a MathJax 2.7 copy.
     timeout : float
         Seconds one cell may take when executing.
     kernel_name : str, optional
@@ -467,7 +501,7 @@ def build_site(source=DEFAULT_SOURCE, out=DEFAULT_SITE, *, execute=False, mathja
     out.mkdir(parents=True, exist_ok=True)
     for stale in [*out.glob("[0-9][0-9]-*.html"), out / "index.html"]:
         stale.unlink(missing_ok=True)
-    mathjax_url = _mathjax_url(mathjax)
+    mathjax_url = _mathjax_url(mathjax, out, log)
 
     notebooks, pages = [], []
     for path in paths:
@@ -740,8 +774,9 @@ def main(argv=None):
     p.add_argument("--source", default=str(DEFAULT_SOURCE), help="folder of the series (default: %(default)s)")
     p.add_argument("--out", default=str(DEFAULT_SITE), help="output folder (default: %(default)s)")
     p.add_argument("--execute", action="store_true", help="execute the notebooks before rendering")
-    p.add_argument("--mathjax", default="cdn",
-                   help="'cdn' (default; offline the formulas stay TeX), 'none', or a MathJax 2.7 URL")
+    p.add_argument("--mathjax", default="auto",
+                   help="'auto' (default: local copy if jupyter-server-mathjax is installed, else cdn), "
+                        "'local', 'cdn' (offline the formulas stay TeX), 'none', or a MathJax 2.7 URL")
     p.add_argument("--timeout", type=float, default=600, help="seconds per cell (default: %(default)s)")
     p = sub.add_parser("lint", help="check the exercise cells against CONTRIBUTING.md's convention")
     p.add_argument("notebooks", nargs="*", help=f"notebooks (default: {DEFAULT_SOURCE}/{SERIES_GLOB})")

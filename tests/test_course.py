@@ -192,6 +192,20 @@ def test_site_with_cdn_mathjax_loads_only_mathjax(tmp_path):
     assert len(remote) == 1 and "mathjax" in remote[0].lower()
 
 
+def test_site_with_local_mathjax_needs_no_network(tmp_path):
+    # The default when jupyter-server-mathjax is installed (it is, in the test extra):
+    # MathJax is copied next to the pages, and nothing is loaded from outside.
+    pytest.importorskip("jupyter_server_mathjax")
+    _series(tmp_path / "notebooks")
+    course.build_site(tmp_path / "notebooks", tmp_path / "site", log=None)
+    for page in ["index.html", "02-lqr.html"]:
+        parsed = _parse(tmp_path / "site" / page)
+        remote = [s for s in parsed.sources if s.startswith(("http:", "https:", "//"))]
+        assert remote == []
+        local = [s for s in parsed.sources if "MathJax.js" in s]
+        assert local and all((tmp_path / "site" / s.split("?")[0]).exists() for s in local)
+
+
 def test_site_rejects_an_empty_source(tmp_path):
     (tmp_path / "empty").mkdir()
     with pytest.raises(ValueError, match="no .* notebooks"):
