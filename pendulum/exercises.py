@@ -669,6 +669,32 @@ def _energy_dissipated():
     return float(pd.energy(np.array(_Y03_2), pd.PAPER) - pd.energy(np.array(pd.HANGING), pd.PAPER))
 
 
+# 03, continued -- notebook 03's exercises at its end (issue 8)
+
+def _mass_centre_x(y, params, bodies=("A", "CM1", "CM2")):
+    """x of the mass centre of ``bodies`` (cart A, bars' CM1, CM2) from the package's positions."""
+    import pendulum as pd
+
+    pts = pd.positions(np.asarray(y, dtype=float)[:3], params)
+    masses = {"A": params.ma, "CM1": params.m1, "CM2": params.m2}
+    return float(sum(masses[b] * pts[b][0] for b in bodies) / sum(masses[b] for b in bodies))
+
+
+@exercise("03.3", "number", unit="m", rtol=1e-3, atol=1e-6,
+          hint="no horizontal external force acts and the momentum starts at zero: the mass centre x_G "
+               "stays put; where is it relative to the cart once both bars hang at rest?",
+          mistakes=((lambda: _Y03_2[0], "the cart does not come back to where it started: the dampers are "
+                                        "internal, so it is the mass centre x_G that stays put"),
+                    (lambda: _mass_centre_x(_Y03_2, _paper(), ("CM1", "CM2")),
+                     "that is the mass centre of the bars alone: the cart's mass counts too")))
+def _cart_final_position():
+    """Where the cart comes to rest, x [m], after the damped motion (b1 = b2 = 0.7) from both bars horizontal at rest with the cart at x = 0."""
+    # Conservation of horizontal momentum (zero at rest): x_G(t) = x_G(0). Hanging at
+    # rest, every mass centre is under the cart, so the cart ends at x_G(0).
+    # tests/test_exercises_03_04.py holds it against the hand formula and a simulation.
+    return _mass_centre_x(_Y03_2, _paper())
+
+
 # 04 -- all parameters (paper: All parameters, Figure 4b)
 
 _FEX_PAPER = 10.0  # the paper's "Fex = 0 -> 10 N"
@@ -687,6 +713,53 @@ def _limiting_acceleration():
     return _FEX_PAPER / (p.ma + p.m1 + p.m2)
 
 
+# 04, continued -- notebook 04's exercises at its end (issue 8)
+
+_T04 = 30.0  # notebook 04's T_END: by then the transient (exp(-0.9 t)) is below 1e-10
+
+
+def _params04():
+    """Figure 4b's joints: dampers b1 = b2 = 5, springs k1 = 40, k2 = 20."""
+    return _paper().replace(b1=5, b2=5, k1=40, k2=20)
+
+
+@exercise("04.2", "number", unit="W", rtol=1e-5,
+          hint="impulse-momentum for the whole system, started at rest: (ma + m1 + m2) xdot_G(t) = Fex t; "
+               "once the bars have settled every point moves with the cart, and a torque works only "
+               "while its angle turns.",
+          mistakes=((lambda: _FEX_PAPER ** 2 * _T04 / _paper().ma,
+                     "that accelerates the cart alone: the bars ride along"),
+                    (lambda: _FEX_PAPER * _limiting_acceleration(),
+                     "that is Fex times the acceleration: a power is force times velocity")))
+def _load_power_settled():
+    """The power [W] of all the loads together (M1, M2, Me, Fex, Fey) at t = 30 s of the all-parameters run."""
+    # Analytic: impulse-momentum gives xdot = Fex t / (ma + m1 + m2) once the bars are
+    # at rest relative to the cart; then the torques and Fey do no work (constant angles,
+    # constant height of E), Fex works at Fex xdot. tests/test_exercises_03_04.py holds
+    # it against pendulum.power along a simulation.
+    p = _paper()
+    return _FEX_PAPER * (_FEX_PAPER * _T04 / (p.ma + p.m1 + p.m2))
+
+
+_LOADS04_3 = {"Fex": _FEX_PAPER, "Fey": -30.0}  # Figure 4b's tip force; motors and couple off
+
+
+@exercise("04.3", "choice", choices=("ahead", "behind"),
+          hint="in the cart's frame add -m_i a at each mass centre (a = Fex / (ma + m1 + m2)) and compare "
+               "the moments about the joint A of the horizontal forces on the hanging chain.",
+          mistakes=((lambda: "behind", "that is where E settles when the cart itself is pushed "
+                                       "(Fk = 10 N, Fex = 0): here the force pulls at E"),))
+def _tip_side_settled():
+    """Motors and couple off (M1 = M2 = Me = 0), Figure 4b's springs, dampers and tip force (Fex, Fey) = (10, -30) N: does the end effector E settle ahead of the cart (larger x) or behind it?"""
+    import pendulum as pd
+    from .equilibrium import settled
+
+    # The statics in the cart's frame (pendulum.equilibrium, no equations of motion).
+    p = _params04()
+    pts = pd.positions(settled(p, pd.Loads(**_LOADS04_3)).state()[:3], p)
+    return "ahead" if pts["P2"][0] > pts["A"][0] else "behind"
+
+
 # 05 -- inverse dynamics (paper: Inverse dynamics, eq. 23)
 
 @exercise("05.1", "array", shape=(2,), unit="N m", rtol=1e-6, atol=1e-9,
@@ -697,6 +770,110 @@ def _holding_torques():
 
     q = np.array([0.0, math.pi / 2, math.pi / 2])
     return np.asarray(pd.inverse_dynamics(q, np.zeros(3), np.zeros(3), pd.PAPER), dtype=float)[1:]
+
+
+# 05 -- inverse dynamics, exercises 05.2-05.4 (notebook 05). The circle is the
+# paper's (R = 0.5 m, C1 = 1 m) run at the notebook's omega = 1 rad/s (the paper gives none).
+
+_R05, _OMEGA05 = 0.5, 1.0
+
+
+def _fk_at(phase):
+    """Fk on the circle at omega t = 0 or pi, by the momentum balance of the whole system (analytic).
+
+    Fk is the only horizontal external force, so Fk = sum_i m_i a_x(CM_i). By eq. (23),
+    B_x = C1 + R cos(wt), the cart is at x = B_x - s and bar 1's centre at x + s/2, with
+    s = sqrt(l1^2 - R^2 sin^2 wt); bar 2 translates, so its centre moves like B. At
+    wt = 0 or pi (sin wt = 0): a_x(B) = -R w^2 cos(wt) and s'' = -R^2 w^2 / l1.
+    """
+    p = _paper()
+    R, w = _R05, _OMEGA05
+    a_B = -R * w ** 2 * math.cos(phase)
+    s_dd = -R ** 2 * w ** 2 / p.l1
+    a_cart = a_B - s_dd
+    a_bar1 = a_cart + s_dd / 2
+    return p.ma * a_cart + p.m1 * a_bar1 + p.m2 * a_B
+
+
+@exercise("05.2", "number", unit="N", rtol=1e-6, atol=1e-9,
+          hint="Fk is the only horizontal external force: Fk = sum of m_i times the horizontal acceleration "
+               "of each body's centre. x = C1 + R cos(wt) - s, bar 1's centre at x + s/2, bar 2's centre "
+               "moves like B, with s = sqrt(l1^2 - R^2 sin^2(wt)); at t = 0, s'' = -R^2 w^2 / l1.",
+          mistakes=((lambda: -(_paper().ma + _paper().m1 + _paper().m2) * _R05 * _OMEGA05 ** 2,
+                     "that moves every body like the joint B: the cart and bar 1's centre also carry "
+                     "the square-root term of eq. (23), which swings them along x"),
+                    (lambda: _fk_at(math.pi), "that is Fk half a turn later (omega t = pi, B leftmost)")))
+def _cart_force_rightmost():
+    """The feed-forward cart force Fk at t = 0, joint B at the rightmost point of its circle (omega = 1 rad/s, R = 0.5 m), either simulation."""
+    # Analytic (momentum balance, see _fk_at); tests/test_exercises_05.py holds it against
+    # pendulum.inverse_dynamics and against the mass centre's acceleration by finite differences.
+    return _fk_at(0.0)
+
+
+@exercise("05.3", "number", unit="rad/s", rtol=1e-3,
+          hint="section 4: M2(t) = -m2 g (l2/2) sin(gamma2) + m2 (l2/2) R w^2 cos(wt - gamma2); "
+               "the second term's peak must reach the size of the first.",
+          mistakes=((lambda: math.sqrt(_paper().g / _R05),
+                     "gravity's moment about B has the lever arm (l2/2) sin(gamma2): keep the sin(gamma2)"),
+                    (lambda: math.sqrt(_paper().g * math.sin(math.pi / 4) / _paper().l2),
+                     "B's centripetal acceleration is R w^2 with the circle's radius R = 0.5 m, not l2")))
+def _motor2_unloads():
+    """The angular speed omega* above which the torque M2 reaches zero somewhere on the circle (simulation 1, gamma2 = pi/4, R = 0.5 m)."""
+    # Analytic, Newton-Euler for bar 2 alone (notebook 05, section 4): the peak moment of
+    # B's centripetal acceleration, m2 (l2/2) R w^2, equals gravity's, m2 g (l2/2) sin(gamma2).
+    # tests/test_exercises_05.py finds the same speed from pendulum.inverse_dynamics.
+    return math.sqrt(_paper().g * math.sin(math.pi / 4) / _R05)
+
+
+_WHY05 = ("nearer full extension", "larger motor loads", "faster joints", "bar 2 above its joint")
+
+
+@exercise("05.4", "choice", choices=_WHY05,
+          hint="compare the two reference motions: section 3 (how stretched the arm is), section 4 (the loads), "
+               "eq. (23) (which coordinates move), and where E is relative to B (section 2).",
+          mistakes=((lambda: "nearer full extension",
+                     "that is the paper's explanation, but both circles come equally close to full extension "
+                     "(15 degrees between the bars, section 3)"),
+                    (lambda: "larger motor loads",
+                     "the loads are nearly the same (Fk identical, max |M1| within 1 %, section 4)"),
+                    (lambda: "faster joints",
+                     "eq. (23) gives both the same x(t) and gamma1(t), and gamma2 is constant in both")))
+def _why_simulation_2_leaves_first():
+    """Which difference between the two reference motions makes simulation 2 leave its circle first."""
+    import pendulum as pd
+
+    from .trajectory import SIMULATION_1, SIMULATION_2, CircleTrajectory
+    from .tracking import FeedForward, frozen_eigenvalues
+
+    p = _paper()
+    circles = [CircleTrajectory(g2, omega=_OMEGA05, radius=_R05, params=p) for g2 in (SIMULATION_1, SIMULATION_2)]
+    t = np.linspace(0.0, circles[0].period, 361)
+    # The premise, from the package: simulation 2 has the larger growth rate (frozen in time,
+    # mean over a revolution; notebook 05, section 6).
+    rates = [frozen_eigenvalues(FeedForward(c, p), t[::4])[:, 0].real.mean() for c in circles]
+    if not rates[1] > rates[0]:
+        raise RuntimeError("simulation 2 is not the more unstable circle: the question no longer holds")
+
+    def bar2_height(c):  # y_E - y_B from the mechanism's positions
+        pts = pd.positions(c(0.0)[0], p)
+        return float(pts["P2"][1] - pts["P1"][1])
+
+    # Each candidate measured along one revolution in both simulations (larger = more of it);
+    # the explanation is the one that simulation 2 clearly has more of.
+    measures = {
+        "nearer full extension": lambda c: c.reach(t)[0].max(),
+        "larger motor loads": lambda c: np.abs(FeedForward(c, p).batch(t)).max(),
+        "faster joints": lambda c: np.abs(c(t)[1]).max(),
+        "bar 2 above its joint": bar2_height,
+    }
+    more = []
+    for name, measure in measures.items():
+        m1, m2 = measure(circles[0]), measure(circles[1])
+        if m2 - m1 > 0.05 * max(abs(m1), abs(m2)):
+            more.append(name)
+    if len(more) != 1:
+        raise RuntimeError(f"expected one distinguishing feature, found {more}")
+    return more[0]
 
 
 # 06 -- LQR (paper: Linear quadratic regulator, eq. 24)
@@ -739,3 +916,101 @@ def _paper_closed_loop_poles():
     """The closed-loop poles with the paper's gain (eq. 24), in any order."""
     A, B = _upright_ab()
     return np.linalg.eigvals(A - B @ _paper_k())
+
+
+# 07 -- beyond the paper: n bars on a cart (notebook 07-n-bars, pendulum.chain)
+
+def _chain_bars(n):
+    """``n`` bars like the paper's (2 kg, 1 m) on its 1 kg cart, g = 9.98."""
+    from .chain import paper_bars
+
+    return paper_bars(n)
+
+
+def _tree_ops(n, after_cse=False):
+    from .chain import expression_size
+
+    return int(expression_size(n)[1 if after_cse else 0])
+
+
+@exercise("07.1", "integer",
+          hint="the tree count is a cubic in n (section 2): its third differences are constant, so continue "
+               "the difference table one step (or fit a cubic through the five counts and round).",
+          mistakes=((lambda: 3 * _tree_ops(5) - 3 * _tree_ops(4) + _tree_ops(3),
+                     "that continues a quadratic (constant second differences): the count is a cubic, "
+                     "its third differences are the constant ones"),
+                    (lambda: _tree_ops(6, after_cse=True),
+                     "that is the count after cse; the question asks for the expression trees")))
+def _tree_ops_six_bars():
+    """Operation count (sympy.count_ops of the expression trees) of the n = 6 equations, predicted from n = 1..5."""
+    # The n = 6 equations derived by eq. (1) and counted (a couple of seconds);
+    # tests/test_exercises_07.py holds it against the cubic through n = 2..5.
+    return _tree_ops(6)
+
+
+_F07_PUSH = 1.0  # [N], the push of exercise 07.2
+
+
+@exercise("07.2", "number", unit="m/s^2", rtol=1e-6,
+          hint="at that instant the bar is upright and at rest: gravity has no moment about A and nothing is "
+               "centripetal. With H the horizontal force on the bar's foot: m1 a_G = H, "
+               "(m1 l1^2 / 12) gamma'' = H l1 / 2 about its centre, and the foot moves with the cart.",
+          mistakes=((lambda: _F07_PUSH / (_chain_bars(1).ma + _chain_bars(1).m[0]),
+                     "that carries the bar along rigidly: it is pinned at A and starts to turn, "
+                     "so it resists less than its whole mass"),
+                    (lambda: _F07_PUSH / _chain_bars(1).ma,
+                     "that is the cart alone: the bar's foot rides on the cart and pushes back"),
+                    (lambda: _F07_PUSH / (_chain_bars(1).ma + _chain_bars(1).m[0] / 3),
+                     "m1/3 treats the foot A as a fixed pivot (inertia m l^2/3 about it); A accelerates with the "
+                     "cart, so write Newton for the bar's centre and its turning about the centre")))
+def _cart_pole_push():
+    """The cart's acceleration x'' of the n = 1 chain (paper bar) upright at rest, the instant Fk = 1 N acts."""
+    from .chain import ChainLoads, chain_model
+
+    # The package's n = 1 model; tests/test_exercises_07.py holds it against the
+    # textbook cart-pole and the analytic Fk / (ma + m1/4).
+    m = chain_model(1)
+    return float(m.accelerations(0.0, m.upright(), _chain_bars(1), ChainLoads(Fk=_F07_PUSH))[0])
+
+
+_Q07_3 = (0.4, 0.3, 2.0, -1.0, 2.5, 0.7)  # any state: M[1, 1] does not depend on it
+
+
+@exercise("07.3", "number", unit="kg m^2", rtol=1e-6,
+          hint="with absolute angles, turning gamma1 alone turns bar 1 about A and carries the bars beyond "
+               "along without turning them: each is a point mass at bar 1's tip.",
+          mistakes=((lambda: _chain_bars(5).m[0] * _chain_bars(5).l[0] ** 2 / 3,
+                     "that is bar 1 alone: the four bars on its tip move with it, each like a point mass at "
+                     "distance l1 from A"),
+                    (lambda: (_chain_bars(5).m[0] / 3 + sum(_chain_bars(5).m[1:])) * _chain_bars(5).l[0] ** 2
+                     + sum(m * l ** 2 / 12 for m, l in zip(_chain_bars(5).m[1:], _chain_bars(5).l[1:])),
+                     "the bars beyond do not turn when gamma1 alone changes (absolute angles): drop their own "
+                     "m l^2 / 12, it belongs to their own diagonal entries"),
+                    (lambda: sum(_chain_bars(5).m) * sum(_chain_bars(5).l) ** 2 / 3,
+                     "that is the whole chain turning about A as one straight stick (relative angles): "
+                     "with absolute angles gamma1 turns bar 1 only")))
+def _first_bar_inertia_five_bars():
+    """The entry M[1, 1] (the gamma1 diagonal) of the five-bar chain's mass matrix (paper bars), at any state."""
+    from .chain import chain_model
+
+    # The generated n = 5 model; tests/test_exercises_07.py holds it against
+    # m1 l1^2 / 3 + (m2 + ... + m5) l1^2 at several states.
+    return float(chain_model(5).mass_matrix(np.array(_Q07_3), _chain_bars(5))[1, 1])
+
+
+@exercise("07.4", "integer",
+          hint="count the eigenvalues of A (linearized all upright, at rest) with a positive real part; "
+               "the spectrum is symmetric (+-lambda) and the free cart adds a double 0.",
+          mistakes=((lambda: 2 * 5, "that counts both halves of each pair +-lambda: the -lambda half decays"),
+                    (lambda: 5 + 2, "the cart's double eigenvalue 0 has real part 0, not positive"),
+                    (lambda: 2, "that is the double pendulum's count (notebook 06): each bar adds one way to fall")))
+def _unstable_five_bars():
+    """Number of eigenvalues with a positive real part of the five-bar chain (paper bars) linearized upright."""
+    from .chain import chain_model
+
+    # The generated Jacobians of the n = 5 model; tests/test_exercises_07.py holds
+    # the count against the hand-derived M0, K0 of notebook 07, section 5.1.
+    m = chain_model(5)
+    A, _ = m.linearize(_chain_bars(5), m.upright(x=1.0))
+    eig = np.linalg.eigvals(A)
+    return int(np.sum(eig.real > 1e-9 * np.abs(eig).max()))

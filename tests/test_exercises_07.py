@@ -1,0 +1,103 @@
+"""Exercises 07.1-07.4 (notebook 07, n bars on a cart): the registered expected
+values against independent sources, and wrong answers rejected."""
+import math
+
+import numpy as np
+import pytest
+
+from pendulum import exercises as ex
+from pendulum.chain import (ChainLoads, chain_model, expression_size, paper_bars,
+                            textbook_cart_pole_accelerations)
+
+
+def _check(capsys, id_, answer):
+    ok = ex.check(id_, answer)
+    return ok, capsys.readouterr().out
+
+
+def test_07_1_tree_count_continues_the_cubic(capsys):
+    # The counting argument of notebook 07 (section 2): the tree count is a cubic
+    # in n. The cubic through n = 2..5 (fitted here, not from the registry)
+    # predicts n = 6, which the registry derives and counts.
+    ns = [2, 3, 4, 5]
+    counts = [expression_size(n)[0] for n in ns]
+    cubic = np.polyval(np.polyfit(ns, counts, 3), 6)
+    expected = ex.expected("07.1")
+    assert expected == round(cubic) and abs(cubic - round(cubic)) < 1e-6
+    ok, out = _check(capsys, "07.1", expected + 1)
+    assert not ok and out.startswith("[07.1] not yet")
+    # A prediction from a quadratic law is a different number and is named as such.
+    ok, out = _check(capsys, "07.1", 3 * counts[3] - 3 * counts[2] + counts[1])
+    assert not ok and "quadratic" in out
+    # The unrounded fit is not a whole number: the student is told so.
+    ok, out = _check(capsys, "07.1", expected + 0.4)
+    assert not ok and "whole number" in out
+
+
+def test_07_2_push_on_the_upright_cart_pole(capsys):
+    p = paper_bars(1)
+    F = 1.0
+    # Textbook cart-pole (Barto et al. 1983, corrected by Florian 2007) at gamma = pi, at rest.
+    xdd, _ = textbook_cart_pole_accelerations(math.pi, 0.0, F, p.g, p.ma, p.m[0], p.l[0])
+    assert ex.expected("07.2") == pytest.approx(xdd, rel=1e-12)
+    # Analytic: a uniform rod pushed sideways at an end resists like a quarter of its mass.
+    assert ex.expected("07.2") == pytest.approx(F / (p.ma + p.m[0] / 4), rel=1e-12)
+    ok, out = _check(capsys, "07.2", F / (p.ma + p.m[0]))
+    assert not ok and "rigidly" in out
+    ok, out = _check(capsys, "07.2", -ex.expected("07.2"))
+    assert not ok and "sign" in out
+
+
+def test_07_2_gravity_does_not_enter_at_the_instant_of_the_push():
+    # Upright and at rest, gravity has no moment about A: x'' is the same for any g.
+    m = chain_model(1)
+    for g in (0.0, 1.0, 30.0):
+        acc = m.accelerations(0.0, m.upright(), paper_bars(1).replace(g=g), ChainLoads(Fk=1.0))
+        assert acc[0] == pytest.approx(ex.expected("07.2"), rel=1e-12)
+
+
+def test_07_3_first_diagonal_entry_is_state_independent(capsys):
+    p = paper_bars(5)
+    # Analytic (absolute angles): bar 1 about its end plus the bars beyond as point masses at its tip.
+    hand = p.m[0] * p.l[0] ** 2 / 3 + sum(p.m[1:]) * p.l[0] ** 2
+    assert ex.expected("07.3") == pytest.approx(hand, rel=1e-12)
+    rng = np.random.default_rng(3)
+    m = chain_model(5)
+    for _ in range(5):
+        q = np.concatenate([rng.uniform(-2, 2, 1), rng.uniform(-7, 7, 5)])
+        assert m.mass_matrix(q, p)[1, 1] == pytest.approx(hand, rel=1e-12)
+    for wrong, word in ((p.m[0] * p.l[0] ** 2 / 3, "bar 1 alone"), (sum(p.m) * sum(p.l) ** 2 / 3, "straight stick")):
+        ok, out = _check(capsys, "07.3", wrong)
+        assert not ok and word in out
+
+
+def _hand_upright_linearization(p):
+    """A of the uniform-bar chain at upright rest from notebook 07's formulas (section 5.1)."""
+    n, m, l = p.n, np.array(p.m), np.array(p.l)
+    beyond = np.array([m[j + 1:].sum() for j in range(n)])
+    M0 = np.zeros((n + 1, n + 1))
+    M0[0, 0] = p.ma + m.sum()
+    for j in range(n):
+        M0[0, j + 1] = M0[j + 1, 0] = -l[j] * (m[j] / 2 + beyond[j])
+        M0[j + 1, j + 1] = l[j] ** 2 * (m[j] / 3 + beyond[j])
+        for k in range(j + 1, n):
+            M0[j + 1, k + 1] = M0[k + 1, j + 1] = l[j] * l[k] * (m[k] / 2 + beyond[k])
+    K0 = np.diag([0.0, *(-p.g * l * (m / 2 + beyond))])
+    d = n + 1
+    return np.block([[np.zeros((d, d)), np.eye(d)], [-np.linalg.solve(M0, K0), np.zeros((d, d))]]), K0
+
+
+def test_07_4_one_unstable_mode_per_bar(capsys):
+    p = paper_bars(5)
+    A0, K0 = _hand_upright_linearization(p)
+    m = chain_model(5)
+    A, _ = m.linearize(p, m.upright(x=1.0))
+    assert np.allclose(A, A0, rtol=1e-12, atol=1e-10)
+    # M0 is positive definite, so (Sylvester) M0^-1 K0 has as many negative eigenvalues
+    # as K0 has negative entries: lambda^2 > 0, one real pair +-lambda per bar.
+    assert np.sum(np.diag(K0) < 0) == 5
+    assert np.sum(np.linalg.eigvals(A0).real > 1e-9) == 5
+    assert ex.expected("07.4") == 5
+    for wrong in (10, 7, 2, 4):
+        ok, out = _check(capsys, "07.4", wrong)
+        assert not ok and out.startswith("[07.4] not yet")
