@@ -133,8 +133,10 @@ def free_motion_explorer(params=PAPER, t_end=10.0):
     sliders = {
         "b1": _float_slider(d["b1"], 0.0, 5.0, 0.1, "b1 [N m s/rad]"),
         "b2": _float_slider(d["b2"], 0.0, 5.0, 0.1, "b2 [N m s/rad]"),
-        "gamma1": _float_slider(d["gamma1"], -math.pi, math.pi, 0.05, "gamma1(0) [rad]"),
-        "gamma2": _float_slider(d["gamma2"], -math.pi, math.pi, 0.05, "gamma2(0) [rad]"),
+        # Steps of 3 degrees from -pi: pi/2 and 0 (the defaults people try) lie on the grid,
+        # so the live widget starts exactly where the static figure does.
+        "gamma1": _float_slider(d["gamma1"], -math.pi, math.pi, math.pi / 60, "gamma1(0) [rad]"),
+        "gamma2": _float_slider(d["gamma2"], -math.pi, math.pi, math.pi / 60, "gamma2(0) [rad]"),
     }
     return _explorer(free_motion_figure, sliders, {"t_end": t_end, "params": params})
 
