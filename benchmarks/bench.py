@@ -86,16 +86,19 @@ def main():
     here = os.path.dirname(os.path.abspath(__file__))
     naive_build = (f"import sys; sys.path.insert(0, {here!r}); import numpy as np, bench, pendulum as pd\n"
                    "bench.naive_rhs()(0.0, np.zeros(6), pd.PAPER.as_tuple(), pd.Loads().as_tuple())")
+    # Without the shipped source and with an empty cache, the model is derived and generated.
+    no_shipped = ("import pathlib, pendulum.model as m; m.SHIPPED = pathlib.Path('/nonexistent')\n"
+                  + first_use)
     with tempfile.TemporaryDirectory() as cache:
         env = dict(os.environ, PENDULUM_CACHE=cache)
-        cold = min(in_subprocess(first_use, env) for _ in range(1))
-        warm = min(in_subprocess(first_use, env) for _ in range(3))
         base = min(in_subprocess("pass", env) for _ in range(3))
+        derive = min(in_subprocess(no_shipped, dict(env, PENDULUM_CACHE=tempfile.mkdtemp())) for _ in range(2))
+        shipped = min(in_subprocess(first_use, env) for _ in range(3))
         naive_t = min(in_subprocess(naive_build, env) for _ in range(2))
     print("\nimport pendulum + build the model + first rhs call (s, Python start-up subtracted)")
-    print(f"  naive: import SymPy, derive, lambdify: {naive_t - base:6.3f}")
-    print(f"  cold cache (derive and generate)     : {cold - base:6.3f}")
-    print(f"  warm cache (read generated source)   : {warm - base:6.3f}   ({(naive_t - base) / (warm - base):4.1f}x faster than naive)")
+    print(f"  naive: import SymPy, derive, lambdify  : {naive_t - base:6.3f}")
+    print(f"  nothing shipped or cached (derive, generate): {derive - base:6.3f}")
+    print(f"  fresh install (shipped generated source): {shipped - base:6.3f}   ({(naive_t - base) / (shipped - base):4.1f}x faster than naive)")
 
 
 if __name__ == "__main__":
