@@ -342,7 +342,7 @@ _TEMPLATE = r"""
 {%- block jupyter_widgets -%}{%- endblock jupyter_widgets -%}
 {%- block html_head_js_mermaidjs -%}{%- endblock html_head_js_mermaidjs -%}
 {%- block html_head_js_mathjax -%}
-{%- if resources.pendulum.mathjax_url -%}{{ mathjax(resources.pendulum.mathjax_url) }}{%- endif -%}
+{%- if resources.pendulum.mathjax_url -%}{{ resources.pendulum.mathjax_fonts }}{{ mathjax(resources.pendulum.mathjax_url) }}{%- endif -%}
 {%- endblock html_head_js_mathjax -%}
 {%- block extra_css -%}<style type="text/css">{{ resources.pendulum.css }}</style>{%- endblock extra_css -%}
 {%- block body_header -%}
@@ -368,6 +368,14 @@ _TEMPLATE_NAME = "pendulum_site.html.j2"
 
 
 _LOCAL_MATHJAX = "mathjax/MathJax.js?config=TeX-AMS-MML_HTMLorMML-full,Safe"
+# jupyter-server-mathjax ships only the STIX-Web fonts; MathJax's default (TeX web
+# fonts) then fails on some glyphs (a prime: "[Math Processing Error]"), so say so.
+_STIX_FONTS = ('<script type="text/x-mathjax-config">MathJax.Hub.Config({"HTML-CSS": '
+               '{availableFonts: [], preferredFont: null, webFont: "STIX-Web", imageFont: null}});</script>')
+
+
+def _mathjax_fonts(url):
+    return _STIX_FONTS if url == _LOCAL_MATHJAX else ""
 
 
 def _local_mathjax_source():
@@ -424,7 +432,7 @@ def _index_html(pages, mathjax_url):
         f'<li><a href="{esc(p["file"])}">{esc(p["title"])}</a>'
         + (f'<p>{esc(p["summary"])}</p>' if p["summary"] else "") + "</li>"
         for p in pages)
-    script = ("<script type=\"text/x-mathjax-config\">MathJax.Hub.Config({tex2jax: "
+    script = (_mathjax_fonts(mathjax_url) + "<script type=\"text/x-mathjax-config\">MathJax.Hub.Config({tex2jax: "
               "{inlineMath: [['$','$'], ['\\\\(','\\\\)']], processEscapes: true}});</script>\n"
               f'<script src="{esc(mathjax_url)}"></script>') if mathjax_url else ""
     return f"""<!DOCTYPE html>
@@ -524,7 +532,8 @@ def build_site(source=DEFAULT_SOURCE, out=DEFAULT_SITE, *, execute=False, mathja
         nb = _offline_outputs(copy.deepcopy(nb))
         nb.metadata["title"] = page["title"]
         resources = {"metadata": {"path": str(page["source"].parent), "name": page["source"].stem},
-                     "pendulum": {"mathjax_url": mathjax_url, "css": _CSS,
+                     "pendulum": {"mathjax_url": mathjax_url, "mathjax_fonts": _mathjax_fonts(mathjax_url),
+                                  "css": _CSS,
                                   "nav_top": _nav(pages, k, "top"), "nav_bottom": _nav(pages, k, "bottom")}}
         try:
             body, _ = exporter.from_notebook_node(nb, resources=resources)

@@ -289,3 +289,16 @@ def test_new_exercise_validates():
         course.new_exercise("42.1", "?", "answer_42_1 = 1")
     with pytest.raises(ValueError, match="must assign answer_00_1"):
         course.new_exercise("00.1", "?", "x = 5")
+
+
+def test_local_mathjax_pages_select_the_shipped_fonts(tmp_path):
+    # jupyter-server-mathjax ships only STIX-Web; without selecting it MathJax fails
+    # on primes ("[Math Processing Error]", seen in headless Chromium).
+    pytest.importorskip("jupyter_server_mathjax")
+    _series(tmp_path / "notebooks")
+    course.build_site(tmp_path / "notebooks", tmp_path / "site", log=None)
+    fonts = tmp_path / "site" / "mathjax" / "fonts" / "HTML-CSS"
+    assert sorted(p.name for p in fonts.iterdir()) == ["STIX-Web"]
+    for page in ["index.html", "02-lqr.html"]:
+        text = (tmp_path / "site" / page).read_text()
+        assert text.index('webFont: "STIX-Web"') < text.index("mathjax/MathJax.js")
