@@ -220,17 +220,23 @@ def make_handout(source=DEFAULT_SOURCE, out=DEFAULT_HANDOUT, *, execute=True, ti
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     _copy_support_files(source, out)
-    written = []
+    # Write every stripped notebook before executing any: a notebook may look at
+    # its siblings (02 checks that the notebooks its errata rows name exist).
+    handouts = []
     for path in paths:
-        start = time.perf_counter()
         nb, removed = strip_solutions(_read(path))
         target = out / path.name
+        nbformat.write(nb, str(target))
+        handouts.append((path, target, nb, removed))
+    written = []
+    for path, target, nb, removed in handouts:
+        start = time.perf_counter()
         if execute:
             try:
                 execute_notebook(nb, out, timeout=timeout, kernel_name=kernel_name)
             except CourseError as exc:
                 raise CourseError(f"{path.name}: the handout copy does not run without its solutions:\n{exc}") from None
-        nbformat.write(nb, str(target))
+            nbformat.write(nb, str(target))
         written.append(target)
         if log:
             log(f"{target}: {removed} solution cell(s) removed"
