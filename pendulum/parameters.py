@@ -5,7 +5,6 @@ import math
 import numbers
 from dataclasses import dataclass, fields
 
-import numpy as np
 
 __all__ = ["Parameters", "PAPER", "Loads", "check_finite_number"]
 
