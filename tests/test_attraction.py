@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from scipy.linalg import expm
 
 import pendulum as pd
 from pendulum import attraction, lqr
@@ -121,7 +122,17 @@ def test_attraction_map_layout():
     assert np.allclose(y0[0] - XD[0], rows[:, None] + 0 * cols)
     assert np.allclose(y0[2] - XD[2], cols[None, :] + 0 * rows[:, None])
     assert np.allclose(y0[[1, 3, 4, 5]], XD[[1, 3, 4, 5], None, None])
-    assert 0.0 <= m.converged_fraction <= 1.0
+    # The verdicts against another method, linear theory: max |expm((A - BK) t_end) dy0|
+    # per start. Every prediction is 0 (Xd itself) or at least 10 times tol = 1e-2, so
+    # no verdict is borderline, and the fraction is checked against an independent count.
+    pred = np.abs(expm(lqr.closed_loop_matrix(K) * 1.0) @ (m.basin.y0 - XD[:, None])).max(axis=0)
+    assert np.all((pred == 0) | (pred > 10 * 1e-2))
+    assert np.array_equal(m.basin.converged, pred < 1e-2)
+    assert m.converged_fraction == pytest.approx(np.mean(pred < 1e-2))
+    # A pure cart offset stays in the linear regime: same final error to the batch's tolerance.
+    x_only = np.flatnonzero((m.basin.y0[2] == XD[2]) & (m.basin.y0[0] != XD[0]))
+    assert x_only.size == 2
+    assert m.basin.final_error[x_only] == pytest.approx(pred[x_only], rel=1e-5)
 
 
 @settings(max_examples=20)

@@ -150,6 +150,10 @@ def test_chain_model_rejects_bad_n(bad):
 
 
 def test_n2_is_the_package_model_symbolically_and_numerically():
+    # A wiring check, not a physics one: chain_model(2) must hand out the very
+    # equations and generated model the rest of the package uses (chain.py's
+    # promise). Their correctness is checked against Kane's method below and in
+    # test_derivations.py; the parameter and load packing by the next test.
     m = chain_model(2)
     M, f = m.equations
     M0, f0 = equations_of_motion(2)

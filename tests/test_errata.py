@@ -104,7 +104,9 @@ def test_g_scales_the_open_loop_poles_by_its_square_root():
     nonzero = np.abs(ev_std) > 1e-6
     ratio = ev_paper[nonzero] / ev_std[nonzero]
     np.testing.assert_allclose(ratio, math.sqrt(9.98 / 9.81), rtol=1e-9)
-    assert round(100 * (math.sqrt(9.98 / 9.81) - 1), 1) == 0.9
+    # The row states the percentage; it must be the one the poles show.
+    shift = 100 * (np.abs(ratio).mean() - 1)
+    assert f"= {shift:.1f} %" in erratum("g").consequence
 
 
 # -- eqs. 12-13 ----------------------------------------------------------------

@@ -77,8 +77,19 @@ def test_registered_values_against_independent_sources():
     assert ex.expected("02.1") == pytest.approx(np.array(M), abs=1e-12)
     # 03.1: CM1 at the rail's height, CM2 l2/2 below it: E = V = -m2 g l2 / 2.
     assert ex.expected("03.1") == pytest.approx(-p.m2 * p.g * p.l2 / 2, rel=1e-12)
-    # 04.1: Newton for the total mass.
-    assert ex.expected("04.1") == pytest.approx(10.0 / (p.ma + p.m1 + p.m2), rel=1e-12)
+    # 04.1: Newton for the total mass holds at every instant for the mass centre, so the
+    # model's accelerations at eq. (22)'s start (at rest: no centripetal terms) under the
+    # all-parameters loads must give a_G = Fex / (ma + m1 + m2) (the registry's formula is
+    # the same law written for the settled motion; tests/test_exercises_03_04.py checks it
+    # at the end of the simulated run).
+    P4 = p.replace(b1=5, b2=5, k1=40, k2=20)
+    L4 = pd.Loads(M1=-15, M2=15, Me=15, Fex=10, Fey=-30)
+    y = np.array([1.0, math.pi, math.pi, 0.0, 0.0, 0.0])
+    xdd, g1dd, g2dd = pd.rhs(0.0, y, P4, L4)[3:]
+    a_G = (p.ma * xdd + p.m1 * (xdd + p.l1 / 2 * math.cos(y[1]) * g1dd)
+           + p.m2 * (xdd + p.l1 * math.cos(y[1]) * g1dd + p.l2 / 2 * math.cos(y[2]) * g2dd)) / (p.ma + p.m1 + p.m2)
+    assert abs(g1dd) > 1 and abs(g2dd) > 1  # the bars do move: the check is not trivial
+    assert ex.expected("04.1") == pytest.approx(a_G, rel=1e-10)
     # 05.1: statics by hand: bar 2 about B, both bars about A (bar i receives -M_i).
     M2 = -p.m2 * p.g * p.l2 / 2
     M1 = -(p.m1 * p.g * p.l1 / 2 + p.m2 * p.g * (p.l1 + p.l2 / 2))

@@ -110,7 +110,7 @@ def test_04_3_by_simulation_and_small_angle_statics():
     assert ex.expected("04.3") == "ahead"
     # The simulation from eq. (22) with the motors off ends with E ahead of the cart.
     sol = pd.simulate(Y0_04, (0, 30.0), PARAMS04, loads)
-    assert _tip_ahead(sol.y[:3, -1], PARAMS04) > 0.1
+    assert _tip_ahead(sol.y[:3, -1], PARAMS04) > 0
     assert np.abs(sol.y[4:, -1]).max() < 1e-6
     # Small-angle statics by hand about hanging, in the cart's frame (a = Fex / M):
     # generalized forces of Fex at E and of -m_i a at the mass centres, and the
@@ -123,6 +123,9 @@ def test_04_3_by_simulation_and_small_angle_statics():
     gamma = np.linalg.solve(K, f)
     assert np.all(gamma > 0)
     assert gamma == pytest.approx(sol.y[1:3, -1], rel=0.05)   # linear vs. nonlinear statics
+    # ... and so is how far E settles ahead of the cart: l1 sin g1 + l2 sin g2.
+    ahead = p.l1 * math.sin(gamma[0]) + p.l2 * math.sin(gamma[1])
+    assert _tip_ahead(sol.y[:3, -1], PARAMS04) == pytest.approx(ahead, rel=0.05)
 
 
 def test_04_3_mistake_message_is_true(capsys):

@@ -87,7 +87,10 @@ def test_motor2_wrong_answers_are_rejected(capsys):
     assert ok is False and "keep the sin(gamma2)" in out
     ok, out = _check(capsys, "05.3", math.sqrt(P.g * math.sin(math.pi / 4) / P.l2))
     assert ok is False and "not l2" in out
-    # Read off the explorer's 0.1 rad/s steps: not three significant figures.
+    # omega* = sqrt(g sin(pi/4) / R) = sqrt(9.98 * 0.70711 / 0.5) = 3.7569 rad/s (Table 1's g,
+    # the paper's R = 0.5 m). Read off the explorer's 0.1 rad/s steps, 3.8 is 1.1 % off,
+    # outside the exercise's rtol = 1e-3; 3.757 is within 1e-4 of it.
+    assert math.sqrt(9.98 * math.sin(math.pi / 4) / 0.5) == pytest.approx(3.7569, abs=1e-4)
     ok, out = _check(capsys, "05.3", 3.8)
     assert ok is False and "too large" in out
     ok, out = _check(capsys, "05.3", 3.757)

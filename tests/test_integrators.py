@@ -47,8 +47,8 @@ def test_scipy_defaults_lose_the_energy_and_the_package_default_keeps_it():
     # percents of it over 20 s; the package default keeps it below 1e-8.
     loose, ours = wp.work_precision(settings=[wp.Setting("RK45", 1e-3, 1e-6),
                                               wp.Setting(DEFAULT_METHOD, DEFAULT_RTOL, DEFAULT_ATOL)])
-    assert loose.drift > 1e-2
-    assert ours.drift < 1e-8
+    assert loose.drift > 10 * 1e-3   # ten times its rtol: a step tolerance does not bound the global error
+    assert ours.drift < 1e-8          # simulation.py: "near 1e-9 of the motion's energy" at the default
     assert ours.final_drift <= ours.drift
 
 

@@ -158,7 +158,8 @@ def test_feedback_sign_follows_the_geometry():
     y = XD + np.array([0, 0.01, 0, 0, 0, 0])
     assert lqr.feedback_force(lqr.lqr_gain(), y) < 0
     assert lqr.feedback_force(lqr.PAPER_K, y) < 0
-    # The cart right of its target is pushed back to the left.
+    # The cart right of its target is pushed back to the left: with Q = I, R = 1 the
+    # Riccati structure gives |K_x| = sqrt(Q_xx / R) = 1 (see above), so -1 N for 1 m.
     assert lqr.feedback_force(lqr.lqr_gain(), XD + np.array([1.0, 0, 0, 0, 0, 0])) == pytest.approx(-1.0)
 
 

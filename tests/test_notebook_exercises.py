@@ -56,6 +56,7 @@ def _write(folder, cells):
 
 
 def test_the_series_check_can_fail(tmp_path):
+    # -m2 g l2 / 2 with Table 1 (exercise 03.1); the stored output below stands in for running it.
     good = course.new_exercise("03.1", "Energy?", "answer_03_1 = -9.98")
     good[-1].outputs = [nbformat.v4.new_output("stream", name="stdout", text="[03.1] correct.\n")]
     _write(tmp_path / "ok", good)

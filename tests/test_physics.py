@@ -17,13 +17,20 @@ def test_free_motion_conserves_energy():
 
 
 def test_default_tolerances_are_honest():
-    # SciPy's RK45 defaults lose the energy (more than 100 % here); ours do not.
+    # SciPy's RK45 defaults lose the energy; ours do not. The drift is measured
+    # against the energy above rest (hanging still), which does not depend on
+    # where the zero of height is.
     y0 = [0.0, 2.0, 1.0, 0.0, 0.0, 0.0]
     loose = pd.simulate(y0, (0, 20), method="RK45", rtol=1e-3, atol=1e-6)
     ours = pd.simulate(y0, (0, 20))
     E0 = pd.energy(np.array(y0))
-    assert np.max(np.abs(pd.energy(loose.y) - E0)) / abs(E0) > 1.0
-    assert np.max(np.abs(pd.energy(ours.y) - E0)) / abs(E0) < 1e-7
+    scale = E0 - pd.energy(np.zeros(6))
+    drift = lambda sol: np.max(np.abs(pd.energy(sol.y) - E0)) / scale
+    # rtol = 1e-3 bounds each step's local error, not the global one: over 20 s
+    # the energy error grows past ten times the requested tolerance ...
+    assert drift(loose) > 10 * 1e-3
+    # ... while the package default stays within the issue's bound of 1e-7.
+    assert drift(ours) < 1e-7
 
 
 def _all_parameters():
@@ -76,7 +83,10 @@ def test_stability_of_equilibria():
     assert np.max(np.linalg.eigvals(A).real) < 1e-9          # hanging: marginally stable
     A, _ = pd.linearize(pd.PAPER, pd.UPRIGHT)
     eig = np.linalg.eigvals(A)
-    assert np.max(eig.real) > 1.0                              # upright: unstable
+    # Upright: unstable. The largest lambda^2 of -K v = lambda^2 M v is at least the
+    # Rayleigh quotient of v = e_gamma2: g m2 (l2/2) / (m2 l2^2 / 3) = 3 g / (2 l2).
+    p = pd.PAPER
+    assert np.max(eig.real) >= np.sqrt(1.5 * p.g / p.l2) - 1e-9
     # Without dampers the linearisation is Hamiltonian: eigenvalues in +- pairs.
     assert np.allclose(np.sort(eig.real), np.sort(-eig.real), atol=1e-9)
 
@@ -103,6 +113,10 @@ def test_inverse_dynamics_batch_and_static_hold():
     zero = np.zeros((3, 2))
     out = pd.inverse_dynamics(q, zero, zero, p)
     np.testing.assert_allclose(out[2], -p.m2 * p.g * p.l2 / 2, rtol=1e-12)
+    # Joint 1 holds both bars about A: bar 1 hangs (no moment), bar 2's weight acts
+    # l2/2 beside A, and the bars receive -M1, so M1 = -m2 g l2/2 as well.
+    np.testing.assert_allclose(out[1], -p.m2 * p.g * p.l2 / 2, rtol=1e-12)
+    # No horizontal force is needed to hold a static pose.
     np.testing.assert_allclose(out[0], 0, atol=1e-12)
 
 

@@ -161,9 +161,23 @@ def test_random_force():
 
 
 def test_disturbance_composes_with_loads():
+    # A random tip force added to the controller's loads acts on the plant as a force at E:
+    # its generalized force is E's partial velocity along x times the force, by hand
+    # dE_x/dq = (1, l1 cos g1, l2 cos g2) (Table 2 carried to the tip), so the accelerations
+    # change by M^-1 of that, while the controller (a function of t and y) is unchanged.
     traj = CircleTrajectory(SIMULATION_1)
-    loads = dataclasses.replace(tr.ComputedTorque(traj).loads(), Fex=tr.random_force(1, 0.1))
-    assert callable(loads.Fex)
+    base = tr.ComputedTorque(traj).loads()
+    push = tr.random_force(1, 0.1)
+    loads = dataclasses.replace(base, Fex=push)
+    t = 1.3
+    y = traj.state(t) + np.r_[0.01, -0.02, 0.03, 0.0, 0.1, 0.0]
+    f = push(t, y)
+    assert f != 0.0
+    q = y[:3]
+    dEx = np.array([1.0, P.l1 * math.cos(q[1]), P.l2 * math.cos(q[2])])
+    expected = np.linalg.solve(pd.mass_matrix(q, P), dEx * f)
+    change = pd.rhs(t, y, P, loads)[3:] - pd.rhs(t, y, P, base)[3:]
+    np.testing.assert_allclose(change, expected, rtol=1e-9, atol=1e-12)
 
 
 @pytest.mark.parametrize("call, field", [
@@ -178,5 +192,6 @@ def test_disturbance_composes_with_loads():
     (lambda tj: tr.random_force(0, rms=1, n_modes=0), "n_modes"),
 ])
 def test_bad_input(call, field):
-    with pytest.raises(ValueError, match=field):
+    # The message starts with the field's name (a bare substring such as "R" would match almost anything).
+    with pytest.raises(ValueError, match=rf"^{field} must"):
         call(CircleTrajectory(SIMULATION_1))

@@ -21,11 +21,19 @@ def test_effector_and_joint_on_their_circles(gamma2, omega, radius, c1):
     # B must be on the circle about (C1, 0) and E on the same circle shifted by
     # l2 (sin g2, -cos g2), both of radius R.
     traj = CircleTrajectory(gamma2, omega=omega, radius=radius, c1=c1)
-    res = traj.check(np.linspace(0, 2 * traj.period, 101))
-    assert res["joint_radius"] < 1e-12
-    assert res["effector_radius"] < 1e-12
-    assert res["effector_point"] < 1e-12
-    assert res["gamma2"] < 1e-12
+    t = np.linspace(0, 2 * traj.period, 101)
+    pts = pd.positions(traj(t)[0])
+    B, E = pts["P1"], pts["P2"]
+    l2 = pd.PAPER.l2
+    # The geometry computed here, from the positions alone (not through traj.check):
+    centre_E = np.array([c1 + l2 * math.sin(gamma2), -l2 * math.cos(gamma2)])
+    np.testing.assert_allclose(np.hypot(B[0] - c1, B[1]), radius, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(np.hypot(*(E - centre_E[:, None])), radius, rtol=0, atol=1e-12)
+    bar2 = np.arctan2(E[0] - B[0], -(E[1] - B[1]))  # E - B = l2 (sin g2, -cos g2)
+    np.testing.assert_allclose(np.angle(np.exp(1j * (bar2 - gamma2))), 0, atol=1e-12)
+    # ... and the package's own check reports the same (small) departures.
+    res = traj.check(t)
+    assert max(res.values()) < 1e-12
 
 
 def test_paper_centres_follow_from_eq23():
@@ -115,7 +123,8 @@ def test_expressions_are_eq23():
     ({"gamma2": 1.0, "params": (1, 2)}, "params"),
 ])
 def test_bad_input(kwargs, field):
-    with pytest.raises(ValueError, match=field):
+    # The message starts with the field's name (a bare substring such as "R" would match almost anything).
+    with pytest.raises(ValueError, match=rf"^{field} must"):
         CircleTrajectory(**kwargs)
 
 

@@ -64,7 +64,15 @@ def test_free_motion_figure_energy():
     plt.close(fig)
     fig = widgets.free_motion_figure(t_end=3.0, samples=61)
     E = [float(v) for v in re.findall(r"E = (-?\d+\.\d+) J at t = 0, (-?\d+\.\d+) J", _title(fig))[0]]
-    assert E[1] < E[0] - 1.0
+    # The fall is the dampers' work, by another route: their power integrated along the
+    # same motion (pendulum.energy_balance), with the default b1 = b2 = 0.7.
+    from pendulum.energy_balance import energy_balance
+
+    damped = pd.PAPER.replace(b1=0.7, b2=0.7)
+    sol = pd.simulate([0, math.pi / 2, math.pi / 2, 0, 0, 0], (0, 3.0), damped, dense_output=True)
+    D = energy_balance(sol, damped).dissipated[-1]
+    assert D > 1.0  # the dampers have taken something: not the undamped case again
+    assert E[1] == pytest.approx(E[0] - D, abs=0.01)
     assert "-0.00" not in _title(fig)
     plt.close(fig)
 
@@ -109,5 +117,6 @@ def test_lqr_figure_verdicts():
     (lambda: widgets.lqr_figure(q_x=-1), "q_x"),
 ])
 def test_bad_values_raise_naming_the_field(call, field):
-    with pytest.raises(ValueError, match=field):
+    # The message starts with the field's name (a bare substring such as "R" would match almost anything).
+    with pytest.raises(ValueError, match=rf"^{field} must"):
         call()
