@@ -45,7 +45,7 @@ ERRATA = [
         equation="Table 1",
         printed="g = 9.98 m/s^2",
         derived="g = 9.81 m/s^2 (standard gravity; 9.98 is not a value of g anywhere on Earth)",
-        consequence="Likely a transposition typo. The package keeps 9.98 in pendulum.PAPER so results "
+        consequence="Likely a mistyped 9.81 (standard gravity 9.80665). The package keeps 9.98 in pendulum.PAPER so results "
                     "compare with the paper's; it changes the linearised poles by sqrt(9.98/9.81) - 1 = 0.9 %.",
         shown_in="00-the-system",
     ),

@@ -595,6 +595,8 @@ def _end_effector_position():
     """Position (x0, y0) of the end effector E at x = 0.5 m, gamma1 = pi/3, gamma2 = pi/2 (Table 1 lengths)."""
     import pendulum as pd
 
+    # The package's positions; tests/test_exercises.py holds them against the hand formula
+    # E = A + l1 (sin g1, -cos g1) + l2 (sin g2, -cos g2).
     return np.asarray(pd.positions(np.array(_Q01), pd.PAPER)["P2"], dtype=float)
 
 
@@ -624,6 +626,8 @@ def _mass_matrix_hanging():
     """The mass matrix M(q) of the paper's system hanging at rest (x = gamma1 = gamma2 = 0), entries in kg, kg m, kg m^2."""
     import pendulum as pd
 
+    # The generated model; tests/test_exercises.py holds it against M by hand from Table 2's
+    # partial velocities (rods about their ends, bar 2's mass at B).
     return np.asarray(pd.mass_matrix(np.zeros(3), pd.PAPER), dtype=float)
 
 
@@ -634,6 +638,8 @@ def _coupling_entry():
     """The entry M[1, 2] of the mass matrix (coupling gamma1 and gamma2), in the symbols m_2, l_1, l_2, gamma_1, gamma_2."""
     from .gibbs_appell import equations_of_motion
 
+    # Eq. (1)'s mass matrix; tests/test_exercises.py holds it against the hand form
+    # m2 (l1 cos g1, l1 sin g1) . (l2/2 cos g2, l2/2 sin g2) = m2 l1 l2 cos(g1 - g2) / 2.
     M, _ = equations_of_motion(2)
     return M[1, 2]
 
@@ -651,6 +657,8 @@ def _energy_at_rest():
     """Energy of the state at rest with bar 1 horizontal (gamma1 = pi/2) and bar 2 hanging (gamma2 = 0)."""
     import pendulum as pd
 
+    # The package's energy; tests/test_exercises*.py hold it against the hand value
+    # -m2 g l2 / 2 (T = 0, CM1 at the rail's height, CM2 l2/2 below it).
     return float(pd.energy(np.array(_Y03), pd.PAPER))
 
 
@@ -768,6 +776,8 @@ def _holding_torques():
     """Motor torques [M1, M2] that hold both bars horizontal (gamma1 = gamma2 = pi/2) at rest."""
     import pendulum as pd
 
+    # Inverse dynamics at rest; tests/test_exercises.py holds it against the statics by hand:
+    # M2 = -m2 g l2/2, M1 = -(m1 g l1/2 + m2 g (l1 + l2/2)).
     q = np.array([0.0, math.pi / 2, math.pi / 2])
     return np.asarray(pd.inverse_dynamics(q, np.zeros(3), np.zeros(3), pd.PAPER), dtype=float)[1:]
 
@@ -896,6 +906,8 @@ def _paper_k():
                "each bar that can fall adds one.")
 def _unstable_upright():
     """Number of unstable eigenvalues of the upright equilibrium without control."""
+    # tests/test_exercises.py holds it at 2 by the counting argument: one real pair +-lambda per bar
+    # (gravity's stiffness is negative in both angles upright), the free cart a double zero.
     A, _ = _upright_ab()
     return int(np.sum(np.linalg.eigvals(A).real > 1e-9))
 
@@ -904,6 +916,7 @@ def _unstable_upright():
           hint="stable means every eigenvalue of A - B K has a negative real part.")
 def _paper_gain_stabilises():
     """Does the paper's gain (eq. 24) with Fk = -K (y - Xd) make the upright equilibrium stable?"""
+    # tests/test_exercises.py confirms it on the nonlinear model: a perturbed upright start returns.
     A, B = _upright_ab()
     return bool(np.all(np.linalg.eigvals(A - B @ _paper_k()).real < 0))
 
@@ -914,6 +927,7 @@ def _paper_gain_stabilises():
                      "those are the eigenvalues of A + B K: the feedback is Fk = -K (y - Xd)"),))
 def _paper_closed_loop_poles():
     """The closed-loop poles with the paper's gain (eq. 24), in any order."""
+    # tests/test_exercises.py holds their sum and product against the trace and determinant of A - B K.
     A, B = _upright_ab()
     return np.linalg.eigvals(A - B @ _paper_k())
 
