@@ -15,6 +15,7 @@ dependencies:
   - nbconvert>=7
   - nbclient
   - nbformat
+  - jupyter-server-mathjax
   - pytest>=8
   - hypothesis>=6.100
   - nbval>=0.11
