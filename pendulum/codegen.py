@@ -18,9 +18,6 @@ __all__ = ["function_source", "ldl_solve_source"]
 class _Printer(PythonCodePrinter):
     """Prints ``sin(x)`` rather than ``math.sin(x)``; the namespace decides which."""
 
-    def _print_Function(self, expr):  # pragma: no cover - only for undefined functions
-        return super()._print_Function(expr)
-
     def _print_known_func(self, expr):
         name = type(expr).__name__
         return f"{name}({', '.join(self._print(a) for a in expr.args)})"

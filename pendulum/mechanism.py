@@ -183,8 +183,6 @@ def cart_chain(n: int = 2) -> Mechanism:
     t = me.dynamicsymbols._t
     names = ["x"] + [f"gamma_{i}" for i in range(1, n + 1)]
     q = list(me.dynamicsymbols(" ".join(names)))
-    if n == 0:  # pragma: no cover - guarded above
-        q = [q]
     qd = [qi.diff(t) for qi in q]
     qdd = [qi.diff(t, 2) for qi in q]
 
