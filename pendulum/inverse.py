@@ -15,7 +15,8 @@ def inverse_dynamics(q, qd, qdd, params=PAPER, model=None):
     Solves ``M(q) qdd = f(q, qd, loads)`` for the actuated loads, with the
     other loads (``Me, Fex, Fey``) zero and springs and dampers from
     ``params``. The loads enter ``f`` linearly, so the actuator map is found
-    exactly from ``f`` at unit loads, not typed by hand.
+    exactly from ``f`` at unit loads
+    (:meth:`~pendulum.model.NumericalModel.actuator_matrix`), not typed by hand.
 
     Parameters
     ----------
@@ -41,12 +42,5 @@ def inverse_dynamics(q, qd, qdd, params=PAPER, model=None):
     f0 = model.forcing(0.0, y, params, zero)
     M = model.mass_matrix(q, params)
     Mqdd = np.einsum("ij...,j...->i...", M, qdd)
-    # Column j: how actuator j enters f (the forcing is affine in the loads).
-    G = np.empty((d, d))
-    y_ref = np.zeros(2 * d)
-    f_ref = model.forcing(0.0, y_ref, params, zero)
-    for j in range(d):
-        unit = [0.0] * model.n_inputs
-        unit[j] = 1.0
-        G[:, j] = model.forcing(0.0, y_ref, params, tuple(unit)) - f_ref
+    G = model.actuator_matrix(params)
     return np.linalg.solve(G, Mqdd - f0)

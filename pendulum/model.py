@@ -323,6 +323,36 @@ class NumericalModel:
         B[d:] = np.linalg.solve(M, Bf)
         return A, B
 
+    def scalar_function(self, name):
+        """The generated function ``name`` (a key of :attr:`sources`) on Python floats.
+
+        Positional arguments as in its source (``q..., [qdot...,] [inputs...,] params...``);
+        for callers that evaluate one state at a time in a hot loop and check
+        their arguments once themselves.
+        """
+        if name not in self.sources:
+            raise ValueError(f"name must be one of {sorted(self.sources)}, got {name!r}")
+        return self._math[name]
+
+    def actuator_matrix(self, params):
+        """``G`` with ``f(q, qdot, loads) = f(q, qdot, 0) + G [Fk, M1, ..., Mn]``, shape ``(d, d)``.
+
+        The cart force and the joint motors enter ``f`` through partial
+        velocities that do not depend on the state (the cart's x and each
+        bar's angular rate), so ``G`` is a constant, found exactly from ``f``
+        at unit loads rather than typed by hand.
+        """
+        p = self._params(params)
+        forcing = self._math["forcing"]
+        zero = [0.0] * (2 * self.d)
+        f_ref = np.array(forcing(*zero, *(0.0,) * self.n_inputs, *p))
+        G = np.empty((self.d, self.d))
+        for j in range(self.d):
+            unit = [0.0] * self.n_inputs
+            unit[j] = 1.0
+            G[:, j] = np.array(forcing(*zero, *unit, *p)) - f_ref
+        return G
+
     def rhs_function(self, params, loads=None):
         """A fast ``f(t, y)`` for ``solve_ivp``: arguments checked once, here.
 

@@ -27,7 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .model import compile_source, numerical_model
+from .model import numerical_model
 from .parameters import PAPER, Loads, Parameters, check_finite_number
 
 __all__ = ["FeedForward", "ComputedTorque", "effector_error", "track", "Run", "divergence_time", "Divergence",
@@ -44,23 +44,17 @@ class _FastInverse:
     """``(Fk, M1, M2)`` giving accelerations ``qdd`` at ``(q, qd)``, on Python floats.
 
     ``M(q) qdd = f(q, qd, loads)`` and the loads enter ``f`` through a constant
-    actuator matrix ``G`` (found, as in :func:`pendulum.inverse_dynamics`, from
-    ``f`` at unit loads), so ``tau = G^-1 (M qdd - f(q, qd, 0))``.
+    actuator matrix ``G`` (the model's ``actuator_matrix``, also used by
+    :func:`pendulum.inverse_dynamics`), so ``tau = G^-1 (M qdd - f(q, qd, 0))``.
     """
 
     def __init__(self, params):
         model = numerical_model(2)
         self._p = _check_params(params).as_tuple()
-        self._mass = compile_source(model.sources["mass_matrix"], "mass_matrix", "math")
-        self._forcing = compile_source(model.sources["forcing"], "forcing", "math")
-        n_in = model.n_inputs
-        self._zero = (0.0,) * n_in
-        f_ref = np.array(self._forcing(*[0.0] * 6, *self._zero, *self._p))
-        G = np.empty((3, 3))
-        for j in range(3):
-            unit = [0.0] * n_in
-            unit[j] = 1.0
-            G[:, j] = np.array(self._forcing(*[0.0] * 6, *unit, *self._p)) - f_ref
+        self._mass = model.scalar_function("mass_matrix")
+        self._forcing = model.scalar_function("forcing")
+        self._zero = (0.0,) * model.n_inputs
+        G = model.actuator_matrix(params)
         self._Ginv = np.linalg.inv(G).tolist()
 
     def __call__(self, q, qd, qdd):

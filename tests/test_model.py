@@ -148,3 +148,23 @@ def test_shipped_sources_are_current():
         for _ in range(3):
             args = rng.uniform(0.2, 2.0, nargs)
             np.testing.assert_allclose(old(*args), fresh(*args), rtol=1e-12, atol=1e-12)
+
+
+@given(states, params_st)
+def test_actuator_matrix_is_the_state_independent_load_map(y, params):
+    # f is affine in the loads; for Fk, M1, M2 the map must be the same at every state
+    # (inverse dynamics and the tracking controller rely on it), and by the
+    # paper's signs it is [[1, 0, 0], [0, -1, 1], [0, 0, -1]] (bar 1 gets -M1 + M2, bar 2 -M2).
+    G = pd.numerical_model(2).actuator_matrix(params)
+    np.testing.assert_array_equal(G, [[1, 0, 0], [0, -1, 1], [0, 0, -1]])
+    f0 = pd.forcing(0.0, y, params)
+    for j, name in enumerate(["Fk", "M1", "M2"]):
+        col = pd.forcing(0.0, y, params, pd.Loads(**{name: 1.0})) - f0
+        np.testing.assert_allclose(col, G[:, j], atol=1e-9)
+
+
+def test_scalar_function_names():
+    m = pd.numerical_model(2)
+    assert m.scalar_function("mass_matrix")(0.0, 0.0, 0.0, *pd.PAPER.as_tuple())[0] == pytest.approx(5.0)
+    with pytest.raises(ValueError, match="name must be one of"):
+        m.scalar_function("nope")
