@@ -121,10 +121,10 @@ def _terms(gamma, params, loads, reading):
     return p, L, g1, g2, a, arm2
 
 
-def _check_gamma(gamma):
+def _check_gamma(gamma, name="gamma"):
     gamma = np.asarray(gamma, dtype=float)
     if gamma.shape != (2,) or not np.all(np.isfinite(gamma)):
-        raise ValueError(f"gamma must be two finite angles [gamma1, gamma2], got {gamma!r}")
+        raise ValueError(f"{name} must be two finite angles [gamma1, gamma2] in rad, got {gamma!r}")
     return gamma
 
 
@@ -294,15 +294,29 @@ def _distance(u, v, params):
     return max(abs(d1), abs(dphi))
 
 
-def equilibria(params=PAPER, loads=None, reading="derived", *, spacing=0.5):
-    """All relative equilibria of the bars in the cart's frame, lowest ``U`` first.
+def _window(box, centre, periodic):
+    """``(low, high)`` of one period about ``centre``, cut to the proven box ``[-box, box]``."""
+    if periodic:
+        return centre - math.pi, centre + math.pi
+    return max(-box, centre - math.pi), min(box, centre + math.pi)
+
+
+def equilibria(params=PAPER, loads=None, reading="derived", *, around=(0.0, 0.0), spacing=0.5):
+    """The relative equilibria of the bars in the cart's frame within one turn of
+    ``around``, lowest ``U`` first.
 
     Starts ``scipy.optimize.root`` (with the analytic Hessian as Jacobian) from
-    a grid over a box proven to contain every equilibrium (see
-    :func:`_search_box`), keeps the converged roots and merges duplicates.
-    Directions without a spring are periodic, so each root is reported once:
-    with ``gamma1`` in ``(-pi, pi]`` if ``k1 = 0``, with ``gamma2 - gamma1`` in
-    ``(-pi, pi]`` if ``k2 = 0``, with both angles in ``(-pi, pi]`` if both are 0.
+    a grid over the window ``|gamma1 - around[0]| <= pi``,
+    ``|(gamma2 - gamma1) - (around[1] - around[0])| <= pi``, cut to a box proven
+    to contain every equilibrium (see :func:`_search_box`), keeps the converged
+    roots and merges duplicates. The window is one period of the equations in
+    each direction, so the cost does not depend on the springs: with stiff
+    springs (the box fits in the window) the list is complete; with weak ones
+    there are further equilibria a turn or more away, found by moving ``around``
+    or, for the one a motion reaches, by :func:`settled`. Directions without a
+    spring are periodic, so each root is reported once: with ``gamma1`` in
+    ``(-pi, pi]`` if ``k1 = 0``, with ``gamma2 - gamma1`` in ``(-pi, pi]`` if
+    ``k2 = 0``, with both angles in ``(-pi, pi]`` if both are 0.
 
     Parameters
     ----------
@@ -311,6 +325,8 @@ def equilibria(params=PAPER, loads=None, reading="derived", *, spacing=0.5):
         Constant loads.
     reading : {"derived", "paper"}
         The moment of the tip force in eq. (21): as derived or as printed.
+    around : array_like, shape (2,), optional
+        ``[gamma1, gamma2]`` [rad] at the centre of the window; default hanging.
     spacing : float, optional
         Grid spacing of the starting points [rad], ``0 < spacing <= 1``.
 
@@ -322,16 +338,19 @@ def equilibria(params=PAPER, loads=None, reading="derived", *, spacing=0.5):
 
     _check_reading(reading)
     loads = _constant_loads(loads)
+    around = _check_gamma(around, "around")
     if isinstance(spacing, bool) or not isinstance(spacing, (int, float)) or not 0 < spacing <= 1:
         raise ValueError(f"spacing must be a number with 0 < spacing <= 1, got {spacing!r}")
     box1, boxphi = _search_box(params, loads, reading)
-    n1 = int(math.ceil(2 * box1 / spacing)) + 1
-    nphi = int(math.ceil(2 * boxphi / spacing)) + 1
+    lo1, hi1 = _window(box1, around[0], params.k1 == 0)
+    lophi, hiphi = _window(boxphi, around[1] - around[0], params.k2 == 0)
+    if lo1 > hi1 or lophi > hiphi:
+        return []
     found = []
     a = cart_acceleration(params, loads)
     const = (params, loads, a, 1.5 * params.l2 if reading == "paper" else params.l2)
-    for g1 in np.linspace(-box1, box1, n1):
-        for phi in np.linspace(-boxphi, boxphi, nphi):
+    for g1 in np.linspace(lo1, hi1, int(math.ceil((hi1 - lo1) / spacing)) + 1):
+        for phi in np.linspace(lophi, hiphi, int(math.ceil((hiphi - lophi) / spacing)) + 1):
             # The raw functions: a start where the Hessian is singular can send
             # the iteration to non-finite values, which just means no root here.
             sol = root(lambda g: _grad(g[0], g[1], *const), [g1, g1 + phi],
@@ -340,16 +359,70 @@ def equilibria(params=PAPER, loads=None, reading="derived", *, spacing=0.5):
                     or np.max(np.abs(_grad(sol.x[0], sol.x[1], *const))) > 1e-9):
                 continue
             gam = _reduce(np.array(sol.x, dtype=float), params)
+            # Newton may leave the window; such a root belongs to another turn.
+            if not (lo1 - 1e-9 <= gam[0] <= hi1 + 1e-9 and lophi - 1e-9 <= gam[1] - gam[0] <= hiphi + 1e-9):
+                continue
             if any(_distance(gam, e.gamma, params) < 1e-7 for e in found):
                 continue
-            eig = np.linalg.eigvalsh(hessian(gam, params, loads, reading))
-            found.append(Equilibrium(gam, a, potential(gam, params, loads, reading), eig))
+            found.append(_equilibrium(gam, params, loads, reading))
     return sorted(found, key=lambda e: e.U)
 
 
-def settled(params=PAPER, loads=None, reading="derived", near=None):
-    """The stable relative equilibrium: the one of lowest ``U``, or the stable one
-    nearest to ``near``.
+def _equilibrium(gamma, params, loads, reading):
+    eig = np.linalg.eigvalsh(hessian(gamma, params, loads, reading))
+    return Equilibrium(gamma, cart_acceleration(params, loads), potential(gamma, params, loads, reading), eig)
+
+
+def _descend(start, params, loads, reading):
+    """The minimum of ``U`` that steepest descent from ``start`` runs into, or None.
+
+    The flow ``dgamma/dtau = -grad U / s`` (``s`` a stiffness scale, so ``tau`` is
+    dimensionless) is integrated until the gradient is small, then Newton polishes
+    the root. Bounded: ``tau <= 1e4`` and a step budget, so constant torques that
+    nothing can hold (``U`` falls without bound) end in None, not in a hang.
+    """
+    from scipy.integrate import solve_ivp
+    from scipy.optimize import root
+
+    a = cart_acceleration(params, loads)
+    const = (params, loads, a, 1.5 * params.l2 if reading == "paper" else params.l2)
+    p = params
+    s = math.hypot(p.g, a) * (p.m1 + p.m2) * (p.l1 + p.l2) + p.k1 + p.k2
+
+    def flow(_, g):
+        return -_grad(g[0], g[1], *const) / s
+
+    def close(_, g):
+        return np.max(np.abs(_grad(g[0], g[1], *const))) / s - 1e-6
+    close.terminal = True
+
+    g = np.array(start, dtype=float)
+    if close(0.0, g) > 0:
+        run = solve_ivp(flow, (0.0, 1e4), g, method="LSODA", events=close, rtol=1e-8, atol=1e-10)
+        if run.status != 1:   # the flow never came close to a root
+            return None
+        g = run.y[:, -1]
+    sol = root(lambda v: _grad(v[0], v[1], *const), g, jac=lambda v: _hess(v[0], v[1], *const),
+               method="hybr", tol=1e-13)
+    # Judge by the residual, as equilibria() does: hybr reports "no progress"
+    # when it starts on the root.
+    x = np.array(sol.x, dtype=float)
+    if not (np.all(np.isfinite(x)) and np.max(np.abs(x - g)) <= 1e-2
+            and np.max(np.abs(_grad(x[0], x[1], *const))) <= 1e-9):
+        return None
+    return _equilibrium(x, params, loads, reading)
+
+
+def settled(params=PAPER, loads=None, reading="derived", start=None, *, lowest=False, near=None):
+    """The stable relative equilibrium the bars settle in.
+
+    By default, the one reached from ``start`` (the bars at rest there; default
+    hanging) by steepest descent of ``U``: a damped motion loses energy in the
+    cart's frame and ends at a minimum of ``U``, and for the loads of Figure 4b
+    it is the one the simulated motion reaches, for every ``k1`` from 40 down to 0
+    (``tests/test_equilibrium.py``). Unlike a search of all roots, its cost does
+    not depend on the springs. With ``lowest=True``, the stable equilibrium of
+    lowest ``U`` among :func:`equilibria` within one turn of ``start`` instead.
 
     Parameters
     ----------
@@ -358,25 +431,38 @@ def settled(params=PAPER, loads=None, reading="derived", near=None):
         Constant loads.
     reading : {"derived", "paper"}
         The moment of the tip force in eq. (21).
+    start : array_like, shape (2,), optional
+        Angles ``[gamma1, gamma2]`` [rad] the bars start from; default ``[0, 0]``.
+    lowest : bool, optional
+        Return the lowest-``U`` stable equilibrium near ``start`` instead.
     near : array_like, shape (2,), optional
-        Angles ``[gamma1, gamma2]`` to pick the nearest stable equilibrium to
-        (for example where a simulation ended); default: the lowest ``U``.
+        Former name of ``start``, still accepted.
 
     Returns
     -------
     Equilibrium
+        With the angles the motion reaches (not reduced to one turn).
 
     Raises
     ------
     ValueError
-        If there is no stable equilibrium (for example motor torques that
-        gravity and springs cannot hold).
+        If there is no stable equilibrium to settle in (for example motor
+        torques that gravity and springs cannot hold).
     """
-    stable = [e for e in equilibria(params, loads, reading) if e.stable]
-    if not stable:
-        raise ValueError("no stable equilibrium: the constant loads cannot be held "
-                         "by gravity and the springs")
-    if near is None:
-        return stable[0]
-    near = _check_gamma(near)
-    return min(stable, key=lambda e: float(np.max(np.abs(e.gamma - near))))
+    _check_reading(reading)
+    loads = _constant_loads(loads)
+    if near is not None:
+        if start is not None:
+            raise ValueError("give start or near (its former name), not both")
+        start = near
+    start = np.zeros(2) if start is None else _check_gamma(start, "start")
+    if lowest:
+        stable = [e for e in equilibria(params, loads, reading, around=start) if e.stable]
+        if stable:
+            return stable[0]
+    else:
+        e = _descend(start, params, loads, reading)
+        if e is not None and e.stable:
+            return e
+    raise ValueError("no stable equilibrium: the constant loads cannot be held "
+                     "by gravity and the springs" + ("" if lowest else " from this start"))

@@ -50,10 +50,14 @@ def test_springs_and_motors_without_gravity(k1, k2, M1, M2, Me):
     # k1 g1 = Me - M1 (torque balance of bar 2, then of both bars together).
     p = pd.PAPER.replace(g=0.0, k1=k1, k2=k2)
     loads = pd.Loads(M1=M1, M2=M2, Me=Me)
-    found = eqm.equilibria(p, loads)
-    assert len(found) == 1 and found[0].stable
     g1 = (Me - M1) / k1
-    np.testing.assert_allclose(found[0].gamma, [g1, g1 + (Me - M2) / k2], rtol=1e-10, atol=1e-10)
+    exact = [g1, g1 + (Me - M2) / k2]
+    # U is then a convex quadratic: one root, which descent from hanging must reach
+    # and a search of the turn around it must find alone.
+    np.testing.assert_allclose(eqm.settled(p, loads).gamma, exact, rtol=1e-10, atol=1e-10)
+    found = eqm.equilibria(p, loads, around=exact)
+    assert len(found) == 1 and found[0].stable
+    np.testing.assert_allclose(found[0].gamma, exact, rtol=1e-10, atol=1e-10)
 
 
 @settings(max_examples=40)
@@ -127,16 +131,46 @@ def test_paper_reading_differs_by_the_extra_couple():
     np.testing.assert_allclose(d, [0.0, -extra], atol=1e-12)
 
 
-def test_settled_picks_the_lowest_or_the_nearest_stable_equilibrium():
+def test_settled_picks_the_lowest_or_the_one_reached_from_a_start():
     # A spring weak enough to leave several minima: bar 1 hanging after one
     # turn about the joint strains it by k1 2 pi ~ 19 N m, less than the
     # g (m1/2 + m2) l1 ~ 30 N m gravity can hold, so g1 ~ +-2 pi are minima too.
     p = pd.PAPER.replace(k1=3.0, k2=0.0)
-    stable = [e for e in eqm.equilibria(p) if e.stable]
-    assert len(stable) > 1
-    assert eqm.settled(p).U == min(e.U for e in stable)
-    far = stable[-1]
-    assert eqm.settled(p, near=far.gamma + 0.01).gamma.tolist() == far.gamma.tolist()
+    turn = [e for e in eqm.equilibria(p, around=(2 * math.pi, 2 * math.pi)) if e.stable]
+    assert len(turn) == 1 and 5 < turn[0].gamma[0] < 2 * math.pi   # the spring pulls it back a little
+    # Hanging is the lowest U (U = -g (...) + 0 spring energy); a start near the
+    # turned minimum descends to that one, and so does `near`, its former name.
+    assert eqm.settled(p).gamma[0] == pytest.approx(0.0, abs=1e-12)
+    assert eqm.settled(p, lowest=True).gamma[0] == pytest.approx(0.0, abs=1e-12)
+    for kw in ({"start": turn[0].gamma + 0.3}, {"near": turn[0].gamma + 0.3}):
+        np.testing.assert_allclose(eqm.settled(p, **kw).gamma, turn[0].gamma, atol=1e-10)
+
+
+# Figure 4b's loads with k1 from the paper's 40 down to nothing: the number of
+# equilibria grows like 1/k1 (the old search grew its grid the same way and hung
+# at 1e-6), but the one the motion reaches does not move far.
+@pytest.mark.parametrize("k1", [40.0, 1.0, 0.1, 1e-6, 0.0])
+def test_settled_is_where_the_simulated_motion_ends(k1):
+    # Independent oracle: the equations of motion, integrated from eq. (22)'s
+    # state until the bars are at rest relative to the cart.
+    p = ALL_PARAMS.replace(k1=k1)
+    end = pd.simulate(np.array([1.0, math.pi, math.pi, 0, 0, 0]), (0, 150), p, ALL_LOADS,
+                      rtol=1e-9, atol=1e-9).y[:, -1]
+    assert np.abs(end[4:]).max() < 1e-6          # settled
+    e = eqm.settled(p, ALL_LOADS, start=(math.pi, math.pi))
+    assert e.stable
+    np.testing.assert_allclose(e.gamma, end[1:3], atol=1e-6)
+
+
+@pytest.mark.parametrize("k1", [1e-6, 1e-9])
+def test_equilibria_with_a_vanishing_spring_search_one_turn(k1):
+    # The old grid was 2 box / spacing wide with box ~ 1/k1 (a 3.9 TiB grid at
+    # 1e-9); now it is one period, so it returns, and every root is in the window.
+    p = ALL_PARAMS.replace(k1=k1)
+    found = eqm.equilibria(p, ALL_LOADS)
+    assert found and all(abs(e.gamma[0]) <= math.pi + 1e-9 for e in found)
+    for e in found:
+        assert np.abs(eqm.gradient(e.gamma, p, ALL_LOADS)).max() < 1e-9
 
 
 def test_bad_input():
@@ -148,8 +182,13 @@ def test_bad_input():
         eqm.potential([0.0, 1.0, 2.0])
     with pytest.raises(ValueError, match="spacing"):
         eqm.equilibria(spacing=0)
+    with pytest.raises(ValueError, match="start"):
+        eqm.settled(start=[0.0, float("nan")])
+    with pytest.raises(ValueError, match="around"):
+        eqm.equilibria(around=[0.0])
     # Motor torque beyond what gravity can hold, no springs: no equilibrium.
     p = pd.PAPER
     too_much = 1.1 * p.g * (p.m1 / 2 + p.m2) * p.l1
-    with pytest.raises(ValueError, match="no stable equilibrium"):
-        eqm.settled(p, pd.Loads(M1=too_much))
+    for lowest in (False, True):
+        with pytest.raises(ValueError, match="no stable equilibrium"):
+            eqm.settled(p, pd.Loads(M1=too_much), lowest=lowest)
