@@ -8,7 +8,7 @@ import SymPy); the numerical functions below are generated from it once.
 """
 from .dynamics import energy, forcing, mass_matrix, positions, power, rhs
 from .inverse import inverse_dynamics
-from .linearization import HANGING, UPRIGHT, linearize
+from .linearization import HANGING, UPRIGHT, NotAnEquilibriumWarning, linearize
 from .lqr import lqr_gain
 from .model import NumericalModel, numerical_model
 from .parameters import PAPER, Loads, Parameters
@@ -20,5 +20,5 @@ __all__ = [
     "Parameters", "PAPER", "Loads",
     "mass_matrix", "forcing", "rhs", "energy", "power", "positions",
     "simulate", "IntegrationError", "inverse_dynamics", "linearize",
-    "UPRIGHT", "HANGING", "numerical_model", "NumericalModel", "lqr_gain",
+    "UPRIGHT", "HANGING", "NotAnEquilibriumWarning", "numerical_model", "NumericalModel", "lqr_gain",
 ]

@@ -31,7 +31,7 @@ from functools import lru_cache
 import numpy as np
 
 from .model import NumericalModel, numerical_model
-from .parameters import PAPER, check_finite_number
+from .parameters import PAPER, check_finite_number, check_integer, check_load, check_parameter
 
 __all__ = [
     "ChainParameters", "ChainLoads", "ChainModel", "chain_model", "paper_bars",
@@ -41,9 +41,7 @@ __all__ = [
 
 
 def _check_n(n):
-    if not isinstance(n, int) or isinstance(n, bool) or n < 1:
-        raise ValueError(f"n (number of bars) must be an integer >= 1, got {n!r}")
-    return n
+    return check_integer("n (number of bars)", n, low=1)
 
 
 def _sequence(name, values):
@@ -53,6 +51,9 @@ def _sequence(name, values):
     return tuple(values)
 
 
+_KINDS = {"m": "mass", "l": "length", "k": "spring", "b": "damper"}
+
+
 @dataclass(frozen=True, init=False)
 class ChainParameters:
     """Parameters of a cart carrying ``n`` uniform bars (SI units).
@@ -60,21 +61,26 @@ class ChainParameters:
     Parameters
     ----------
     g : float
-        Gravity [m/s^2], ``>= 0``.
+        Gravity [m/s^2], in ``[0, 1e3]``.
     ma : float
-        Mass of the cart [kg], ``> 0``.
+        Mass of the cart [kg], in ``[1e-6, 1e6]``.
     m : sequence of float
-        Masses of bar 1 (at the cart) ... bar n [kg], each ``> 0``; its length is ``n``.
+        Masses of bar 1 (at the cart) ... bar n [kg], each in ``[1e-6, 1e6]``; its length is ``n``.
     l : sequence of float
-        Lengths of the bars [m], each ``> 0``; same length as ``m``.
+        Lengths of the bars [m], each in ``[1e-6, 1e6]``; same length as ``m``.
     k : sequence of float, optional
         Torsional spring constants of joints 1..n [N m/rad] (joint i joins
-        body i-1 and bar i, body 0 being the cart), each ``>= 0``; default 0.
+        body i-1 and bar i, body 0 being the cart), each in ``[0, 1e6]``; default 0.
     b : sequence of float, optional
-        Damping coefficients of joints 1..n [N m s/rad], each ``>= 0``; default 0.
+        Damping coefficients of joints 1..n [N m s/rad], each in ``[0, 1e6]``; default 0.
+
+    The ranges are :data:`pendulum.parameters.PARAMETER_RANGES`, as for
+    :class:`pendulum.Parameters`.
 
     Raises
     ------
+    TypeError
+        If a value is not a real number.
     ValueError
         Naming the field (``m2``, ``l3``, ...) and its allowed range.
     """
@@ -88,8 +94,8 @@ class ChainParameters:
 
     def __init__(self, g, ma, m, l, k=None, b=None):
         set_ = lambda name, value: object.__setattr__(self, name, value)
-        set_("g", check_finite_number("g", g, low=0))
-        set_("ma", check_finite_number("ma", ma, low=0, strict=True))
+        set_("g", check_parameter("g", g, "g"))
+        set_("ma", check_parameter("ma", ma, "mass"))
         m = _sequence("m", m)
         n = len(m)
         if n < 1:
@@ -100,9 +106,8 @@ class ChainParameters:
         for name, seq in values.items():
             if len(seq) != n:
                 raise ValueError(f"{name} must have one value per bar ({n}, as m), got {len(seq)}")
-            strict = name in ("m", "l")
-            set_(name, tuple(check_finite_number(f"{name}{i}", v, low=0, strict=strict)
-                             for i, v in enumerate(seq, start=1)))
+            kind = _KINDS[name]
+            set_(name, tuple(check_parameter(f"{name}{i}", v, kind) for i, v in enumerate(seq, start=1)))
         # Kept once: every right-hand-side call needs it.
         set_("_tuple", (self.g, self.ma, *self.m, *self.l, *self.k, *self.b))
 
@@ -168,8 +173,7 @@ def paper_bars(n):
     return ChainParameters.uniform(n, g=PAPER.g, ma=PAPER.ma, m=PAPER.m1, l=PAPER.l1)
 
 
-def _load(name, value):
-    return value if callable(value) else check_finite_number(name, value)
+_load = check_load
 
 
 @dataclass(frozen=True, init=False)
@@ -344,18 +348,20 @@ class ChainModel:
         return simulate(y0, t_span, self._params(params), self._loads(loads),
                         model=self.numerical, **options)
 
-    def linearize(self, params, y_eq, loads=None, inputs=("Fk",)):
+    def linearize(self, params, y_eq, loads=None, inputs=("Fk",), equilibrium="warn"):
         """:func:`pendulum.linearize` on this model: ``(A, B)`` about ``y_eq``.
 
-        ``inputs`` are names among ``Fk, M1..Mn, Me, Fex, Fey``.
+        ``inputs`` are names among ``Fk, M1..Mn, Me, Fex, Fey``; ``equilibrium``
+        as there (warn if ``y_eq`` is not an equilibrium).
         """
         from .linearization import linearize
 
         return linearize(self._params(params), y_eq, self._loads(loads), inputs=inputs,
-                         model=self.numerical)
+                         model=self.numerical, equilibrium=equilibrium)
 
 
-@lru_cache(maxsize=None)
+# typed: 3.0 and True must not hit the entries of 3 and 1 and skip the check.
+@lru_cache(maxsize=None, typed=True)
 def chain_model(n: int) -> ChainModel:
     """The model of a cart carrying ``n`` uniform bars (built once, then shared).
 
@@ -372,7 +378,10 @@ def chain_model(n: int) -> ChainModel:
         source cached on disk, keyed by a hash of the derivation's source
         files); its symbolic equations are derived on first access.
     """
-    return ChainModel(_check_n(n), numerical_model(n))
+    checked = _check_n(n)
+    if type(n) is not int:  # numpy.int64(3): the very model of 3, shared
+        return chain_model(checked)
+    return ChainModel(n, numerical_model(n))
 
 
 # -- the textbook cart-pole, an independent reference for n = 1 --------------

@@ -26,7 +26,7 @@ import numbers
 import numpy as np
 
 from .linearization import UPRIGHT, linearize
-from .parameters import PAPER, Loads, check_finite_number
+from .parameters import PAPER, Loads, check_choice, check_finite_number, check_state
 
 __all__ = ["PAPER_K", "PAPER_K_SOURCE", "Q_READINGS", "weight_matrix", "lqr_gain",
            "closed_loop_matrix", "closed_loop_poles", "feedback_force", "feedback_loads",
@@ -49,15 +49,22 @@ Q_READINGS = {
 
 
 def _y_eq(y_eq):
-    y = UPRIGHT if y_eq is None else y_eq
-    y = np.asarray(y, dtype=float)
-    if y.shape != (6,) or not np.all(np.isfinite(y)):
-        raise ValueError(f"y_eq must be 6 finite numbers [x, gamma1, gamma2, xdot, gamma1dot, "
-                         f"gamma2dot], got shape {y.shape}")
-    return y
+    return check_state("y_eq", UPRIGHT if y_eq is None else y_eq, 6, batch=False)
 
 
-def weight_matrix(reading="output", params=PAPER, y_eq=None):
+def _q_from_reading(reading, A, B):
+    if reading == "output":
+        return np.eye(6)
+    if reading == "positions":
+        C = np.hstack([np.eye(3), np.zeros((3, 3))])
+        return C.T @ C
+    import control
+
+    C = control.ctrb(A, B)
+    return C @ C.T if reading == "controllability" else C.T @ C
+
+
+def weight_matrix(reading="output", params=PAPER, y_eq=None, equilibrium="warn"):
     """The state weight ``Q`` for one reading of the paper's "``Q = C * C'``".
 
     Parameters
@@ -68,24 +75,19 @@ def weight_matrix(reading="output", params=PAPER, y_eq=None):
         Plant used for the controllability matrix; default the paper's.
     y_eq : array_like, shape (6,), optional
         Linearisation state; default :data:`pendulum.UPRIGHT`.
+    equilibrium : {"warn", "raise", "ignore"}, optional
+        If ``y_eq`` is not an equilibrium of ``params`` (see :func:`pendulum.linearize`).
 
     Returns
     -------
     ndarray, shape (6, 6)
         Symmetric positive semi-definite ``Q``.
     """
-    if reading not in Q_READINGS:
-        raise ValueError(f"reading must be one of {sorted(Q_READINGS)}, got {reading!r}")
-    if reading == "output":
-        return np.eye(6)
-    if reading == "positions":
-        C = np.hstack([np.eye(3), np.zeros((3, 3))])
-        return C.T @ C
-    import control
-
-    A, B = linearize(params, _y_eq(y_eq))
-    C = control.ctrb(A, B)
-    return C @ C.T if reading == "controllability" else C.T @ C
+    check_choice("reading", reading, tuple(sorted(Q_READINGS)))
+    if reading in ("output", "positions"):
+        return _q_from_reading(reading, None, None)
+    A, B = linearize(params, _y_eq(y_eq), equilibrium=equilibrium)
+    return _q_from_reading(reading, A, B)
 
 
 def _check_Q(Q):
@@ -108,7 +110,7 @@ def _check_R(R):
     return R
 
 
-def lqr_gain(params=PAPER, Q=None, R=1.0, y_eq=None):
+def lqr_gain(params=PAPER, Q=None, R=1.0, y_eq=None, equilibrium="warn"):
     """LQR gain ``K`` for ``Fk = -K (Y - y_eq)``, from the linearisation at ``y_eq``.
 
     Minimises ``int (dy' Q dy + R Fk^2) dt`` for the linearised plant
@@ -127,6 +129,10 @@ def lqr_gain(params=PAPER, Q=None, R=1.0, y_eq=None):
         Weight of the force, ``> 0``; default 1 (the paper's).
     y_eq : array_like, shape (6,), optional
         Equilibrium to stabilise; default :data:`pendulum.UPRIGHT`.
+    equilibrium : {"warn", "raise", "ignore"}, optional
+        If ``y_eq`` is not an equilibrium of ``params`` (a spring ``k1 > 0``
+        at upright): warn (default), raise ``ValueError`` or accept it; the
+        message says by how much (see :func:`pendulum.linearize`).
 
     Returns
     -------
@@ -141,11 +147,13 @@ def lqr_gain(params=PAPER, Q=None, R=1.0, y_eq=None):
     import control
 
     y = _y_eq(y_eq)
-    if Q is None or isinstance(Q, str):
-        Q = weight_matrix("output" if Q is None else Q, params, y)
-    Q = _check_Q(Q)
     R = _check_R(R)
-    A, B = linearize(params, y)
+    A, B = linearize(params, y, equilibrium=equilibrium)
+    if Q is None or isinstance(Q, str):
+        reading = "output" if Q is None else Q
+        check_choice("Q", reading, tuple(sorted(Q_READINGS)))
+        Q = _q_from_reading(reading, A, B)
+    Q = _check_Q(Q)
     try:
         K, _, _ = control.lqr(A, B, Q, R, method="scipy")
     except (ValueError, np.linalg.LinAlgError) as exc:
@@ -160,7 +168,7 @@ def _check_K(K):
     return K.reshape(1, 6)
 
 
-def closed_loop_matrix(K, params=PAPER, y_eq=None):
+def closed_loop_matrix(K, params=PAPER, y_eq=None, equilibrium="warn"):
     """``A - B K`` of the linearised closed loop.
 
     Parameters
@@ -169,16 +177,18 @@ def closed_loop_matrix(K, params=PAPER, y_eq=None):
     params : Parameters, optional
         The plant (which may differ from the model ``K`` was designed for).
     y_eq : array_like, shape (6,), optional
+    equilibrium : {"warn", "raise", "ignore"}, optional
+        If ``y_eq`` is not an equilibrium of ``params`` (see :func:`pendulum.linearize`).
 
     Returns
     -------
     ndarray, shape (6, 6)
     """
-    A, B = linearize(params, _y_eq(y_eq))
+    A, B = linearize(params, _y_eq(y_eq), equilibrium=equilibrium)
     return A - B @ _check_K(K)
 
 
-def closed_loop_poles(K, params=PAPER, y_eq=None):
+def closed_loop_poles(K, params=PAPER, y_eq=None, equilibrium="warn"):
     """Eigenvalues of ``A - B K``, sorted by real part (most negative first).
 
     Parameters
@@ -186,12 +196,14 @@ def closed_loop_poles(K, params=PAPER, y_eq=None):
     K : array_like, shape (1, 6) or (6,)
     params : Parameters, optional
     y_eq : array_like, shape (6,), optional
+    equilibrium : {"warn", "raise", "ignore"}, optional
+        As for :func:`closed_loop_matrix`.
 
     Returns
     -------
     ndarray of complex, shape (6,)
     """
-    p = np.linalg.eigvals(closed_loop_matrix(K, params, y_eq))
+    p = np.linalg.eigvals(closed_loop_matrix(K, params, y_eq, equilibrium))
     return p[np.lexsort((p.imag, p.real))]
 
 

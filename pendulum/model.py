@@ -16,7 +16,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .parameters import evaluate_loads
+from .parameters import (ArgumentTypeError, check_integer, check_load, check_number, check_state,
+                         evaluate_loads)
 
 __all__ = ["NumericalModel", "numerical_model"]
 
@@ -202,7 +203,7 @@ class NumericalModel:
         try:
             p = params.as_tuple()
         except AttributeError:
-            raise ValueError(f"params must be a Parameters object, got {type(params).__name__}") from None
+            raise ArgumentTypeError(f"params must be a Parameters object, got {type(params).__name__}") from None
         if len(p) != self.n_params:
             raise ValueError(f"params has {len(p)} values, the {self.n}-bar model needs {self.n_params}")
         return p
@@ -212,28 +213,27 @@ class NumericalModel:
             return (0.0,) * self.n_inputs
         if isinstance(loads, (tuple, list)):
             L = tuple(loads)
+            if len(L) == self.n_inputs:
+                # A bare tuple skipped Loads' checks: check it here, naming each entry.
+                L = tuple(check_load(f"loads[{i}] ({name})", v)
+                          for i, (name, v) in enumerate(zip(self.input_names, L)))
         else:
             try:
                 L = loads.as_tuple()
             except AttributeError:
-                raise ValueError(f"loads must be a Loads object, a tuple or None, got {type(loads).__name__}") from None
+                raise ArgumentTypeError(f"loads must be a Loads object, a tuple or None, "
+                                        f"got {type(loads).__name__}") from None
         if len(L) != self.n_inputs:
             raise ValueError(f"loads has {len(L)} entries, the {self.n}-bar model needs {self.n_inputs}")
         return L
 
     def _state(self, y, name="y", size=None):
-        size = 2 * self.d if size is None else size
-        y = np.asarray(y, dtype=float)
-        if y.ndim not in (1, 2) or y.shape[0] != size:
-            raise ValueError(f"{name} must have shape ({size},) or ({size}, N), got {y.shape}")
-        if y.ndim == 1:
-            s = y.tolist()
-            if not all(map(math.isfinite, s)):
-                raise ValueError(f"{name} must be finite, got {s}")
-        elif not np.isfinite(y).all():
-            raise ValueError(f"{name} must be finite (non-finite entries at columns "
-                             f"{np.unique(np.nonzero(~np.isfinite(y))[1])[:10].tolist()})")
-        return y
+        return check_state(name, y, 2 * self.d if size is None else size)
+
+    def _evaluate_loads(self, loads, t, y):
+        if type(t) is not float:  # checked even when no load reads it: a bad t is a bug upstream
+            t = check_number("t", t, unit="s")
+        return evaluate_loads(self._loads(loads), t, y, self.input_names)
 
     def _coords(self, q):
         return self._state(q, "q", self.d)
@@ -255,19 +255,19 @@ class NumericalModel:
     def forcing(self, t, y, params, loads=None):
         """``f(q, qdot, t)`` with ``M qddot = f``; shape ``(d,)`` or ``(d, N)``."""
         y = self._state(y)
-        L = evaluate_loads(self._loads(loads), t, y)
+        L = self._evaluate_loads(loads, t, y)
         return self._call("forcing", y, *L, *self._params(params))
 
     def accelerations(self, t, y, params, loads=None):
         """``qddot = M^-1 f``; shape ``(d,)`` or ``(d, N)``."""
         y = self._state(y)
-        L = evaluate_loads(self._loads(loads), t, y)
+        L = self._evaluate_loads(loads, t, y)
         return self._call("accelerations", y, *L, *self._params(params))
 
     def rhs(self, t, y, params, loads=None):
         """``dy/dt = [qdot, qddot]``; shape ``(2d,)`` or ``(2d, N)``."""
         y = self._state(y)
-        L = evaluate_loads(self._loads(loads), t, y)
+        L = self._evaluate_loads(loads, t, y)
         p = self._params(params)
         if y.ndim == 1:
             s = y.tolist()
@@ -287,7 +287,7 @@ class NumericalModel:
         """``(P_loads, P_dampers)``: power of the applied loads and the (non-negative)
         power dissipated in the joint dampers, so ``dE/dt = P_loads - P_dampers``."""
         y = self._state(y)
-        L = evaluate_loads(self._loads(loads), t, y)
+        L = self._evaluate_loads(loads, t, y)
         return self._call("power", y, *L, *self._params(params))
 
     def positions(self, q, params):
@@ -309,7 +309,7 @@ class NumericalModel:
         if y.ndim != 1:
             raise ValueError(f"y_eq must have shape ({2 * self.d},), got {y.shape}")
         p = self._params(params)
-        L = evaluate_loads(self._loads(loads), t, y)
+        L = self._evaluate_loads(loads, t, y)
         a = self._math["accelerations"](*y.tolist(), *L, *p)
         out = np.array(self._math["jacobians"](*y.tolist(), *a, *L, *p))
         d = self.d
@@ -363,6 +363,7 @@ class NumericalModel:
         L = self._loads(loads)
         acc = self._math["accelerations"]
         d = self.d
+        names = self.input_names
         if all(not callable(v) for v in L):
             tail = tuple(L) + tuple(p)
 
@@ -372,7 +373,7 @@ class NumericalModel:
         else:
             def f(t, y):
                 s = y.tolist()
-                return s[d:] + list(acc(*s, *evaluate_loads(L, t, y), *p))
+                return s[d:] + list(acc(*s, *evaluate_loads(L, t, y, names), *p))
         return f
 
     def batch_rhs_function(self, params, loads, n_states):
@@ -381,11 +382,12 @@ class NumericalModel:
         L = self._loads(loads)
         acc = self._numpy["accelerations"]
         d = self.d
+        names = self.input_names
         shape = (2 * d, n_states)
 
         def f(t, Y):
             y = Y.reshape(shape)
-            a = acc(*y, *evaluate_loads(L, t, y), *p)
+            a = acc(*y, *evaluate_loads(L, t, y, names), *p)
             out = np.empty(shape)
             out[:d] = y[d:]
             for i in range(d):
@@ -395,17 +397,20 @@ class NumericalModel:
         return f
 
 
-@lru_cache(maxsize=None)
+# typed: 3.0 and True must not hit the entries of 3 and 1 and skip the check.
+@lru_cache(maxsize=None, typed=True)
 def numerical_model(n: int = 2) -> NumericalModel:
     """The numerical model of a cart with ``n`` bars (built once, then cached).
 
     Parameters
     ----------
     n : int, optional
-        Number of bars; 2 is the paper's double pendulum.
+        Number of bars, ``>= 1``, of any integer type (``numpy.int64`` too);
+        2 is the paper's double pendulum.
     """
-    if not isinstance(n, int) or isinstance(n, bool) or n < 1:
-        raise ValueError(f"n (number of bars) must be an integer >= 1, got {n!r}")
+    checked = check_integer("n (number of bars)", n, low=1)
+    if type(n) is not int:  # numpy.int64(3): the very model of 3, shared
+        return numerical_model(checked)
     return NumericalModel(n)
 
 

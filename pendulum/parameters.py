@@ -1,27 +1,286 @@
-"""Physical parameters (paper Table 1) and applied loads, validated on construction."""
+"""Physical parameters (paper Table 1) and applied loads, validated on construction.
+
+This module also holds the package's argument checks (:func:`check_number`,
+:func:`check_integer`, :func:`check_state`, :func:`check_time_span`, ...), so that
+every public function rejects a bad argument the same way: ``TypeError`` for a
+wrong type, ``ValueError`` for a bad value, each message naming the argument and
+its allowed range.
+"""
 from __future__ import annotations
 
 import math
 import numbers
 from dataclasses import dataclass, fields
 
+import numpy as np
 
-__all__ = ["Parameters", "PAPER", "Loads", "check_finite_number"]
+
+__all__ = ["Parameters", "PAPER", "Loads", "check_finite_number", "check_number", "check_integer",
+           "check_parameter", "check_state", "check_time_span", "check_choice", "check_names",
+           "check_flag", "check_tolerance", "check_times", "ArgumentTypeError", "LoadValueError", "PARAMETER_RANGES"]
 
 
-def check_finite_number(name, value, *, low=None, strict=False):
-    """Return ``float(value)`` or raise ``ValueError`` naming ``name`` and the allowed range."""
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise ValueError(f"{name} must be a real number, got {value!r}")
-    value = float(value)
-    if not math.isfinite(value):
-        raise ValueError(f"{name} must be finite, got {value!r}")
+class ArgumentTypeError(TypeError, ValueError):
+    """An argument of the wrong type.
+
+    A ``TypeError``, and also a ``ValueError`` because the package raised
+    ``ValueError`` for every bad argument before it told the two apart: code
+    written then (``except ValueError``) keeps working. NumPy's ``AxisError``
+    (a ``ValueError`` and an ``IndexError``) does the same.
+    """
+
+
+class LoadValueError(ValueError):
+    """A callable load returned something that is not a finite number."""
+
+
+def _g(x):
+    """``1e-06`` as ``1e-6`` and ``1e+06`` as ``1e6``: ranges read as written in the docs."""
+    return f"{x:g}".replace("e-0", "e-").replace("e+0", "e").replace("e+", "e")
+
+
+def _range_text(low, high, strict, unit):
+    unit = f" {unit}" if unit else ""
+    if low is not None and high is not None:
+        return f"in {'(' if strict else '['}{_g(low)}, {_g(high)}]{unit}"
     if low is not None:
-        if strict and not value > low:
-            raise ValueError(f"{name} must be > {low:g}, got {value!r}")
-        if not strict and not value >= low:
-            raise ValueError(f"{name} must be >= {low:g}, got {value!r}")
+        return f"{'>' if strict else '>='} {_g(low)}{unit}"
+    if high is not None:
+        return f"<= {_g(high)}{unit}"
+    return ""
+
+
+def _is_real(value):
+    return isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_))
+
+
+def check_number(name, value, *, low=None, high=None, strict=False, unit="", finite=True):
+    """Return ``float(value)``, or raise naming ``name`` and the allowed range.
+
+    Parameters
+    ----------
+    name : str
+        The argument's name, as the caller knows it (``"l1"``, ``"t_span[0]"``).
+    value : object
+        Any real number (``int``, ``float``, NumPy scalars, ``Fraction``); not a
+        ``bool``, a string, a complex number or an array.
+    low, high : float, optional
+        Bounds: ``value >= low`` (``> low`` if ``strict``) and ``value <= high``.
+    unit : str, optional
+        Shown after the range in the message.
+    finite : bool, optional
+        ``False`` lets ``+-inf`` through (still subject to the bounds); NaN is
+        always rejected.
+
+    Raises
+    ------
+    ArgumentTypeError
+        (a ``TypeError``) if ``value`` is not a real number.
+    ValueError
+        If it is NaN, infinite (unless ``finite=False``) or out of range.
+    """
+    rng = _range_text(low, high, strict, unit)
+    if not _is_real(value):
+        kind = type(value).__name__
+        raise ArgumentTypeError(f"{name} must be a real number{' ' + rng if rng else ''}, "
+                                f"got {value!r} ({kind})")
+    value = float(value)
+    if math.isnan(value) or (finite and math.isinf(value)):
+        if finite:
+            raise ValueError(f"{name} must be finite{', ' + rng if rng else ''}, got {value!r}")
+        raise ValueError(f"{name} must be a number{' ' + rng if rng else ''} (inf allowed), got {value!r}")
+    too_low = low is not None and (value <= low if strict else value < low)
+    too_high = high is not None and value > high
+    if too_low or too_high:
+        what = f"a finite number {rng}" if low is not None and high is not None else rng
+        raise ValueError(f"{name} must be {what}, got {value!r}")
     return value
+
+
+#: The historical name; the same function.
+check_finite_number = check_number
+
+
+def check_integer(name, value, *, low=None, high=None):
+    """Return ``int(value)`` for any integer type (``int``, ``numpy.int64``, ...), not ``bool``.
+
+    Raises
+    ------
+    ArgumentTypeError
+        If ``value`` is not an integer (a float ``3.0`` is not).
+    ValueError
+        If it is out of ``[low, high]``.
+    """
+    rng = _range_text(low, high, False, "")
+    if not isinstance(value, numbers.Integral) or isinstance(value, (bool, np.bool_)):
+        raise ArgumentTypeError(f"{name} must be an integer{' ' + rng if rng else ''}, "
+                                f"got {value!r} ({type(value).__name__})")
+    value = int(value)
+    if (low is not None and value < low) or (high is not None and value > high):
+        raise ValueError(f"{name} must be an integer {rng}, got {value!r}")
+    return value
+
+
+def check_flag(name, value):
+    """Return ``bool(value)`` for ``True``/``False`` (or NumPy's); anything else is a ``TypeError``."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise ArgumentTypeError(f"{name} must be True or False, got {value!r} ({type(value).__name__})")
+    return bool(value)
+
+
+def check_choice(name, value, choices):
+    """Return ``value`` if it is one of ``choices`` (strings), else raise naming them."""
+    if not isinstance(value, str):
+        raise ArgumentTypeError(f"{name} must be one of {tuple(choices)}, got {value!r} "
+                                f"({type(value).__name__})")
+    if value not in choices:
+        raise ValueError(f"{name} must be one of {tuple(choices)}, got {value!r}")
+    return value
+
+
+def check_names(name, values, allowed):
+    """Indices in ``allowed`` of a sequence of names; a bare string is refused, not split into letters."""
+    if isinstance(values, (str, bytes)):
+        raise ArgumentTypeError(f"{name} must be a sequence of names among {tuple(allowed)}, "
+                                f"got the string {values!r} (write ({values!r},) for one name)")
+    try:
+        values = list(values)
+    except TypeError:
+        raise ArgumentTypeError(f"{name} must be a sequence of names among {tuple(allowed)}, "
+                                f"got {values!r}") from None
+    bad = [v for v in values if not isinstance(v, str) or v not in allowed]
+    if bad or not values:
+        raise ValueError(f"{name} must be names among {tuple(allowed)}, got {values}")
+    return [allowed.index(v) for v in values]
+
+
+def _bad_element(value):
+    """The first entry of a (nested) list or tuple that is not a real number, else ``None``."""
+    for v in value:
+        if isinstance(v, (list, tuple)):
+            bad = _bad_element(v)
+            if bad is not None:
+                return bad
+        elif not _is_real(v) and not (isinstance(v, np.ndarray) and v.dtype.kind in "iuf"):
+            return (v,)
+    return None
+
+
+def real_array(name, value, what="real numbers"):
+    """``value`` as a float array; a ``TypeError`` naming ``name`` for complex, boolean,
+    string or object entries (which ``numpy.asarray(..., dtype=float)`` would convert or
+    drop silently)."""
+    if isinstance(value, (str, bytes)) or value is None:
+        raise ArgumentTypeError(f"{name} must hold {what}, got {value!r}")
+    if isinstance(value, (list, tuple)):
+        # NumPy turns True into 1.0 in a mixed list before the dtype can tell.
+        bad = _bad_element(value)
+        if bad is not None:
+            raise ArgumentTypeError(f"{name} must hold {what}, got an entry {bad[0]!r} "
+                                    f"({type(bad[0]).__name__})")
+    try:
+        arr = np.asarray(value)
+    except ValueError:  # a ragged nesting
+        raise ValueError(f"{name} must hold {what} in a regular (not ragged) shape, got {value!r}") from None
+    kind = arr.dtype.kind
+    if kind == "f":
+        return arr if arr.dtype == np.float64 else arr.astype(float)
+    if kind in "iu":
+        return arr.astype(float)
+    if kind == "O" and all(map(_is_real, arr.ravel().tolist())):
+        return arr.astype(float)
+    dtype = {"b": "booleans", "c": "complex numbers", "U": "strings", "S": "bytes"}.get(kind, "objects")
+    raise ArgumentTypeError(f"{name} must hold {what}, got {dtype} (dtype {arr.dtype})")
+
+
+def check_state(name, value, size, *, batch=True):
+    """A state (or ``size`` coordinates) as a float array of shape ``(size,)`` or ``(size, N)``.
+
+    Parameters
+    ----------
+    name : str
+        The argument's name (``"y"``, ``"y0"``, ``"q"``).
+    value : array_like
+    size : int
+        Length of one state.
+    batch : bool, optional
+        Allow a batch of ``N`` states (shape ``(size, N)``).
+
+    Raises
+    ------
+    ArgumentTypeError
+        For entries that are not real numbers.
+    ValueError
+        For a wrong shape or a non-finite entry.
+    """
+    shape = f"({size},) or ({size}, N)" if batch else f"({size},)"
+    y = real_array(name, value, f"real numbers (shape {shape})")
+    if y.ndim not in ((1, 2) if batch else (1,)) or y.shape[0] != size:
+        raise ValueError(f"{name} must have shape {shape}, got {y.shape}")
+    if y.ndim == 1:
+        s = y.tolist()
+        if not all(map(math.isfinite, s)):
+            raise ValueError(f"{name} must be finite, got {s}")
+    elif not np.isfinite(y).all():
+        raise ValueError(f"{name} must be finite (non-finite entries at columns "
+                         f"{np.unique(np.nonzero(~np.isfinite(y))[1])[:10].tolist()})")
+    return y
+
+
+def check_time_span(value, name="t_span"):
+    """``(t0, t1)`` as floats with ``t1 > t0``, from a pair of real numbers [s]."""
+    if isinstance(value, (str, bytes)) or not hasattr(value, "__iter__"):
+        raise ArgumentTypeError(f"{name} must be a pair of numbers (t0, t1) [s], got {value!r}")
+    try:
+        t0, t1 = value
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a pair of numbers (t0, t1) [s], got {value!r}") from None
+    t0 = check_number(f"{name}[0]", t0, unit="s")
+    t1 = check_number(f"{name}[1]", t1, unit="s")
+    if not t1 > t0:
+        raise ValueError(f"{name} must have {name}[1] > {name}[0], got {value!r}")
+    return t0, t1
+
+
+def check_times(name, value, t0, t1):
+    """Increasing finite times within ``[t0, t1]``, as a 1-D float array (at least one)."""
+    t = real_array(name, value, f"times in [{_g(t0)}, {_g(t1)}] s")
+    if t.ndim != 1 or t.size == 0:
+        raise ValueError(f"{name} must be a 1-D array of at least one time in [{_g(t0)}, {_g(t1)}] s "
+                         f"(or None for the solver's own steps), got shape {t.shape}")
+    if not np.all(np.isfinite(t)):
+        raise ValueError(f"{name} must hold finite times")
+    if t.min() < t0 or t.max() > t1:
+        raise ValueError(f"{name} must lie within t_span = ({_g(t0)}, {_g(t1)})")
+    if t.size > 1 and np.any(np.diff(t) <= 0):
+        raise ValueError(f"{name} must be strictly increasing")
+    return t
+
+
+#: Allowed ranges ``(low, high, unit)`` of each kind of physical parameter.
+#: Masses and lengths: 1e-6 to 1e6 (a milligram to a thousand tonnes, a micron to a
+#: thousand kilometres) holds every cart and bar a course meets with six orders of
+#: magnitude to spare around the paper's 1-2 kg and 1 m, and keeps the model
+#: evaluable: the mass matrix's entries are products like m l^2 (here within
+#: 1e-18..1e18) and its pivots are divided by, so l1 = 1e-300 underflows l1^2 to
+#: zero (ZeroDivisionError) and l1 = 1e300 overflows to inf (a NaN right-hand side).
+#: Gravity: 0 (a horizontal table) up to 1e3 m/s^2 (about 100 g; the Sun's
+#: surface is 274). Springs and dampers enter the forcing linearly, so any finite
+#: value evaluates; the cap 1e6 (1e4 times the notebooks' stiffest, 40 N m/rad)
+#: catches a unit slip or a stray exponent.
+PARAMETER_RANGES = {
+    "g": (0.0, 1e3, "m/s^2"),
+    "mass": (1e-6, 1e6, "kg"),
+    "length": (1e-6, 1e6, "m"),
+    "spring": (0.0, 1e6, "N m/rad"),
+    "damper": (0.0, 1e6, "N m s/rad"),
+}
+
+
+def check_parameter(name, value, kind):
+    """``float(value)`` for a physical parameter of ``kind`` (a key of :data:`PARAMETER_RANGES`)."""
+    low, high, unit = PARAMETER_RANGES[kind]
+    return check_number(name, value, low=low, high=high, unit=unit)
 
 
 @dataclass(frozen=True)
@@ -31,16 +290,26 @@ class Parameters:
     Parameters
     ----------
     g : float
-        Gravity [m/s^2], ``>= 0``.
+        Gravity [m/s^2], in ``[0, 1e3]``.
     ma, m1, m2 : float
-        Masses of the cart and the two bars [kg], ``> 0``.
+        Masses of the cart and the two bars [kg], in ``[1e-6, 1e6]``.
     l1, l2 : float
-        Bar lengths [m], ``> 0``.
+        Bar lengths [m], in ``[1e-6, 1e6]``.
     k1, k2 : float, optional
         Torsional spring constants [N m/rad] of joint 1 (cart-bar 1) and
-        joint 2 (bar 1-bar 2), ``>= 0``.
+        joint 2 (bar 1-bar 2), in ``[0, 1e6]``.
     b1, b2 : float, optional
-        Joint damping coefficients [N m s/rad], ``>= 0``.
+        Joint damping coefficients [N m s/rad], in ``[0, 1e6]``.
+
+    The ranges (:data:`PARAMETER_RANGES`, reasons in its comment) keep the
+    model evaluable in floating point.
+
+    Raises
+    ------
+    TypeError
+        If a value is not a real number.
+    ValueError
+        If a value is not finite or out of its range, naming it and the range.
     """
 
     g: float
@@ -54,14 +323,12 @@ class Parameters:
     k2: float = 0.0
     b2: float = 0.0
 
-    _RULES = {"g": (0, False), "ma": (0, True), "m1": (0, True), "m2": (0, True),
-              "l1": (0, True), "l2": (0, True), "k1": (0, False), "b1": (0, False),
-              "k2": (0, False), "b2": (0, False)}
+    _KINDS = {"g": "g", "ma": "mass", "m1": "mass", "m2": "mass", "l1": "length", "l2": "length",
+              "k1": "spring", "b1": "damper", "k2": "spring", "b2": "damper"}
 
     def __post_init__(self):
         for f in fields(self):
-            low, strict = self._RULES[f.name]
-            object.__setattr__(self, f.name, check_finite_number(f.name, getattr(self, f.name), low=low, strict=strict))
+            object.__setattr__(self, f.name, check_parameter(f.name, getattr(self, f.name), self._KINDS[f.name]))
         # Kept once: every right-hand-side call needs it.
         object.__setattr__(self, "_tuple", (self.g, self.ma, self.m1, self.m2, self.l1, self.l2,
                                             self.k1, self.k2, self.b1, self.b2))
@@ -94,6 +361,16 @@ PAPER = Parameters(g=9.98, ma=1.0, m1=2.0, m2=2.0, l1=1.0, l2=1.0)
 _LOAD_NAMES = ("Fk", "M1", "M2", "Me", "Fex", "Fey")
 
 
+def check_load(name, value):
+    """A load as given: a callable ``(t, y) -> number`` unchanged, else a finite number as ``float``."""
+    if callable(value):
+        return value
+    if not _is_real(value):
+        raise ArgumentTypeError(f"{name} must be a finite number or a callable (t, y) -> number, "
+                                f"got {value!r} ({type(value).__name__})")
+    return check_number(name, value)
+
+
 @dataclass(frozen=True)
 class Loads:
     """Applied loads; each a number or a callable ``(t, y) -> float``.
@@ -109,6 +386,8 @@ class Loads:
 
     A callable receives the time and the state; for a batch of states
     (shape ``(6, N)``) it may return a scalar or an array of shape ``(N,)``.
+    What it returns is checked at each evaluation: anything but a finite
+    number (or such an array) raises ``ValueError`` naming the load and the time.
     """
 
     Fk: object = 0.0
@@ -120,9 +399,7 @@ class Loads:
 
     def __post_init__(self):
         for name in _LOAD_NAMES:
-            value = getattr(self, name)
-            if not callable(value):
-                object.__setattr__(self, name, check_finite_number(f"Loads.{name}", value))
+            object.__setattr__(self, name, check_load(f"Loads.{name}", getattr(self, name)))
         object.__setattr__(self, "_tuple", tuple(getattr(self, name) for name in _LOAD_NAMES))
 
     def as_tuple(self):
@@ -134,9 +411,56 @@ class Loads:
         return not any(callable(v) for v in self._tuple)
 
 
-def evaluate_loads(loads, t, y):
-    """Evaluate a tuple of numbers and callables at ``(t, y)``."""
+def check_load_value(name, value, t, n_states=None):
+    """What a callable load returned at ``t``, checked: a finite number, or for a
+    batch of ``n_states`` states also a finite array of shape ``(n_states,)``.
+
+    Raises
+    ------
+    LoadValueError
+        (a ``ValueError``) naming the load and the time.
+    """
+    if type(value) is float and value - value == 0.0:  # the common case, in the hot loop: finite
+        return value
+    if _is_real(value):
+        v = float(value)
+        if math.isfinite(v):
+            return v
+        what = repr(v)
+    elif isinstance(value, np.ndarray) and value.dtype.kind in "iuf":
+        if value.ndim == 0 or (n_states is not None and value.shape == (n_states,)):
+            if np.isfinite(value).all():
+                return float(value) if value.ndim == 0 else value
+            what = "a non-finite value" if value.ndim == 0 else "an array with non-finite entries"
+        else:
+            what = f"an array of shape {value.shape}"
+    else:
+        what = f"{value!r} ({type(value).__name__})"
+    shape = "" if n_states is None else f" (or an array of shape ({n_states},) for this batch)"
+    raise LoadValueError(f"load {name} returned {what} at t = {t:.6g} s; a load must return "
+                         f"a finite number{shape}")
+
+
+def evaluate_loads(loads, t, y, names=_LOAD_NAMES):
+    """Evaluate a tuple of numbers and callables at ``(t, y)``, checking what the callables return."""
     for v in loads:
         if callable(v):
-            return tuple(v(t, y) if callable(v) else v for v in loads)
-    return loads
+            break
+    else:
+        return loads
+    n_states = y.shape[1] if y.ndim == 2 else None
+    return tuple(check_load_value(name, v(t, y), t, n_states) if callable(v) else v
+                 for name, v in zip(names, loads))
+
+
+def check_tolerance(name, value, size):
+    """A solver tolerance: a number ``> 0``, or a finite array of ``size`` entries each ``> 0``
+    (one per state component, as ``solve_ivp`` accepts for ``atol``)."""
+    if _is_real(value):
+        return check_number(name, value, low=0, strict=True)
+    tol = real_array(name, value, f"numbers > 0 (one, or an array of shape ({size},))")
+    if tol.shape != (size,):
+        raise ValueError(f"{name} must be a number > 0 or an array of shape ({size},), got shape {tol.shape}")
+    if not (np.all(np.isfinite(tol)) and np.all(tol > 0)):
+        raise ValueError(f"{name} must have finite entries > 0, got {tol.tolist()}")
+    return tol

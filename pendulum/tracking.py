@@ -347,7 +347,8 @@ def frozen_eigenvalues(feedforward, times, params=None):
     params = feedforward.params if params is None else _check_params(params)
     rows = []
     for t in np.atleast_1d(np.asarray(times, dtype=float)):
-        A, _ = linearize(params, feedforward.trajectory.state(float(t)), loads=feedforward.held(t))
+        A, _ = linearize(params, feedforward.trajectory.state(float(t)), loads=feedforward.held(t),
+                         equilibrium="ignore")  # a moving state, by design
         ev = np.linalg.eigvals(A)
         rows.append(ev[np.lexsort((ev.imag, -ev.real))])
     return np.array(rows)
@@ -383,7 +384,7 @@ def floquet_multipliers(feedforward, params=None, rtol=1e-10, atol=1e-12):
     traj = feedforward.trajectory
 
     def rhs(t, phi):
-        A, _ = linearize(params, traj.state(t), loads=feedforward.held(t))
+        A, _ = linearize(params, traj.state(t), loads=feedforward.held(t), equilibrium="ignore")
         return (A @ phi.reshape(6, 6)).ravel()
 
     sol = solve_ivp(rhs, (0.0, traj.period), np.eye(6).ravel(), method="DOP853", rtol=rtol, atol=atol)

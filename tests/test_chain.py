@@ -99,7 +99,7 @@ def test_replace_fields_and_entries():
     q = p.replace(m2=5.0, k=(0.0, 0.0, 0.0), g=1.0)
     assert q.m == (1.0, 5.0, 3.0) and q.k == (0.0, 0.0, 0.0) and q.g == 1.0
     assert p.m == (1.0, 2.0, 3.0)  # frozen: the original is unchanged
-    with pytest.raises(ValueError, match="m2 must be > 0"):
+    with pytest.raises(ValueError, match=r"m2 must be a finite number in \[1e-6, 1e6\] kg"):
         p.replace(m2=0.0)
     for bad in ("m4", "x", "m0"):
         with pytest.raises(ValueError, match="unknown parameter"):

@@ -213,13 +213,13 @@ def test_erratum_row_is_real():
     (dict(Q=np.eye(5)), "Q must be a finite"),
     (dict(Q=np.triu(np.ones((6, 6)))), "Q must be symmetric"),
     (dict(Q=-np.eye(6)), "positive semi-definite"),
-    (dict(Q="cc"), "reading must be one of"),
+    (dict(Q="cc"), "Q must be one of"),
     (dict(R=0.0), "R must be > 0"),
     (dict(R=-1.0), "R must be > 0"),
     (dict(R=np.ones((2, 2))), "R must be a number > 0"),
     (dict(R=True), "R must be"),
-    (dict(y_eq=[1.0, 2.0]), "y_eq must be 6 finite numbers"),
-    (dict(y_eq=[1, np.nan, 0, 0, 0, 0]), "y_eq must be 6 finite numbers"),
+    (dict(y_eq=[1.0, 2.0]), r"y_eq must have shape \(6,\)"),
+    (dict(y_eq=[1, np.nan, 0, 0, 0, 0]), "y_eq must be finite"),
 ])
 def test_lqr_gain_rejects_bad_input(kwargs, match):
     with pytest.raises(ValueError, match=match):

@@ -9,17 +9,22 @@ import pendulum as pd
 GOOD = dict(g=9.81, ma=1.0, m1=2.0, m2=2.0, l1=1.0, l2=1.0)
 
 
-@pytest.mark.parametrize("field", ["ma", "m1", "m2", "l1", "l2"])
-@pytest.mark.parametrize("value", [0.0, -1.0])
-def test_masses_and_lengths_must_be_positive(field, value):
-    with pytest.raises(ValueError, match=rf"{field} must be > 0"):
+# The ranges are pendulum.parameters.PARAMETER_RANGES (reasons in its comment):
+# masses and lengths in [1e-6, 1e6], g in [0, 1e3], springs and dampers in [0, 1e6].
+@pytest.mark.parametrize("field, unit", [("ma", "kg"), ("m1", "kg"), ("m2", "kg"), ("l1", "m"), ("l2", "m")])
+@pytest.mark.parametrize("value", [0.0, -1.0, 1e-300, 9.9e-7, 1.01e6, 1e300])
+def test_masses_and_lengths_must_be_in_range(field, unit, value):
+    with pytest.raises(ValueError, match=rf"^{field} must be a finite number in \[1e-6, 1e6\] {unit}, got"):
         pd.Parameters(**{**GOOD, field: value})
+    for edge in (1e-6, 1e6):  # the ends are allowed
+        assert getattr(pd.Parameters(**{**GOOD, field: edge}), field) == edge
 
 
-@pytest.mark.parametrize("field", ["g", "k1", "b1", "k2", "b2"])
-def test_gravity_springs_dampers_must_be_non_negative(field):
-    with pytest.raises(ValueError, match=rf"{field} must be >= 0"):
-        pd.Parameters(**{**GOOD, field: -0.5})
+@pytest.mark.parametrize("field, high", [("g", "1000"), ("k1", "1e6"), ("b1", "1e6"), ("k2", "1e6"), ("b2", "1e6")])
+def test_gravity_springs_dampers_must_be_in_range(field, high):
+    for bad in (-0.5, 2 * float(high)):
+        with pytest.raises(ValueError, match=rf"^{field} must be a finite number in \[0, {high}\]"):
+            pd.Parameters(**{**GOOD, field: bad})
     assert getattr(pd.Parameters(**{**GOOD, field: 0.0}), field) == 0.0
 
 
@@ -30,14 +35,17 @@ def test_parameters_must_be_finite(field, value):
         pd.Parameters(**{**GOOD, field: value})
 
 
-@pytest.mark.parametrize("value", ["1", None, True, 1 + 2j])
+@pytest.mark.parametrize("value", ["1", None, True, 1 + 2j, np.array([1.0])])
 def test_parameters_must_be_real_numbers(value):
+    with pytest.raises(TypeError, match="m1 must be a real number"):
+        pd.Parameters(**{**GOOD, "m1": value})
+    # Also a ValueError, as before the package told the two apart.
     with pytest.raises(ValueError, match="m1 must be a real number"):
         pd.Parameters(**{**GOOD, "m1": value})
 
 
 def test_replace_validates_and_rejects_unknown_fields():
-    with pytest.raises(ValueError, match="l2 must be > 0"):
+    with pytest.raises(ValueError, match=r"l2 must be a finite number in \[1e-6, 1e6\] m"):
         pd.PAPER.replace(l2=0)
     with pytest.raises(ValueError, match="unknown parameter"):
         pd.PAPER.replace(mass=1)
@@ -80,9 +88,9 @@ def test_mass_matrix_checks_q():
 
 
 def test_params_and_loads_types():
-    with pytest.raises(ValueError, match="params must be a Parameters"):
+    with pytest.raises(TypeError, match="params must be a Parameters"):
         pd.rhs(0.0, np.zeros(6), {"g": 9.81})
-    with pytest.raises(ValueError, match="loads must be a Loads"):
+    with pytest.raises(TypeError, match="loads must be a Loads"):
         pd.rhs(0.0, np.zeros(6), pd.PAPER, 3.0)
 
 
@@ -105,9 +113,9 @@ def test_simulate_options(kw, match):
 
 
 def test_integrator_failure_is_reported():
-    # A load that blows up: the state stops being finite, and we say so.
+    # A load that blows up: it is named, with the time, as the cause.
     loads = pd.Loads(Fk=lambda t, y: math.inf if t > 0.1 else 0.0)
-    with pytest.raises(pd.IntegrationError, match="non-finite|failed"):
+    with pytest.raises(pd.IntegrationError, match=r"load Fk returned inf at t = 0\.1\d* s"):
         pd.simulate(np.zeros(6), (0, 1), loads=loads)
 
 
@@ -118,6 +126,8 @@ def test_integrator_failure_is_a_value_error():
 def test_linearize_input_names():
     with pytest.raises(ValueError, match="inputs must be names among"):
         pd.linearize(pd.PAPER, pd.UPRIGHT, inputs=("F",))
+    with pytest.raises(TypeError, match=r"inputs must be a sequence of names.*\('Fk',\)"):
+        pd.linearize(pd.PAPER, pd.UPRIGHT, inputs="Fk")
     with pytest.raises(ValueError, match=r"y_eq must have shape \(6,\)"):
         pd.linearize(pd.PAPER, np.zeros((6, 2)))
 
