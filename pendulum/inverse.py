@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .model import numerical_model
+from .model import check_model, numerical_model
 from .parameters import PAPER
 
 __all__ = ["inverse_dynamics"]
@@ -30,7 +30,7 @@ def inverse_dynamics(q, qd, qdd, params=PAPER, model=None):
     ndarray, shape (d,) or (d, N)
         ``[Fk, M1, M2]`` for the paper's system.
     """
-    model = numerical_model(2) if model is None else model
+    model = numerical_model(2) if model is None else check_model(model)
     d = model.d
     q = model._state(q, "q", d)
     qd = model._state(qd, "qd", d)

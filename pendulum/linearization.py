@@ -5,7 +5,7 @@ import warnings
 
 import numpy as np
 
-from .model import numerical_model
+from .model import check_model, numerical_model
 from .parameters import PAPER, check_choice, check_names
 
 __all__ = ["linearize", "UPRIGHT", "HANGING", "NotAnEquilibriumWarning", "equilibrium_residual"]
@@ -20,9 +20,9 @@ _EQUILIBRIUM_CHOICES = ("warn", "raise", "ignore")
 
 # A state is taken as an equilibrium when its offset estimate (below) is under
 # this, in the state's own units (m, rad): far above the rounding of an exact
-# equilibrium (the paper's upright has sin(pi) = 1.2e-16, giving 1e-15 m/s^2) or
-# of one found by a root finder (notebook 04's settled state, about 1e-13), and
-# far below any offset that would change A (a spring k1 = 5 at upright is 0.3 rad off).
+# equilibrium (the paper's upright has sin(pi) = 1.2e-16: offset 1e-16 rad) or of
+# one found by a root finder (notebook 04's settled state: 3e-17 rad), and far
+# below any offset that changes A visibly (a spring k1 = 5 at upright: 0.4 rad).
 _EQUILIBRIUM_TOL = 1e-8
 
 
@@ -33,14 +33,20 @@ class NotAnEquilibriumWarning(UserWarning):
 def equilibrium_residual(model, params, y, loads=None, A=None):
     """How far ``y`` is from an equilibrium: ``(offset, name, rate)``.
 
-    ``rate`` is the largest entry of ``dy/dt`` at ``y`` (zero at an
-    equilibrium) and ``name`` its component (``"gamma1ddot"``, ``"xdot"``, ...);
-    ``offset`` estimates the state change that would cancel ``dy/dt``, the
-    least-squares ``|A^+ dy/dt|`` (so it is in the state's units and does not
-    depend on the size of the masses or of gravity). ``A`` is the Jacobian at
-    ``y`` if already known.
+    ``rate`` is the largest entry of ``dy/dt`` at ``y`` that must vanish and
+    ``name`` its component (``"gamma1ddot"``, ``"gamma2dot"``, ...); ``offset``
+    estimates the state change that would cancel them, the least-squares
+    ``|A^+ dy/dt|`` (so it is in the state's units and does not depend on the
+    size of the masses or of gravity). ``A`` is the Jacobian at ``y`` if known.
+
+    The cart's ``xdot`` and ``xddot`` are left out: ``x`` and ``xdot`` appear
+    nowhere in the equations (a shift or a steady drift of the whole system
+    changes nothing), so bars at rest relative to a cart that moves or
+    accelerates uniformly (notebook 04's settled state under ``Fex``) have the
+    same ``A`` all along and are an equilibrium for linearisation.
     """
-    r = model.rhs(0.0, y, params, loads)
+    r = np.array(model.rhs(0.0, y, params, loads), dtype=float)
+    r[0] = r[model.d] = 0.0
     if A is None:
         A, _ = model.linearize(params, y, loads)
     offset = float(np.abs(np.linalg.lstsq(A, r, rcond=None)[0]).max())
@@ -69,27 +75,29 @@ def linearize(params=PAPER, y_eq=UPRIGHT, loads=None, inputs=("Fk",), model=None
         (a sequence: one name is ``("Fk",)``, not ``"Fk"``).
     equilibrium : {"warn", "raise", "ignore"}, optional
         What to do if ``y_eq`` is not an equilibrium of ``params`` and
-        ``loads`` (``dy/dt != 0`` there: a spring ``k1 > 0`` at upright, a
-        moving state): issue a :class:`NotAnEquilibriumWarning` (default),
-        raise ``ValueError``, or accept it (the Jacobian along a trajectory).
-        The message says by how much.
+        ``loads`` (the bars accelerate or turn there: a spring ``k1 > 0`` at
+        upright, a state along a trajectory): issue a
+        :class:`NotAnEquilibriumWarning` (default), raise ``ValueError``, or
+        accept it (the Jacobian along a trajectory). The message says by how
+        much. A cart moving or accelerating uniformly under bars at rest
+        relative to it counts as an equilibrium (see :func:`equilibrium_residual`).
 
     Returns
     -------
     A : ndarray, shape (6, 6)
     B : ndarray, shape (6, len(inputs))
     """
-    model = numerical_model(2) if model is None else model
+    model = numerical_model(2) if model is None else check_model(model)
     check_choice("equilibrium", equilibrium, _EQUILIBRIUM_CHOICES)
     cols = check_names("inputs", inputs, model.input_names)
     A, B = model.linearize(params, y_eq, loads)
     if equilibrium != "ignore":
         offset, name, rate = equilibrium_residual(model, params, y_eq, loads, A)
         if offset > _EQUILIBRIUM_TOL:
-            message = (f"y_eq is not an equilibrium of these parameters and loads: dy/dt there is "
-                       f"not zero ({name} = {rate:.3g}), as if the state were off by about "
-                       f"{offset:.3g} (m or rad); A and B describe motion near a moving state. "
-                       "Pass equilibrium='ignore' if that is meant")
+            message = (f"y_eq is not an equilibrium of these parameters and loads: the bars are not "
+                       f"at rest there ({name} = {rate:.3g}), as if the state were off by about "
+                       f"{offset:.3g} (m, rad or their rates); A and B describe motion near a moving "
+                       "state. Pass equilibrium='ignore' if that is meant")
             if equilibrium == "raise":
                 raise ValueError(message)
             warnings.warn(message, NotAnEquilibriumWarning, stacklevel=_caller_level())

@@ -26,7 +26,7 @@ import numbers
 import numpy as np
 
 from .linearization import UPRIGHT, linearize
-from .parameters import PAPER, Loads, check_choice, check_finite_number, check_state
+from .parameters import PAPER, Loads, check_choice, check_finite_number, check_state, real_array
 
 __all__ = ["PAPER_K", "PAPER_K_SOURCE", "Q_READINGS", "weight_matrix", "lqr_gain",
            "closed_loop_matrix", "closed_loop_poles", "feedback_force", "feedback_loads",
@@ -91,7 +91,7 @@ def weight_matrix(reading="output", params=PAPER, y_eq=None, equilibrium="warn")
 
 
 def _check_Q(Q):
-    Q = np.asarray(Q, dtype=float)
+    Q = real_array("Q", Q, "real numbers (a (6, 6) matrix)")
     if Q.shape != (6, 6) or not np.all(np.isfinite(Q)):
         raise ValueError(f"Q must be a finite (6, 6) matrix, got shape {Q.shape}")
     if not np.allclose(Q, Q.T, rtol=1e-12, atol=1e-12 * max(1.0, np.abs(Q).max())):
@@ -104,7 +104,7 @@ def _check_Q(Q):
 def _check_R(R):
     if isinstance(R, numbers.Real) and not isinstance(R, bool):
         return np.array([[check_finite_number("R", R, low=0, strict=True)]])
-    R = np.asarray(R, dtype=float)
+    R = real_array("R", R, "a real number > 0 (or a (1, 1) array)")
     if R.shape != (1, 1) or not np.isfinite(R[0, 0]) or not R[0, 0] > 0:
         raise ValueError(f"R must be a number > 0 or a (1, 1) array holding one, got {R!r}")
     return R
@@ -162,7 +162,7 @@ def lqr_gain(params=PAPER, Q=None, R=1.0, y_eq=None, equilibrium="warn"):
 
 
 def _check_K(K):
-    K = np.asarray(K, dtype=float)
+    K = real_array("K", K, "6 real gains (shape (1, 6) or (6,))")
     if K.size != 6 or not np.all(np.isfinite(K)):
         raise ValueError(f"K must hold 6 finite gains (shape (1, 6) or (6,)), got shape {K.shape}")
     return K.reshape(1, 6)

@@ -16,8 +16,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .parameters import (ArgumentTypeError, check_integer, check_load, check_number, check_state,
-                         evaluate_loads)
+from .parameters import (ArgumentTypeError, check_flag, check_integer, check_load, check_number,
+                         check_state, evaluate_loads)
 
 __all__ = ["NumericalModel", "numerical_model"]
 
@@ -279,6 +279,7 @@ class NumericalModel:
 
         With ``parts=True`` returns ``(E, T, V)``.
         """
+        parts = check_flag("parts", parts)
         y = self._state(y)
         E, T, V = self._call("energy", y, *self._params(params))
         return (E, T, V) if parts else E
@@ -395,6 +396,14 @@ class NumericalModel:
             return out.ravel()
 
         return f
+
+
+def check_model(model):
+    """``model`` if it is a :class:`NumericalModel`, else a ``TypeError`` naming the argument."""
+    if not isinstance(model, NumericalModel):
+        raise ArgumentTypeError(f"model must be a NumericalModel (pendulum.numerical_model(n)), "
+                                f"got {type(model).__name__}")
+    return model
 
 
 # typed: 3.0 and True must not hit the entries of 3 and 1 and skip the check.

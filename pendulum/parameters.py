@@ -8,6 +8,7 @@ its allowed range.
 """
 from __future__ import annotations
 
+import inspect
 import math
 import numbers
 from dataclasses import dataclass, fields
@@ -364,6 +365,13 @@ _LOAD_NAMES = ("Fk", "M1", "M2", "Me", "Fex", "Fey")
 def check_load(name, value):
     """A load as given: a callable ``(t, y) -> number`` unchanged, else a finite number as ``float``."""
     if callable(value):
+        try:
+            inspect.signature(value).bind(0.0, None)
+        except TypeError:  # found now, not as a bare TypeError deep inside an integration
+            raise ArgumentTypeError(f"{name} must be a callable of (t, y); {value!r} cannot be called "
+                                    "with two arguments") from None
+        except ValueError:  # no signature to read (some built-ins): let it be
+            pass
         return value
     if not _is_real(value):
         raise ArgumentTypeError(f"{name} must be a finite number or a callable (t, y) -> number, "

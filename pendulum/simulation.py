@@ -15,7 +15,7 @@ import time
 
 import numpy as np
 
-from .model import numerical_model
+from .model import check_model, numerical_model
 from .parameters import (PAPER, LoadValueError, check_choice, check_flag, check_number, check_state,
                          check_time_span, check_times, check_tolerance)
 
@@ -52,12 +52,15 @@ def _bounded(solver_class, deadline, time_limit):
     if deadline is None:
         return solver_class
 
+    stiff_hint = "" if solver_class.__name__ in ("Radau", "BDF", "LSODA") else \
+        ", or try method='Radau' if the motion is stiff"
+
     def step(self):
         if self.status == "running" and time.perf_counter() > deadline:
             self.status = "failed"
             return (f"stopped at the time limit ({time_limit:g} s of wall clock, after "
                     f"{self.nfev} right-hand-side evaluations); pass a larger time_limit (or None) "
-                    "if so long a run is meant, or try method='Radau' if the motion is stiff")
+                    f"if so long a run is meant{stiff_hint}")
         return solver_class.step(self)
 
     return type(solver_class.__name__, (solver_class,), {"step": step})
@@ -140,7 +143,7 @@ def simulate(y0, t_span, params=PAPER, loads=None, *, method=DEFAULT_METHOD,
         non-finite or the time limit is reached.
     """
     start_clock = time.perf_counter()
-    model = numerical_model(2) if model is None else model
+    model = numerical_model(2) if model is None else check_model(model)
     y0 = model._state(y0, "y0")
     if y0.ndim == 2 and y0.shape[1] == 0:
         raise ValueError(f"y0 must hold at least one state: shape ({y0.shape[0]},) or "
