@@ -91,6 +91,10 @@ def linearize(params=PAPER, y_eq=UPRIGHT, loads=None, inputs=("Fk",), model=None
     check_choice("equilibrium", equilibrium, _EQUILIBRIUM_CHOICES)
     cols = check_names("inputs", inputs, model.input_names)
     A, B = model.linearize(params, y_eq, loads)
+    if not (np.all(np.isfinite(A)) and np.all(np.isfinite(B))):
+        raise ValueError(f"the linearisation at y_eq is not finite: the model cannot be evaluated there "
+                         f"(largest |y_eq| = {np.abs(np.asarray(y_eq, dtype=float)).max():.3g}); "
+                         "check y_eq, the parameters and the loads")
     if equilibrium != "ignore":
         offset, name, rate = equilibrium_residual(model, params, y_eq, loads, A)
         if offset > _EQUILIBRIUM_TOL:

@@ -1,0 +1,392 @@
+"""Issue 15: no call hangs, and every bad argument gets a TypeError or ValueError naming it.
+
+Every call that could hang runs under :func:`time_limit` (SIGALRM), so a hang
+fails its test within seconds instead of stopping CI. The expected messages
+come from the issue's wording ("naming the load and the time", "naming the
+field and the allowed range"); the ranges from
+``pendulum.parameters.PARAMETER_RANGES``.
+"""
+import contextlib
+import math
+import re
+import signal
+import time
+import warnings
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import strategies as st
+
+import pendulum as pd
+from pendulum.chain import ChainLoads, ChainParameters, chain_model
+from pendulum.linearization import NotAnEquilibriumWarning
+
+Y = np.array([0.0, 2.0, 1.0, 0.0, 0.0, 0.0])
+SECONDS = 5.0  # the issue's acceptance bound for every case
+
+
+class Hang(BaseException):
+    """Raised by the alarm; a BaseException, so no ``except Exception`` in the code under test eats it."""
+
+
+@contextlib.contextmanager
+def time_limit(seconds=SECONDS):
+    def on_alarm(signum, frame):
+        raise Hang(f"still running after {seconds} s")
+
+    previous = signal.signal(signal.SIGALRM, on_alarm)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+
+
+def raises_quickly(exc, match, fn, *args, **kwargs):
+    """``fn(*args, **kwargs)`` raises ``exc`` matching ``match`` within :data:`SECONDS`."""
+    start = time.perf_counter()
+    with time_limit(), pytest.raises(exc, match=match):
+        fn(*args, **kwargs)
+    assert time.perf_counter() - start < SECONDS
+
+
+class RawParameters:
+    """Parameters that skip :class:`pendulum.Parameters`' range checks (duck-typed), to
+    exercise the check of the right-hand side at t0 on its own."""
+
+    def __init__(self, **changes):
+        values = dict(zip(("g", "ma", "m1", "m2", "l1", "l2", "k1", "k2", "b1", "b2"), pd.PAPER.as_tuple()))
+        values.update(changes)
+        self._tuple = tuple(values.values())
+
+    def as_tuple(self):
+        return self._tuple
+
+
+# -- the hangs of the issue ------------------------------------------------------
+
+def test_tuple_of_loads_is_validated():
+    raises_quickly(ValueError, r"loads\[0\] \(Fk\) must be finite, got nan",
+                   pd.simulate, Y, (0, 1), pd.PAPER, (np.nan, 0, 0, 0, 0, 0))
+
+
+def test_nan_load_at_start():
+    raises_quickly(pd.IntegrationError, r"load Fk returned nan at t = 0 s",
+                   pd.simulate, Y, (0, 1), pd.PAPER, pd.Loads(Fk=lambda t, y: float("nan")))
+
+
+def test_huge_length_is_rejected_at_construction():
+    raises_quickly(ValueError, r"^l1 must be a finite number in \[1e-6, 1e6\] m, got 1e\+300",
+                   pd.PAPER.replace, l1=1e300)
+
+
+@pytest.mark.parametrize("changes", [dict(l1=1e300), dict(l1=1e-300), dict(l2=1e-300)])
+def test_non_finite_rhs_at_start_ends_at_once(changes):
+    # Past Parameters' checks (a duck-typed object), the model gives NaN or divides
+    # by zero at t0; before the fix, solve_ivp's first step looped forever on NaN.
+    raises_quickly(pd.IntegrationError, "right-hand side is not finite at t0 = 0 s|non-finite",
+                   pd.simulate, Y, (0, 1), RawParameters(**changes))
+
+
+def test_non_finite_rhs_from_the_initial_state():
+    # gamma1dot^2 = 1e320 overflows: the culprit, y0, is named with its size.
+    raises_quickly(pd.IntegrationError, r"not finite at t0.*y0 \(largest \|y0\| = 1e\+160\)",
+                   pd.simulate, [0, 1, 1, 0, 1e160, 0], (0, 1))
+
+
+def test_time_limit_ends_a_long_integration():
+    start = time.perf_counter()
+    raises_quickly(pd.IntegrationError, r"DOP853 failed at t = .* stopped at the time limit \(0\.2 s",
+                   pd.simulate, Y, (0, 1e6), time_limit=0.2)
+    assert time.perf_counter() - start < 1.0  # the limit, plus one step and the start-up
+
+
+def test_time_limit_none_or_inf_means_no_limit():
+    for limit in (None, math.inf):
+        assert pd.simulate(Y, (0, 0.1), time_limit=limit).status == 0
+
+
+@pytest.mark.parametrize("limit, error", [(0, ValueError), (-1.0, ValueError), (math.nan, ValueError),
+                                          ("1", TypeError), (True, TypeError)])
+def test_time_limit_is_checked(limit, error):
+    raises_quickly(error, "time_limit must be", pd.simulate, Y, (0, 1), time_limit=limit)
+
+
+# -- loads that return something that is not a finite number ------------------------
+
+BAD_LOAD_VALUES = [(math.inf, "inf"), (math.nan, "nan"), (None, r"None \(NoneType\)"),
+                   ("3", r"'3' \(str\)"), (np.ones(3), r"an array of shape \(3,\)")]
+
+
+@pytest.mark.parametrize("name", ["Fk", "M1", "M2", "Me", "Fex", "Fey"])
+@pytest.mark.parametrize("value, shown", BAD_LOAD_VALUES)
+def test_bad_load_value_names_the_load_and_the_time(name, value, shown):
+    loads = pd.Loads(**{name: lambda t, y: value})
+    raises_quickly(ValueError, rf"^load {name} returned {shown} at t = 0\.25 s", pd.rhs, 0.25, Y, pd.PAPER, loads)
+    raises_quickly(pd.IntegrationError, rf"^load {name} returned {shown} at t = 0 s",
+                   pd.simulate, Y, (0, 1), pd.PAPER, loads)
+
+
+def test_bad_load_value_later_in_the_integration():
+    loads = pd.Loads(M2=lambda t, y: math.inf if t > 0.3 else 0.0)
+    raises_quickly(pd.IntegrationError, r"^load M2 returned inf at t = 0\.3\d* s", pd.simulate, Y, (0, 1),
+                   pd.PAPER, loads)
+
+
+def test_bad_load_value_in_a_batch():
+    Y3 = np.tile(Y[:, None], (1, 3))
+    ok = pd.Loads(Fk=lambda t, y: np.zeros(y.shape[1]))
+    assert pd.simulate(Y3, (0, 0.1), loads=ok).y.shape[:2] == (6, 3)
+    for value in (np.full(3, np.nan), np.ones(4)):
+        raises_quickly(pd.IntegrationError, r"^load Fk returned an array.*array of shape \(3,\) for this batch",
+                       pd.simulate, Y3, (0, 0.1), pd.PAPER, pd.Loads(Fk=lambda t, y: value))
+
+
+def test_numpy_scalars_from_a_load_are_accepted():
+    # What a load computed with NumPy returns (np.float64, a 0-d array) is a number.
+    for value in (np.float64(1.5), np.array(1.5), 1.5, 3):
+        r = pd.rhs(0.0, Y, pd.PAPER, pd.Loads(Fk=lambda t, y: value))
+        assert np.array_equal(r, pd.rhs(0.0, Y, pd.PAPER, pd.Loads(Fk=1.5 if value != 3 else 3.0)))
+
+
+def test_load_that_cannot_take_t_and_y():
+    with pytest.raises(TypeError, match=r"Loads.Fk must be a callable of \(t, y\)"):
+        pd.Loads(Fk=lambda t: 0.0)
+    with pytest.raises(TypeError, match=r"ChainLoads.M2 must be a callable of \(t, y\)"):
+        ChainLoads(M=(0.0, lambda: 0.0))
+
+
+# -- raw or misleading errors, and inputs accepted silently ---------------------------
+
+def test_tiny_lengths_are_rejected_with_the_range():
+    for value in (1e-300, 1e-200):
+        raises_quickly(ValueError, r"^l1 must be a finite number in \[1e-6, 1e6\] m", pd.PAPER.replace, l1=value)
+    raises_quickly(ValueError, r"^l2 must be a finite number in \[1e-6, 1e6\] m", ChainParameters,
+                   9.81, 1.0, (1.0, 1.0), (1.0, 1e-300))
+
+
+def test_every_corner_of_the_parameter_ranges_evaluates():
+    # The ranges were chosen so that the model can be evaluated anywhere in them:
+    # every combination of the extreme values gives a finite rhs, energy and A.
+    import itertools
+
+    lo, hi = 1e-6, 1e6
+    for g, ma, m1, m2, l1, l2, k in itertools.product((0.0, 1e3), *[(lo, hi)] * 5, (0.0, hi)):
+        p = pd.Parameters(g=g, ma=ma, m1=m1, m2=m2, l1=l1, l2=l2, k1=k, k2=k, b1=k, b2=k)
+        for y in (pd.UPRIGHT, [0.3, 2.0, -1.0, 1.0, -2.0, 3.0]):
+            A, B = pd.numerical_model(2).linearize(p, y)
+            assert np.all(np.isfinite(pd.rhs(0.0, y, p, pd.Loads(Fk=1e3, M1=-1e3)))) and np.isfinite(pd.energy(y, p))
+            assert np.all(np.isfinite(A)) and np.all(np.isfinite(B))
+
+
+@pytest.mark.parametrize("t_eval", [[], np.zeros((2, 2))])
+def test_t_eval_empty_or_not_1d(t_eval):
+    raises_quickly(ValueError, "t_eval must be a 1-D array of at least one time", pd.simulate, Y, (0, 1),
+                   t_eval=t_eval)
+
+
+def test_t_eval_not_increasing():
+    raises_quickly(ValueError, "t_eval must be strictly increasing", pd.simulate, Y, (0, 1), t_eval=[0.5, 0.2])
+
+
+def test_empty_batch():
+    raises_quickly(ValueError, r"y0 must hold at least one state.*got \(6, 0\)", pd.simulate, np.zeros((6, 0)), (0, 1))
+    # rhs of an empty batch is an empty batch (a valid array operation).
+    assert pd.rhs(0.0, np.zeros((6, 0))).shape == (6, 0)
+
+
+@pytest.mark.parametrize("y0, shown", [
+    (["a", 0, 0, 0, 0, 0], r"an entry 'a' \(str\)"),
+    (Y + 1j, r"complex numbers"),
+    ([True, 0, 0, 0, 0, 0], r"an entry True \(bool\)"),
+    (np.zeros(6, dtype=bool), "booleans"),
+    ([None] * 6, r"an entry None"),
+    ("000000", "got '000000'"),
+    ([[0.0] * 2, [0.0]] * 3, "regular"),
+])
+def test_y0_of_the_wrong_type(y0, shown):
+    error = ValueError if shown == "regular" else TypeError
+    raises_quickly(error, rf"^y0 must hold real numbers.*{shown}", pd.simulate, y0, (0, 1))
+
+
+@pytest.mark.parametrize("t_span, error, match", [
+    ((False, True), TypeError, r"t_span\[0\] must be a real number, got False"),
+    ((0, True), TypeError, r"t_span\[1\] must be a real number, got True"),
+    (("0", "1"), TypeError, r"t_span\[0\] must be a real number, got '0'"),
+    ("01", TypeError, "t_span must be a pair"),
+    ((0, 1, 2), ValueError, "t_span must be a pair"),
+    (3.0, TypeError, "t_span must be a pair"),
+    ((0, 1j), TypeError, r"t_span\[1\] must be a real number"),
+])
+def test_t_span(t_span, error, match):
+    raises_quickly(error, match, pd.simulate, Y, t_span)
+
+
+@pytest.mark.parametrize("kw, error, match", [
+    ({"max_step": math.nan}, ValueError, r"max_step must be a number > 0 s \(inf allowed\), got nan"),
+    ({"max_step": 0.0}, ValueError, "max_step must be > 0"),
+    ({"max_step": "1"}, TypeError, "max_step must be a real number"),
+    ({"rtol": "1e-6"}, TypeError, "rtol must be a real number"),
+    ({"atol": np.full(5, 1e-9)}, ValueError, r"atol must be a number > 0 or an array of shape \(6,\)"),
+    ({"atol": np.array([1e-9] * 5 + [-1.0])}, ValueError, "atol must have finite entries > 0"),
+    ({"atol": [1e-9] * 5 + [1j]}, TypeError, "atol must hold"),
+    ({"method": 3}, TypeError, "method must be one of"),
+    ({"dense_output": "yes"}, TypeError, "dense_output must be True or False"),
+    ({"model": "n3"}, TypeError, "model must be a NumericalModel"),
+])
+def test_simulate_options_of_the_wrong_type_or_value(kw, error, match):
+    raises_quickly(error, match, pd.simulate, Y, (0, 1), **kw)
+
+
+def test_inputs_as_a_bare_string():
+    raises_quickly(TypeError, r"^inputs must be a sequence of names.*got the string 'Fk' \(write \('Fk',\)",
+                   pd.linearize, pd.PAPER, pd.UPRIGHT, inputs="Fk")
+    # The sequence form still works and gives the Fk column.
+    A, B = pd.linearize(pd.PAPER, pd.UPRIGHT, inputs=["Fk"])
+    assert B.shape == (6, 1)
+
+
+def test_any_integer_type_counts_bars():
+    # numpy.int64 is an integer (numbers.Integral) and gives the very model of the int.
+    assert pd.numerical_model(np.int64(3)) is pd.numerical_model(3)
+    assert chain_model(np.int32(3)) is chain_model(3)
+    assert ChainParameters.uniform(np.int64(3), g=9.81, ma=1, m=1, l=1).n == 3
+    # A float or a bool is not a number of bars, even when 3 and 1 are cached.
+    pd.numerical_model(1)
+    for bad in (3.0, True):
+        with pytest.raises(TypeError, match=r"n \(number of bars\) must be an integer >= 1"):
+            pd.numerical_model(bad)
+        with pytest.raises(TypeError, match=r"n \(number of bars\) must be an integer >= 1"):
+            chain_model(bad)
+
+
+def test_array_atol_is_accepted_and_means_one_per_component():
+    # solve_ivp's documentation: a scalar atol applies to every component, so
+    # the array of six equal values must give the very same steps.
+    scalar = pd.simulate(Y, (0, 2), atol=1e-9)
+    array = pd.simulate(Y, (0, 2), atol=np.full(6, 1e-9))
+    assert np.array_equal(scalar.t, array.t) and np.array_equal(scalar.y, array.y)
+    # For a batch, the six values apply to every state of it.
+    Y2 = np.stack([Y, Y + 0.1], axis=1)
+    b_scalar = pd.simulate(Y2, (0, 1), atol=1e-9)
+    b_array = pd.simulate(Y2, (0, 1), atol=[1e-9] * 6)
+    assert np.array_equal(b_scalar.y, b_array.y)
+    # Looser tolerances on the angles and their rates take fewer steps: each entry is used.
+    tight = pd.simulate(Y, (0, 2), rtol=1e-6, atol=1e-9)
+    loose = pd.simulate(Y, (0, 2), rtol=1e-6, atol=[1e-9, 1e-2, 1e-2, 1e-9, 1e-2, 1e-2])
+    assert loose.t.size < tight.t.size
+
+
+# -- linearising about a state that is not an equilibrium -------------------------------
+
+def test_linearize_off_an_equilibrium_warns_by_how_much():
+    p = pd.PAPER.replace(k1=5)
+    # The spring twists joint 1 by pi at upright: its torque 5 pi accelerates bar 1.
+    rate = pd.rhs(0.0, pd.UPRIGHT, p)[4]
+    assert abs(rate) > 1
+    with pytest.warns(NotAnEquilibriumWarning, match=rf"gamma1ddot = {rate:.3g}\), as if the state were off by "
+                                                     r"about 0\.\d+") as record:
+        pd.linearize(p, pd.UPRIGHT)
+    assert record[0].filename == __file__  # the warning points at the caller's line
+    with pytest.warns(NotAnEquilibriumWarning, match="not an equilibrium") as record:
+        pd.lqr_gain(p)
+    assert len(record) == 1 and record[0].filename == __file__
+    with pytest.raises(ValueError, match="not an equilibrium"):
+        pd.linearize(p, pd.UPRIGHT, equilibrium="raise")
+    with pytest.raises(ValueError, match="not an equilibrium"):
+        pd.lqr_gain(p, equilibrium="raise")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        pd.linearize(p, pd.UPRIGHT, equilibrium="ignore")
+        pd.lqr_gain(p, equilibrium="ignore")
+    with pytest.raises(ValueError, match="equilibrium must be one of"):
+        pd.linearize(p, pd.UPRIGHT, equilibrium="no")
+
+
+def test_linearize_at_equilibria_is_silent():
+    from pendulum import equilibrium as eqm
+
+    params = pd.PAPER.replace(b1=5, b2=5, k1=40, k2=20)
+    loads = pd.Loads(M1=-15, M2=15, Me=15, Fex=10, Fey=-30)
+    # Notebook 04's settled state, from the cart-frame statics (no equations of
+    # motion): the bars rest relative to a cart that accelerates uniformly.
+    settled = eqm.equilibria(params, loads)[0].state()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        pd.linearize(pd.PAPER, pd.UPRIGHT)
+        pd.linearize(pd.PAPER.replace(b1=0.7, b2=0.7), pd.HANGING)
+        pd.linearize(params, settled, loads)
+        pd.lqr_gain()
+        m3 = chain_model(3)
+        m3.linearize(ChainParameters.uniform(3, g=9.98, ma=1, m=2, l=1), m3.upright(x=1.0))
+    # A bar turning is not an equilibrium, even with the bars upright.
+    with pytest.warns(NotAnEquilibriumWarning, match="gamma2dot"):
+        pd.linearize(pd.PAPER, [1.0, np.pi, np.pi, 0.0, 0.0, 0.3])
+
+
+# -- the property: malformed arguments of every public function ---------------------------
+
+def _public_calls():
+    """``{(function, argument): (call, valid arguments)}`` for each public function."""
+    p, L = pd.PAPER, pd.Loads()
+    q = np.array(pd.UPRIGHT[:3])
+    fast = dict(time_limit=2.0)  # so that a valid but enormous t_span ends quickly too
+    calls = {
+        "Parameters": (pd.Parameters, dict(g=9.81, ma=1.0, m1=2.0, m2=2.0, l1=1.0, l2=1.0, k1=0.0, b2=0.0)),
+        "Loads": (pd.Loads, dict(Fk=0.0, M1=0.0, Fey=0.0)),
+        "mass_matrix": (pd.mass_matrix, dict(q=q, params=p)),
+        "forcing": (pd.forcing, dict(t=0.0, y=Y, params=p, loads=L)),
+        "rhs": (pd.rhs, dict(t=0.0, y=Y, params=p, loads=L)),
+        "energy": (pd.energy, dict(y=Y, params=p, parts=False)),
+        "power": (pd.power, dict(t=0.0, y=Y, params=p, loads=L)),
+        "positions": (pd.positions, dict(q=q, params=p)),
+        "simulate": (lambda **kw: pd.simulate(**{**fast, **kw}),
+                     dict(y0=Y, t_span=(0.0, 0.05), params=p, loads=L, method="RK45", rtol=1e-6, atol=1e-9,
+                          t_eval=[0.0, 0.05], dense_output=False, max_step=1.0, time_limit=2.0)),
+        "inverse_dynamics": (pd.inverse_dynamics, dict(q=q, qd=np.zeros(3), qdd=np.zeros(3), params=p)),
+        "linearize": (pd.linearize, dict(params=p, y_eq=pd.UPRIGHT, loads=L, inputs=("Fk",),
+                                         equilibrium="ignore")),
+        "numerical_model": (pd.numerical_model, dict(n=2)),
+        "lqr_gain": (pd.lqr_gain, dict(params=p, Q=None, R=1.0, y_eq=pd.UPRIGHT, equilibrium="ignore")),
+        "ChainParameters": (ChainParameters, dict(g=9.81, ma=1.0, m=(1.0, 2.0), l=(1.0, 1.0))),
+    }
+    return {(name, arg): (fn, kwargs) for name, (fn, kwargs) in calls.items() for arg in kwargs}
+
+
+CALLS = _public_calls()
+JUNK = [None, True, "", "abc", b"1", 1j, -1, 0, 0.0, 1e-300, 1e300, -1e300, math.nan, math.inf, -math.inf,
+        [], (), [math.nan] * 6, np.zeros(5), np.zeros((6, 0)), np.zeros((6, 2)), np.full(6, 1e200),
+        np.array("x"), np.zeros(6, dtype=complex), object(), {"a": 1}, lambda t, y: math.nan, np.int64(7),
+        [1, 2], ("Fk",), "Fk", (0, 1e300)]
+junk = st.one_of(st.sampled_from(JUNK), st.floats(allow_nan=True, allow_infinity=True),
+                 st.integers(-10**6, 10**6), st.text(max_size=3), st.complex_numbers(max_magnitude=1e3),
+                 st.lists(st.floats(allow_nan=True, allow_infinity=True), max_size=7),
+                 st.lists(st.one_of(st.floats(-1e3, 1e3), st.booleans(), st.none()), min_size=6, max_size=6))
+
+
+@settings(max_examples=250, deadline=8000, suppress_health_check=[HealthCheck.too_slow])
+@given(case=st.sampled_from(sorted(CALLS)), value=junk)
+def test_malformed_arguments_never_hang_and_are_named(case, value):
+    name, arg = case
+    fn, kwargs = CALLS[case]
+    # A valid but large number of bars is derived by SymPy (cost ~ n^4, n = 5 takes
+    # seconds): slow by nature, not malformed.
+    assume(not (arg == "n" and isinstance(value, (int, np.integer)) and not isinstance(value, bool) and value > 5))
+    with warnings.catch_warnings():
+        # Overflow warnings on enormous but valid values are not the point here.
+        warnings.simplefilter("ignore", RuntimeWarning)
+        try:
+            with time_limit():
+                fn(**{**kwargs, arg: value})
+        except pd.IntegrationError:
+            pass  # valid arguments whose motion cannot be integrated: reported in time, not hung
+        except (TypeError, ValueError) as exc:
+            message = str(exc)
+            # The argument by its name, or for a load or a parameter, the field's own name.
+            names = {arg, f"Loads.{arg}", "n (number of bars)" if arg == "n" else arg}
+            if arg in ("m", "l"):
+                names |= {f"{arg}1", f"{arg}2"}
+            assert any(re.search(rf"(^|[^\w.]){re.escape(n)}(\W|$)", message) for n in names), \
+                f"{name}({arg}={value!r}) raised {type(exc).__name__} not naming {arg}: {message}"
