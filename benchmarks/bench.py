@@ -63,6 +63,12 @@ def main():
     print(f"  naive lambdify + np.linalg.solve : {t_naive * 1e6:7.2f}")
     print(f"  pendulum.rhs (checked, public)   : {t_public * 1e6:7.2f}   ({t_naive / t_public:4.1f}x faster)")
     print(f"  rhs_function (what simulate uses): {t_fast * 1e6:7.2f}   ({t_naive / t_fast:4.1f}x faster)")
+    # A callable load (each value it returns is checked, issue 15): the LQR feedback of notebook 06.
+    from pendulum.lqr import PAPER_K, feedback_loads
+
+    fb = pd.numerical_model(2).rhs_function(params, feedback_loads(PAPER_K))
+    t_fb = best(lambda: fb(0.0, y), 20000)
+    print(f"  rhs_function, callable Fk (LQR)  : {t_fb * 1e6:7.2f}")
 
     N = 1600
     Y = np.tile(y[:, None], (1, N)) + np.linspace(0, 0.1, N)

@@ -406,8 +406,11 @@ def check_model(model):
     return model
 
 
-# typed: 3.0 and True must not hit the entries of 3 and 1 and skip the check.
-@lru_cache(maxsize=None, typed=True)
+@lru_cache(maxsize=None)
+def _cached_model(n):
+    return NumericalModel(n)
+
+
 def numerical_model(n: int = 2) -> NumericalModel:
     """The numerical model of a cart with ``n`` bars (built once, then cached).
 
@@ -417,10 +420,11 @@ def numerical_model(n: int = 2) -> NumericalModel:
         Number of bars, ``>= 1``, of any integer type (``numpy.int64`` too);
         2 is the paper's double pendulum.
     """
-    checked = check_integer("n (number of bars)", n, low=1)
-    if type(n) is not int:  # numpy.int64(3): the very model of 3, shared
-        return numerical_model(checked)
-    return NumericalModel(n)
+    # Checked before the cache, which would take 3.0 or True for the cached 3 or 1;
+    # a plain int >= 1 skips the check (every public function calls this).
+    if type(n) is not int or n < 1:
+        n = check_integer("n (number of bars)", n, low=1)
+    return _cached_model(n)
 
 
 def write_shipped_sources(ns=(1, 2, 3, 4, 5)):

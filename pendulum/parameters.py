@@ -194,6 +194,10 @@ def real_array(name, value, what="real numbers"):
     raise ArgumentTypeError(f"{name} must hold {what}, got {dtype} (dtype {arr.dtype})")
 
 
+def _state_shape(size, batch):
+    return f"({size},) or ({size}, N)" if batch else f"({size},)"
+
+
 def check_state(name, value, size, *, batch=True):
     """A state (or ``size`` coordinates) as a float array of shape ``(size,)`` or ``(size, N)``.
 
@@ -214,10 +218,12 @@ def check_state(name, value, size, *, batch=True):
     ValueError
         For a wrong shape or a non-finite entry.
     """
-    shape = f"({size},) or ({size}, N)" if batch else f"({size},)"
-    y = real_array(name, value, f"real numbers (shape {shape})")
+    if type(value) is np.ndarray and value.dtype.char == "d":  # the common case, cheaply
+        y = value
+    else:
+        y = real_array(name, value, f"real numbers (shape {_state_shape(size, batch)})")
     if y.ndim not in ((1, 2) if batch else (1,)) or y.shape[0] != size:
-        raise ValueError(f"{name} must have shape {shape}, got {y.shape}")
+        raise ValueError(f"{name} must have shape {_state_shape(size, batch)}, got {y.shape}")
     if y.ndim == 1:
         s = y.tolist()
         if not all(map(math.isfinite, s)):
