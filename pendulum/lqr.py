@@ -21,7 +21,6 @@ package's linearisation with ``u = -K dy``.
 """
 from __future__ import annotations
 
-import numbers
 
 import numpy as np
 
@@ -102,7 +101,7 @@ def _check_Q(Q):
 
 
 def _check_R(R):
-    if isinstance(R, numbers.Real) and not isinstance(R, bool):
+    if not isinstance(R, (np.ndarray, list, tuple)):  # one value: a number, or a TypeError naming R
         return np.array([[check_finite_number("R", R, low=0, strict=True)]])
     R = real_array("R", R, "a real number > 0 (or a (1, 1) array)")
     if R.shape != (1, 1) or not np.isfinite(R[0, 0]) or not R[0, 0] > 0:
