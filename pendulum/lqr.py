@@ -21,7 +21,6 @@ package's linearisation with ``u = -K dy``.
 """
 from __future__ import annotations
 
-
 import numpy as np
 
 from .linearization import UPRIGHT, linearize
