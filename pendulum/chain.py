@@ -31,7 +31,8 @@ from functools import lru_cache
 import numpy as np
 
 from .model import NumericalModel, numerical_model
-from .parameters import PAPER, check_finite_number, check_integer, check_load, check_parameter
+from .parameters import (PAPER, ArgumentTypeError, check_finite_number, check_integer, check_load,
+                         check_parameter)
 
 __all__ = [
     "ChainParameters", "ChainLoads", "ChainModel", "chain_model", "paper_bars",
@@ -47,7 +48,7 @@ def _check_n(n):
 def _sequence(name, values):
     """A tuple from a sequence (a string or a mapping is not a sequence of values)."""
     if isinstance(values, (str, bytes, dict)) or not hasattr(values, "__len__"):
-        raise ValueError(f"{name} must be a sequence with one value per bar, got {values!r}")
+        raise ArgumentTypeError(f"{name} must be a sequence with one value per bar, got {values!r}")
     return tuple(values)
 
 
