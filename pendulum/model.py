@@ -16,8 +16,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .parameters import (ArgumentTypeError, check_flag, check_integer, check_load, check_number,
-                         check_state, evaluate_loads)
+from .parameters import (ArgumentTypeError, check_flag, check_integer, check_load, check_state,
+                         check_time, evaluate_loads)
 
 __all__ = ["NumericalModel", "numerical_model"]
 
@@ -232,7 +232,7 @@ class NumericalModel:
 
     def _evaluate_loads(self, loads, t, y):
         if type(t) is not float:  # checked even when no load reads it: a bad t is a bug upstream
-            t = check_number("t", t, unit="s")
+            t = check_time("t", t, y.shape[1] if y.ndim == 2 else None)
         return evaluate_loads(self._loads(loads), t, y, self.input_names)
 
     def _coords(self, q):

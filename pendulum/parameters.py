@@ -18,7 +18,7 @@ import numpy as np
 
 __all__ = ["Parameters", "PAPER", "Loads", "check_finite_number", "check_number", "check_integer",
            "check_parameter", "check_state", "check_time_span", "check_choice", "check_names",
-           "check_flag", "check_tolerance", "check_times", "ArgumentTypeError", "LoadValueError", "PARAMETER_RANGES"]
+           "check_flag", "check_tolerance", "check_time", "check_times", "ArgumentTypeError", "LoadValueError", "PARAMETER_RANGES"]
 
 
 class ArgumentTypeError(TypeError, ValueError):
@@ -247,6 +247,18 @@ def check_time_span(value, name="t_span"):
     if not t1 > t0:
         raise ValueError(f"{name} must have {name}[1] > {name}[0], got {value!r}")
     return t0, t1
+
+
+def check_time(name, value, n_states=None):
+    """A time [s]: a finite number, or for a batch of ``n_states`` states also one
+    time per state (a finite array of shape ``(n_states,)``)."""
+    if n_states is not None and isinstance(value, (np.ndarray, list, tuple)) and np.ndim(value) == 1:
+        t = real_array(name, value, f"times [s] (one, or one per state: shape ({n_states},))")
+        if t.shape != (n_states,) or not np.all(np.isfinite(t)):
+            raise ValueError(f"{name} must be a finite time, or {n_states} of them (one per state), "
+                             f"got shape {t.shape}")
+        return t
+    return check_number(name, value, unit="s")
 
 
 def check_times(name, value, t0, t1):
