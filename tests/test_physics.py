@@ -124,7 +124,8 @@ def test_inverse_dynamics_batch_and_static_hold():
 def test_linearize_matches_finite_differences(y):
     params = pd.PAPER.replace(k1=3.0, b1=0.5, k2=2.0, b2=0.3)
     loads = pd.Loads(Fk=1.0, M1=0.5, Fex=-1.0, Fey=2.0)
-    A, B = pd.linearize(params, y, loads, inputs=("Fk", "M1", "Fey"))
+    # Any state, not only an equilibrium: the Jacobian itself is under test.
+    A, B = pd.linearize(params, y, loads, inputs=("Fk", "M1", "Fey"), equilibrium="ignore")
     h = 1e-6
     A_fd = np.empty((6, 6))
     for j in range(6):
