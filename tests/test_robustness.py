@@ -390,3 +390,18 @@ def test_malformed_arguments_never_hang_and_are_named(case, value):
                 names |= {f"{arg}1", f"{arg}2"}
             assert any(re.search(rf"(^|[^\w.]){re.escape(n)}(\W|$)", message) for n in names), \
                 f"{name}({arg}={value!r}) raised {type(exc).__name__} not naming {arg}: {message}"
+
+
+def test_time_of_a_batch_may_be_one_per_state():
+    # energy_balance evaluates power at one quadrature time per state: each column
+    # must equal the single-state call at its own time (here with a time-dependent load).
+    loads = pd.Loads(Fk=lambda t, y: 2.0 * t)
+    t = np.array([0.0, 0.5, 1.5])
+    Y3 = np.array([Y, Y + 0.1, Y - 0.2]).T
+    batch = pd.rhs(t, Y3, pd.PAPER, pd.Loads(Fk=lambda t, y: 2.0 * t))
+    for k in range(3):
+        assert np.allclose(batch[:, k], pd.rhs(float(t[k]), Y3[:, k], pd.PAPER, loads), rtol=1e-13, atol=1e-13)
+    with pytest.raises(ValueError, match=r"t must be a finite time, or 3 of them"):
+        pd.rhs(np.zeros(2), Y3)
+    with pytest.raises(TypeError, match="t must be a real number"):
+        pd.rhs(np.zeros(2), Y)  # one state, one time
