@@ -16,9 +16,10 @@ from dataclasses import dataclass, fields
 import numpy as np
 
 
-__all__ = ["Parameters", "PAPER", "Loads", "check_finite_number", "check_number", "check_integer",
-           "check_parameter", "check_state", "check_time_span", "check_choice", "check_names",
-           "check_flag", "check_tolerance", "check_time", "check_times", "ArgumentTypeError", "LoadValueError", "PARAMETER_RANGES"]
+__all__ = ["Parameters", "PAPER", "Loads", "PARAMETER_RANGES", "ArgumentTypeError", "LoadValueError",
+           "check_finite_number", "check_number", "check_integer", "check_flag", "check_choice",
+           "check_names", "real_array", "check_state", "check_time", "check_time_span", "check_times",
+           "check_tolerance", "check_parameter", "check_load", "check_load_value"]
 
 
 class ArgumentTypeError(TypeError, ValueError):

@@ -26,11 +26,12 @@ DEFAULT_METHOD = "DOP853"
 DEFAULT_RTOL = 1e-10
 DEFAULT_ATOL = 1e-10
 #: Wall-clock budget of one :func:`simulate` call [s]. A whole notebook is kept
-#: under 30 s (CONTRIBUTING) and its longest single integration (an attraction-map
-#: piece, a 60 s tracking run) takes a few seconds; 20 s of chaotic motion at the
-#: default tolerances takes 0.1-0.3 s, so even 2000 s of it fits. Twice a whole
-#: notebook's budget, it is never reached by a legitimate call, and a kernel
-#: stuck in a runaway integration answers again within a minute.
+#: under 30 s (CONTRIBUTING); the longest of the 976 calls that notebooks 03, 05
+#: and 06 make (attraction-map pieces, tracking runs) took 1.5 s on a loaded
+#: 2-core machine, and 20 s of chaotic motion at the default tolerances takes
+#: 0.1-0.3 s, so even 2000 s of it fits. At 40 times the longest notebook call it
+#: is never reached by a legitimate one, and a kernel stuck in a runaway
+#: integration answers again within a minute.
 DEFAULT_TIME_LIMIT = 60.0
 
 _METHODS = ("RK45", "RK23", "DOP853", "Radau", "BDF", "LSODA")
@@ -120,9 +121,9 @@ def simulate(y0, t_span, params=PAPER, loads=None, *, method=DEFAULT_METHOD,
     time_limit : float or None, optional
         Wall-clock budget [s], ``> 0``; past it the integration stops with
         :class:`IntegrationError` instead of running on (a kernel that stops
-        answering). Default :data:`DEFAULT_TIME_LIMIT`, 60 s: twice what a whole
-        notebook may take, so no legitimate call reaches it. ``None`` (or
-        ``inf``): no limit.
+        answering). Default :data:`DEFAULT_TIME_LIMIT`, 60 s: 40 times the
+        longest call in the notebooks and twice what a whole notebook may take,
+        so no legitimate call reaches it. ``None`` (or ``inf``): no limit.
 
     Returns
     -------
