@@ -475,9 +475,14 @@ def evaluate_loads(loads, t, y, names=_LOAD_NAMES):
             break
     else:
         return loads
-    n_states = y.shape[1] if y.ndim == 2 else None
-    return tuple(check_load_value(name, v(t, y), t, n_states) if callable(v) else v
-                 for name, v in zip(names, loads))
+    out = []
+    for name, v in zip(names, loads):
+        if callable(v):
+            v = v(t, y)
+            if type(v) is not float or v - v != 0.0:  # not a finite float (the hot loop's usual case)
+                v = check_load_value(name, v, t, y.shape[1] if y.ndim == 2 else None)
+        out.append(v)
+    return out
 
 
 def check_tolerance(name, value, size):
