@@ -355,7 +355,8 @@ def equilibria(params=PAPER, loads=None, reading="derived", *, around=(0.0, 0.0)
             # the iteration to non-finite values, which just means no root here.
             sol = root(lambda g: _grad(g[0], g[1], *const), [g1, g1 + phi],
                        jac=lambda g: _hess(g[0], g[1], *const), method="hybr", tol=1e-13)
-            if (not sol.success or not np.all(np.isfinite(sol.x))
+            # Judged by the residual: hybr reports "no progress" when a step lands on the root.
+            if (not np.all(np.isfinite(sol.x))
                     or np.max(np.abs(_grad(sol.x[0], sol.x[1], *const))) > 1e-9):
                 continue
             gam = _reduce(np.array(sol.x, dtype=float), params)
