@@ -15,9 +15,9 @@ from pendulum import exercises as ex
 
 
 def _check(capsys, id_, answer):
-    ok = ex.check(id_, answer)
-    out = capsys.readouterr().out
-    return ok, out
+    # The verdict as data (check() prints its .text and returns None; see test_check_prints_the_verdict_once).
+    v = ex.verdict(id_, answer)
+    return v.correct, v.text + "\n"
 
 
 # --------------------------------------------------------------------------- the registry
@@ -260,11 +260,13 @@ def test_check_never_raises(id_, answer):
 
     buf = io.StringIO()
     with contextlib.redirect_stdout(buf):
-        ok = ex.check(id_, answer)
+        returned = ex.check(id_, answer)
     out = buf.getvalue()
-    assert isinstance(ok, bool)
+    v = ex.verdict(id_, answer)
+    assert returned is None, "check() shows its verdict once: printed, no Out[...]"
     assert out.count("\n") == 1 and out.startswith(f"[{id_}] ")
-    assert ("correct." in out) == ok
+    assert out == v.text + "\n" and v.status in ex.STATUSES
+    assert ("] correct." in out) == v.correct == bool(v)
 
 
 # --------------------------------------------------------------------------- registering
@@ -272,7 +274,8 @@ def test_check_never_raises(id_, answer):
 def test_register_validates_and_an_exercise_is_a_few_lines(capsys):
     try:
         ex.register("99.1", lambda: 2.0 * 3.0, "number", hint="multiply", rtol=1e-9)
-        assert ex.check("99.1", 6.0) and not ex.check("99.1", 7.0)
+        assert ex.verdict("99.1", 6.0) and not ex.verdict("99.1", 7.0)
+        ex.check("99.1", 7.0)
         assert "Hint: multiply" in capsys.readouterr().out
         with pytest.raises(ValueError, match="already registered"):
             ex.register("99.1", lambda: 1.0, "number")
@@ -288,9 +291,9 @@ def test_register_validates_and_an_exercise_is_a_few_lines(capsys):
         ex.register("99.4", lambda: "a", "choice")
     try:
         ex.register("99.6", lambda: "Radau", "choice", choices=("RK45", "Radau"))
-        assert ex.check("99.6", "  radau ") and not ex.check("99.6", "RK45")
-        assert not ex.check("99.6", "Euler") and not ex.check("99.6", 3)
-        out = capsys.readouterr().out
+        assert ex.verdict("99.6", "  radau ") and not ex.verdict("99.6", "RK45")
+        assert not ex.verdict("99.6", "Euler") and not ex.verdict("99.6", 3)
+        out = " ".join(ex.verdict("99.6", a).text for a in ("RK45", "Euler", 3))
         assert "'RK45' is not right" in out and "is not one of" in out and "expected text" in out
     finally:
         ex.REGISTRY.pop("99.6", None)

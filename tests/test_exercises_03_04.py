@@ -18,8 +18,8 @@ Y0_04 = np.array([1.0, math.pi, math.pi, 0.0, 0.0, 0.0])
 
 
 def _check(capsys, id_, answer):
-    ok = ex.check(id_, answer)
-    return ok, capsys.readouterr().out
+    v = ex.verdict(id_, answer)  # what check() prints, as data
+    return v.correct, v.text + "\n"
 
 
 @pytest.fixture(scope="module")
@@ -55,7 +55,7 @@ def test_03_3_by_hand_and_by_simulation(capsys):
     end = sol.y[:, -1]
     assert end[0] == pytest.approx(by_hand, abs=1e-3)
     assert np.abs(end[1:]).max() < 1e-3
-    assert ex.check("03.3", end[0])  # a student reading the simulation passes
+    assert ex.verdict("03.3", end[0])  # a student reading the simulation passes
     capsys.readouterr()
 
 
@@ -86,7 +86,7 @@ def test_04_2_by_simulation(run04, capsys):
     # ...and it is Fex times the speed the simulation reached; the dampers are idle.
     assert ex.expected("04.2") == pytest.approx(LOADS04.Fex * y[3], rel=1e-8)
     assert abs(P_dampers) < 1e-12
-    assert ex.check("04.2", P_loads)
+    assert ex.verdict("04.2", P_loads)
     capsys.readouterr()
 
 

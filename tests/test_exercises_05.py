@@ -19,8 +19,8 @@ NOTEBOOK = Path(__file__).resolve().parents[1] / "notebooks" / "05-inverse-dynam
 
 
 def _check(capsys, id_, answer):
-    ok = ex.check(id_, answer)
-    return ok, capsys.readouterr().out
+    v = ex.verdict(id_, answer)  # what check() prints, as data
+    return v.correct, v.text + "\n"
 
 
 def _circle(g2, omega=1.0):

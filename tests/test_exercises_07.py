@@ -11,8 +11,8 @@ from pendulum.chain import (ChainLoads, chain_model, expression_size, paper_bars
 
 
 def _check(capsys, id_, answer):
-    ok = ex.check(id_, answer)
-    return ok, capsys.readouterr().out
+    v = ex.verdict(id_, answer)  # what check() prints, as data
+    return v.correct, v.text + "\n"
 
 
 def test_07_1_tree_count_continues_the_cubic(capsys):
