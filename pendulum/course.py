@@ -298,10 +298,6 @@ def _check_cell_problems(cell, id_, var, where, ex_mod, prefix, name):
     if cell.source.rstrip().endswith(";"):
         problems.append(f"{where}: no ';' after check(...): nbval runs cells with "
                         "store_history=False and shows the value anyway")
-    shown = [o.get("output_type") for o in cell.get("outputs", []) if o.get("output_type") != "stream"]
-    if shown:
-        problems.append(f"{where}: the check of {id_} shows {', '.join(shown)} besides its verdict: "
-                        "the verdict appears once, printed")
     return problems
 
 
@@ -394,6 +390,10 @@ def exercise_cells(nb, name, *, require_outputs=True, instructor=False, complete
             for j in others:
                 problems.append(f"{where(j)}: only the answer cell may assign {var}" +
                                 (" (and the solution cell, in the instructor copy)" if instructor else ""))
+            shown = [o.get("output_type") for o in cell.get("outputs", []) if o.get("output_type") != "stream"]
+            if require_outputs and shown:
+                problems.append(f"{where(i)}: the check of {id_} shows {', '.join(shown)} besides its verdict: "
+                                "the verdict appears once, printed")
             status = "correct" if instructor else "no answer yet"
             want = ex_mod.verdict_text(id_, status) if status == "correct" else f"[{id_}] no answer yet"
             if require_outputs and (not found.output.startswith(want) or found.output.count("\n") > 1):

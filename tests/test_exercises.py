@@ -1,6 +1,7 @@
 """pendulum.exercises: check() accepts right answers, explains wrong ones, never raises;
 the registered expected values agree with independent sources."""
 import math
+import re
 from types import SimpleNamespace
 
 import numpy as np
@@ -12,6 +13,7 @@ from hypothesis.extra import numpy as hnp
 
 import pendulum as pd
 from pendulum import exercises as ex
+from pendulum.exercise_bank import nb01, nb03
 
 
 def _check(capsys, id_, answer):
@@ -55,17 +57,45 @@ def test_known_mistakes_are_wrong_and_named(id_, capsys):
         assert out.startswith(f"[{id_}] not yet") and message in out
 
 
+@pytest.mark.parametrize("id_", ex.ids())
+def test_every_exercise_has_a_solution_shown_only_on_request(id_, capsys):
+    item = ex.REGISTRY[id_]
+    # Code for the notebook that assigns the answer, compiles, and prints nothing (the instructor
+    # copy stores no output for it); the package computes the value, no number is typed in.
+    assert re.search(rf"^{ex.answer_variable(id_)}\s*=", item.solution, re.M), item.solution
+    compile(item.solution, f"<solution {id_}>", "exec")
+    assert "print(" not in item.solution and "display(" not in item.solution
+    ex.solution(id_)
+    out = capsys.readouterr().out
+    assert out.startswith(f"[{id_}] solution") and item.solution in out
+
+
+def test_the_bank_has_one_module_per_notebook():
+    from pendulum import exercise_bank
+
+    assert exercise_bank.MODULES == [f"nb{nn}" for nn in sorted({i[:2] for i in ex.ids()})]
+    for id_ in ex.ids():
+        assert ex.REGISTRY[id_].solve.__module__ == f"pendulum.exercise_bank.nb{id_[:2]}"
+
+
 def test_registered_values_against_independent_sources():
     p = pd.PAPER
-    # 00.1: the mass matrix entry of x is the total mass (all bodies move with the cart).
-    assert ex.expected("00.1") == pytest.approx(pd.mass_matrix(np.zeros(3), p)[0, 0], rel=1e-12)
+    # 00.1: hanging at rest under M1 alone, q'' = M^-1 Q with M by hand from Table 2 (as for 02.1 below)
+    # and Q = (0, -M1, 0) (bar 1 receives -M1, eq. 20; the couple on the cart does no work).
+    M_hang = np.array([[p.ma + p.m1 + p.m2, (p.m1 / 2 + p.m2) * p.l1, p.m2 * p.l2 / 2],
+                       [(p.m1 / 2 + p.m2) * p.l1, (p.m1 / 3 + p.m2) * p.l1 ** 2, p.m2 * p.l1 * p.l2 / 2],
+                       [p.m2 * p.l2 / 2, p.m2 * p.l1 * p.l2 / 2, p.m2 * p.l2 ** 2 / 3]])
+    xdd, g1dd, g2dd = np.linalg.solve(M_hang, [0.0, -5.0, 0.0])
+    # Momentum: no horizontal external force, so sum m_i a_x,i = 0 (hanging: a_x = x'' + arm * gamma'').
+    assert abs(p.ma * xdd + p.m1 * (xdd + p.l1 / 2 * g1dd) + p.m2 * (xdd + p.l1 * g1dd + p.l2 / 2 * g2dd)) < 1e-12
+    assert g1dd < 0 < xdd and ex.expected("00.1") == "+x"
     # 00.2: the one-bar model's mass matrix entry of gamma1 is the bar's inertia about its end.
     one = pd.numerical_model(1)
     one_bar = SimpleNamespace(as_tuple=lambda: (p.g, p.ma, p.m1, p.l1, 0.0, 0.0))  # mechanism.params order
     M1 = one.mass_matrix(np.array([0.0, 0.3]), one_bar)
     assert ex.expected("00.2") == pytest.approx(M1[1, 1], rel=1e-12)
     # 01.1: E = A + l1 (sin g1, -cos g1) + l2 (sin g2, -cos g2) (mechanism.py's conventions).
-    x, g1, g2 = ex._Q01
+    x, g1, g2 = nb01._Q01
     E = [x + p.l1 * math.sin(g1) + p.l2 * math.sin(g2), -p.l1 * math.cos(g1) - p.l2 * math.cos(g2)]
     assert ex.expected("01.1") == pytest.approx(E, abs=1e-12)
     # 01.2: both bars horizontal, turning at 1 rad/s: v_E = (0, l1 + l2) (eq. 4 carried to the tip).
@@ -115,7 +145,7 @@ def test_energy_dissipated_by_simulation():
     # 03.2 by simulation: after 60 s of damped motion the energy has fallen to
     # the hanging value (conservation of horizontal momentum, which starts at 0).
     p = pd.PAPER.replace(b1=0.7, b2=0.7)
-    y0 = np.array(ex._Y03_2)
+    y0 = np.array(nb03._Y03_2)
     sol = pd.simulate(y0, (0, 60), p, rtol=1e-9, atol=1e-9)
     dissipated = pd.energy(y0, p) - pd.energy(sol.y[:, -1], p)
     assert ex.expected("03.2") == pytest.approx(dissipated, rel=1e-6)
@@ -131,11 +161,18 @@ def test_paper_gain_by_simulation():
     sol = pd.simulate(Xd + np.array([0.0, 0.05, -0.05, 0.0, 0.0, 0.0]), (0, 40), pd.PAPER, loads)
     assert ex.expected("06.2") is True
     assert np.max(np.abs(sol.y[:, -1] - Xd)) < 1e-4
-    # 06.3: the poles' sum and product are trace and determinant of A - B K.
-    A, B = pd.linearize(pd.PAPER, pd.UPRIGHT)
-    poles = ex.expected("06.3")
-    assert np.sum(poles) == pytest.approx(np.trace(A - B @ K[None, :]), rel=1e-9)
-    assert np.prod(poles).real == pytest.approx(np.linalg.det(A - B @ K[None, :]), rel=1e-6)
+
+
+def test_cart_offset_under_a_push():
+    # 06.3: in a steady state nothing accelerates, so Fk = -Fd, the bars rest upright, and
+    # -K_x (x - 1) = -Fd: x - 1 = Fd / K_x with eq. (24)'s K_x = 1 (the paper's print).
+    assert ex.expected("06.3") == pytest.approx(1.0 / 1.0, rel=1e-9)
+    # The nonlinear closed loop pushed by Fd = 1 N settles there (slowest pole about -0.33 1/s: 60 s).
+    Xd = np.array(pd.UPRIGHT)
+    K = np.array([1.0, 320.59, -347.43, 4.05, 6.75, -54.07])  # eq. (24) as printed
+    sol = pd.simulate(Xd, (0, 60), pd.PAPER, pd.Loads(Fk=lambda t, y: 1.0 - K @ (y - Xd)))
+    assert sol.y[0, -1] - Xd[0] == pytest.approx(ex.expected("06.3"), rel=1e-5)
+    assert np.abs(sol.y[1:, -1] - Xd[1:]).max() < 1e-6  # the bars upright and everything at rest
 
 
 # --------------------------------------------------------------------------- wrong answers
@@ -145,8 +182,8 @@ def test_paper_gain_by_simulation():
     (float("nan"), "finite"), (sm.Symbol("m"), "SymPy expression"), (object(), "expected a number"),
 ])
 def test_number_rejects_wrong_types(answer, words, capsys):
-    ok, out = _check(capsys, "00.1", answer)
-    assert ok is False and out.startswith("[00.1] not yet") and words in out
+    ok, out = _check(capsys, "00.2", answer)
+    assert ok is False and out.startswith("[00.2] not yet") and words in out
 
 
 def test_number_reports_how_far_off(capsys):
@@ -161,10 +198,13 @@ def test_number_reports_how_far_off(capsys):
 
 
 def test_number_accepts_numpy_and_sympy_scalars(capsys):
-    total = ex.expected("00.1")
-    for answer in (np.float32(total), np.array(total), sm.Integer(int(total)), int(total)):
-        ok, out = _check(capsys, "00.1", answer)
+    # 00.2: m1 l1^2 / 12 + m1 (l1 / 2)^2 = 2/12 + 2/4 = 2/3 kg m^2 with Table 1's m1 = 2 kg, l1 = 1 m.
+    for answer in (np.float32(2 / 3), np.array(2 / 3), sm.Rational(2, 3), sm.Float(2 / 3)):
+        ok, out = _check(capsys, "00.2", answer)
         assert ok, out
+    # 06.1: a whole number, given as a NumPy integer.
+    ok, out = _check(capsys, "06.1", np.int64(2))
+    assert ok, out
 
 
 @pytest.mark.parametrize("answer, words", [
@@ -190,12 +230,19 @@ def test_array_reports_the_worst_entry(capsys):
 
 
 def test_unordered_array_accepts_any_order(capsys):
-    poles = ex.expected("06.3")
-    rng = np.random.default_rng(1)
-    ok, out = _check(capsys, "06.3", rng.permutation(poles))
-    assert ok, out
-    ok, out = _check(capsys, "06.3", poles.real)  # the imaginary parts dropped
-    assert not ok and "do not match" in out
+    # The closed-loop poles with eq. (24)'s gain: their order does not matter.
+    A, B = pd.linearize(pd.PAPER, pd.UPRIGHT)
+    K = np.array([[1.0, 320.59, -347.43, 4.05, 6.75, -54.07]])
+    poles = np.linalg.eigvals(A - B @ K)
+    try:
+        ex.register("99.7", lambda: poles, "array", shape=(6,), unordered=True, rtol=1e-3, atol=1e-6)
+        rng = np.random.default_rng(1)
+        ok, out = _check(capsys, "99.7", rng.permutation(poles))
+        assert ok, out
+        ok, out = _check(capsys, "99.7", poles.real)  # the imaginary parts dropped
+        assert not ok and "do not match" in out
+    finally:
+        ex.REGISTRY.pop("99.7", None)
 
 
 @pytest.mark.parametrize("id_, answer, words", [
@@ -209,7 +256,7 @@ def test_other_kinds_reject_with_a_reason(id_, answer, words, capsys):
 
 
 def test_unknown_ids_are_reported(capsys):
-    for bad in ("09.9", 3.1, None, ["x"]):
+    for bad in ("98.9", 3.1, None, ["x"]):
         ok, out = _check(capsys, bad, 1.0)
         assert ok is False and "unknown exercise" in out and "00.1" in out
 
@@ -289,6 +336,10 @@ def test_register_validates_and_an_exercise_is_a_few_lines(capsys):
         ex.register("99.3", lambda: 1.0, "number", rtol=-1)
     with pytest.raises(ValueError, match="choices"):
         ex.register("99.4", lambda: "a", "choice")
+    with pytest.raises(ValueError, match="must assign answer_99_8"):
+        ex.register("99.8", lambda: 1.0, "number", solution="x = 1.0")
+    with pytest.raises(ValueError, match="must be the code"):
+        ex.register("99.8", lambda: 1.0, "number", solution=1.0)
     try:
         ex.register("99.6", lambda: "Radau", "choice", choices=("RK45", "Radau"))
         assert ex.verdict("99.6", "  radau ") and not ex.verdict("99.6", "RK45")
@@ -297,7 +348,7 @@ def test_register_validates_and_an_exercise_is_a_few_lines(capsys):
         assert "'RK45' is not right" in out and "is not one of" in out and "expected text" in out
     finally:
         ex.REGISTRY.pop("99.6", None)
-    assert not {"99.2", "99.3", "99.4"} & set(ex.REGISTRY)
+    assert not {"99.2", "99.3", "99.4", "99.8"} & set(ex.REGISTRY)
 
 
 def test_broken_solver_is_reported_not_raised(capsys):

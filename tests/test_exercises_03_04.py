@@ -8,6 +8,7 @@ import pytest
 import pendulum as pd
 from pendulum import equilibrium as eqm
 from pendulum import exercises as ex
+from pendulum.exercise_bank import nb03
 
 P = pd.PAPER
 M_TOTAL = P.ma + P.m1 + P.m2
@@ -51,7 +52,7 @@ def test_03_3_by_hand_and_by_simulation(capsys):
     by_hand = (P.m1 * P.l1 / 2 + P.m2 * (P.l1 + P.l2 / 2)) / M_TOTAL
     assert ex.expected("03.3") == pytest.approx(by_hand, rel=1e-12)
     # The damped motion itself: after 60 s the cart is there, at rest, the bars hanging.
-    sol = pd.simulate(np.array(ex._Y03_2), (0, 60), P.replace(b1=0.7, b2=0.7))
+    sol = pd.simulate(np.array(nb03._Y03_2), (0, 60), P.replace(b1=0.7, b2=0.7))
     end = sol.y[:, -1]
     assert end[0] == pytest.approx(by_hand, abs=1e-3)
     assert np.abs(end[1:]).max() < 1e-3

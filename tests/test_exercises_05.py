@@ -1,21 +1,17 @@
 """Notebook 05's exercises 05.2-05.4: the registered answers agree with independent
 sources, and wrong answers are rejected (with the known slips named)."""
 import math
-from pathlib import Path
 
-import nbformat
 import numpy as np
 import pytest
 from scipy.optimize import brentq
 
 import pendulum as pd
-from pendulum import course
 from pendulum import exercises as ex
 from pendulum.tracking import FeedForward, floquet_multipliers
 from pendulum.trajectory import SIMULATION_1, SIMULATION_2, CircleTrajectory
 
 P = pd.PAPER
-NOTEBOOK = Path(__file__).resolve().parents[1] / "notebooks" / "05-inverse-dynamics.ipynb"
 
 
 def _check(capsys, id_, answer):
@@ -129,18 +125,3 @@ def test_why_wrong_answers_are_rejected(answer, words, capsys):
 def test_why_accepts_any_case_and_spacing(capsys):
     ok, _ = _check(capsys, "05.4", "  Bar 2  above its JOINT ")
     assert ok is True
-
-
-# --------------------------------------------------------------------------- the notebook
-
-def test_notebook_05_ends_with_its_exercises():
-    nb = nbformat.read(str(NOTEBOOK), as_version=4)
-    report = course.exercise_cells(nb, NOTEBOOK.name)
-    assert report.problems == []
-    assert report.ids == ["05.1", "05.2", "05.3", "05.4"]
-    first = min(min(e.answer, e.solution, e.check) - 1 for e in report.exercises)  # 05.1's question
-    exercise_cells = {i for e in report.exercises for i in (e.answer - 1, e.answer, e.solution, e.check)}
-    # After the first question only the exercises follow, and the ignored wall-time cell.
-    for i in range(first, len(nb.cells)):
-        cell = nb.cells[i]
-        assert i in exercise_cells or cell.source.startswith("# NBVAL_IGNORE_OUTPUT"), (i, cell.source[:60])

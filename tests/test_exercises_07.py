@@ -6,8 +6,7 @@ import numpy as np
 import pytest
 
 from pendulum import exercises as ex
-from pendulum.chain import (ChainLoads, chain_model, expression_size, paper_bars,
-                            textbook_cart_pole_accelerations)
+from pendulum.chain import ChainLoads, chain_model, paper_bars, textbook_cart_pole_accelerations
 
 
 def _check(capsys, id_, answer):
@@ -15,23 +14,29 @@ def _check(capsys, id_, answer):
     return v.correct, v.text + "\n"
 
 
-def test_07_1_tree_count_continues_the_cubic(capsys):
-    # The counting argument of notebook 07 (section 2): the tree count is a cubic
-    # in n. The cubic through n = 2..5 (fitted here, not from the registry)
-    # predicts n = 6, which the registry derives and counts.
-    ns = [2, 3, 4, 5]
-    counts = [expression_size(n)[0] for n in ns]
-    cubic = np.polyval(np.polyfit(ns, counts, 3), 6)
-    expected = ex.expected("07.1")
-    assert expected == round(cubic) and abs(cubic - round(cubic)) < 1e-6
-    ok, out = _check(capsys, "07.1", expected + 1)
-    assert not ok and out.startswith("[07.1] not yet")
-    # A prediction from a quadratic law is a different number and is named as such.
-    ok, out = _check(capsys, "07.1", 3 * counts[3] - 3 * counts[2] + counts[1])
-    assert not ok and "quadratic" in out
-    # The unrounded fit is not a whole number: the student is told so.
-    ok, out = _check(capsys, "07.1", expected + 0.4)
-    assert not ok and "whole number" in out
+def test_07_1_swing_frequency_on_a_free_cart(capsys):
+    # By hand (the registry's explanation): horizontal momentum (ma + m) x'' + m (l/2) g'' = 0 and the
+    # moments about A, (m l^2/3) g'' + m (l/2) x'' = -m g (l/2) g; eliminating x'' gives omega^2.
+    p = paper_bars(1)
+    ma, m, l, g = p.ma, p.m[0], p.l[0], p.g
+    omega = math.sqrt(m * g * l / 2 / (m * l ** 2 / 3 - (m * l / 2) ** 2 / (ma + m)))
+    assert ex.expected("07.1") == pytest.approx(omega, rel=1e-9)
+    # A third source: a small swing simulated with the chain model, its period from the
+    # upward zero crossings of gamma (amplitude 0.01 rad: the nonlinear shift is ~1e-5).
+    model = chain_model(1)
+    y0 = model.hanging()
+    y0[1] = 0.01
+    t = np.linspace(0.0, 10.0, 20001)
+    sol = model.simulate(y0, (0.0, 10.0), p, t_eval=t, rtol=1e-10, atol=1e-12)
+    gam = sol.y[1]
+    up = np.nonzero((gam[:-1] < 0) & (gam[1:] >= 0))[0]
+    # linear interpolation of each crossing between samples
+    crossings = t[up] - gam[up] * (t[up + 1] - t[up]) / (gam[up + 1] - gam[up])
+    period = np.diff(crossings).mean()
+    assert 2 * math.pi / period == pytest.approx(omega, rel=1e-4)
+    # The fixed pivot (sqrt(3 g / 2 l)) is a named slip.
+    ok, out = _check(capsys, "07.1", math.sqrt(3 * g / (2 * l)))
+    assert not ok and "fixed pivot" in out
 
 
 def test_07_2_push_on_the_upright_cart_pole(capsys):

@@ -1,5 +1,6 @@
 """The exercises in the real notebooks (whatever exists at test time) follow the
-convention, are registered, and their stored checks say "correct"."""
+student convention, are registered, and nothing committed gives an answer away;
+the instructor copy built from them follows its convention too."""
 from pathlib import Path
 
 import nbformat
@@ -14,10 +15,11 @@ def _series(folder):
     return course.series(folder) if Path(folder).is_dir() else []
 
 
-def check_series_exercises(folder):
-    """Assert that the exercises of the series in ``folder`` are sound (solutions copy)."""
+def check_series_exercises(folder, complete=True):
+    """Assert that the exercises of the student series in ``folder`` are sound
+    (``complete``: every registered exercise of each notebook is in it)."""
     paths = _series(folder)
-    report = course.lint(paths)
+    report = course.lint(paths, complete=complete)
     assert report.problems == [], "\n".join(report.problems)
     # A plain-text scan, independent of the lint's cell parsing: every id a
     # notebook mentions (check("NN.K"...) or answer_NN_K) must be an exercise
@@ -25,27 +27,69 @@ def check_series_exercises(folder):
     # empty; once there are, an exercise the lint misses makes them differ.
     mentioned = set()
     for path in paths:
-        mentioned |= course.referenced_ids(nbformat.read(str(path), as_version=4))
+        nb = nbformat.read(str(path), as_version=4)
+        mentioned |= course.referenced_ids(nb)
+        # Nothing committed holds or prints a solution.
+        for cell in nb.cells:
+            assert "solution" not in cell.metadata.get("tags", []), (path.name, cell.source[:80])
+            assert course.BEGIN_SOLUTION not in cell.source, (path.name, cell.source[:80])
     assert sorted(report.ids) == sorted(mentioned)
     assert set(report.ids) <= set(exercises.REGISTRY)
     for found in report.exercises:
-        assert f"[{found.id}] correct" in found.output, (found.notebook, found.id, found.output)
+        assert found.output.startswith(f"[{found.id}] no answer yet:"), (found.notebook, found.id, found.output)
+        assert found.check == found.answer + 1  # nothing between the answer and its check
     return report
 
 
 def test_notebook_exercises_follow_the_convention():
-    check_series_exercises(NOTEBOOKS)
+    report = check_series_exercises(NOTEBOOKS)
+    # Every registered exercise is in its notebook (the series is complete).
+    present = {p.name[:2] for p in _series(NOTEBOOKS)}
+    assert sorted(report.ids) == sorted(i for i in exercises.ids() if i[:2] in present)
 
 
-def test_handout_copy_keeps_every_exercise_unanswered():
-    # The handout is the series minus its solution cells: what is left of each
-    # exercise is the question, the stub (answer = None) and the check.
+def test_instructor_copy_of_the_series_follows_its_convention():
+    # Built in memory from the committed notebooks, as `python -m pendulum.course instructor` does.
     for path in _series(NOTEBOOKS):
         nb = nbformat.read(str(path), as_version=4)
-        stripped, removed = course.strip_solutions(nb)
-        report = course.exercise_cells(stripped, path.name, require_outputs=False, handout=True)
+        copy, inserted = course.insert_solutions(nb, path.name)
+        report = course.exercise_cells(copy, path.name, instructor=True, complete=True)
         assert report.problems == [], "\n".join(report.problems)
-        assert removed >= len(report.exercises), "each exercise loses its solution cell"
+        assert inserted == len(report.exercises) == len(copy.cells) - len(nb.cells)
+        for found in report.exercises:
+            assert found.answer + 1 == found.solution == found.check - 1
+            assert found.output == exercises.verdict_text(found.id, "correct") + "\n"
+        stripped, removed = course.strip_solutions(copy)
+        assert removed == inserted and [c.source for c in stripped.cells] == [c.source for c in nb.cells]
+
+
+# Each question comes before anything that answers it: for the exercises whose answer the
+# notebook shows, the first cell (by the start of its source) that gives it away.
+GIVEAWAYS = {
+    "04.1": ("04-all-parameters.ipynb", "## 1. The cart runs away"),
+    "05.2": ("05-inverse-dynamics.ipynb", "ff = {g2: tr.FeedForward(traj[g2], P)"),    # plots Fk(t)
+    "05.4": ("05-inverse-dynamics.ipynb", "### Which point runs on the circle?"),       # bar 2 above B
+    "06.1": ("06-lqr.ipynb", "p = pd.PAPER\nXd = np.array(pd.UPRIGHT)"),               # prints the eigenvalues
+    "06.2": ("06-lqr.ipynb", "flip_angles = np.diag("),                                # prints the poles
+}
+
+
+@pytest.mark.parametrize("id_", sorted(GIVEAWAYS))
+def test_questions_come_before_what_answers_them(id_):
+    name, start = GIVEAWAYS[id_]
+    nb = nbformat.read(str(NOTEBOOKS / name), as_version=4)
+    report = course.exercise_cells(nb, name)
+    (found,) = [e for e in report.exercises if e.id == id_]
+    giveaway = [i for i, c in enumerate(nb.cells) if c.source.startswith(start)]
+    assert len(giveaway) == 1, (name, start)
+    assert found.check < giveaway[0], f"exercise {id_} is asked after cell {giveaway[0]} answers it"
+
+
+# --------------------------------------------------------------------------- the checks can fail
+
+def _stored(cells, text):
+    cells[-1].outputs = [nbformat.v4.new_output("stream", name="stdout", text=text)]
+    return cells
 
 
 def _write(folder, cells):
@@ -56,11 +100,9 @@ def _write(folder, cells):
 
 
 def test_the_series_check_can_fail(tmp_path):
-    # -m2 g l2 / 2 with Table 1 (exercise 03.1); the stored output below stands in for running it.
-    good = course.new_exercise("03.1", "Energy?", "answer_03_1 = -9.98")
-    good[-1].outputs = [nbformat.v4.new_output("stream", name="stdout", text="[03.1] correct.\n")]
-    _write(tmp_path / "ok", good)
-    assert check_series_exercises(tmp_path / "ok").ids == ["03.1"]
+    empty = "[03.1] no answer yet: set answer_03_1 to a number [J] ...\n"
+    _write(tmp_path / "ok", _stored(course.new_exercise("03.1", "**Exercise 03.1.** Energy?"), empty))
+    assert check_series_exercises(tmp_path / "ok", complete=False).ids == ["03.1"]
 
     # An exercise written outside the convention (no check() call the lint
     # recognises) is still mentioned, so the two id sets differ.
@@ -68,10 +110,21 @@ def test_the_series_check_can_fail(tmp_path):
              nbformat.v4.new_code_cell("from pendulum.exercises import check as c\nc('03.2', answer_03_2)")]
     _write(tmp_path / "loose", loose)
     with pytest.raises(AssertionError):
-        check_series_exercises(tmp_path / "loose")
+        check_series_exercises(tmp_path / "loose", complete=False)
 
-    wrong = course.new_exercise("03.1", "Energy?", "answer_03_1 = 0.0")
-    wrong[-1].outputs = [nbformat.v4.new_output("stream", name="stdout", text="[03.1] not yet: ...\n")]
-    _write(tmp_path / "wrong", wrong)
-    with pytest.raises(AssertionError, match="does not say"):
-        check_series_exercises(tmp_path / "wrong")
+    # A stored "correct" in a student notebook gives the answer away.
+    _write(tmp_path / "answered", _stored(course.new_exercise("03.1", "**Exercise 03.1.** Energy?"),
+                                          "[03.1] correct.\n"))
+    with pytest.raises(AssertionError, match="must be its verdict"):
+        check_series_exercises(tmp_path / "answered", complete=False)
+
+    # The old convention: a hidden solution cell between the answer and the check.
+    cells = _stored(course.new_exercise("03.1", "**Exercise 03.1.** Energy?"), empty)
+    cells.insert(2, nbformat.v4.new_code_cell("answer_03_1 = -9.98", metadata={"tags": ["solution"]}))
+    _write(tmp_path / "solved", cells)
+    with pytest.raises(AssertionError, match="holds a solution cell"):
+        check_series_exercises(tmp_path / "solved", complete=False)
+
+    # The tiny series lacks 03.2 and 03.3, which a complete series must have.
+    with pytest.raises(AssertionError, match="registered exercise 03.2 is not in its notebook"):
+        check_series_exercises(tmp_path / "ok")

@@ -1,0 +1,32 @@
+"""The instructor copy of the real series passes strict nbval (issue 16).
+
+The copy is built from the committed, executed student notebooks without running
+them: each exercise gets its solution cell (no stored output) and each check cell
+the stored output "[NN.K] correct.". One strict nbval pass over the copy then
+proves that every solution runs in its notebook, prints nothing, and passes its
+check, and that no other output changes (a solution that overwrote a variable
+the notebook uses later would change it). The student copy itself, whose checks
+say "no answer yet", is checked by the suite's nbval run over notebooks/.
+"""
+import subprocess
+import sys
+from pathlib import Path
+
+from pendulum import course
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_instructor_copy_of_the_series_passes_strict_nbval(tmp_path):
+    out = tmp_path / "instructor"
+    written = course.make_instructor(ROOT / "notebooks", out, log=None)
+    assert [p.name for p in written] == [p.name for p in course.series(ROOT / "notebooks")]
+    report = course.lint(written, instructor=True)
+    assert report.problems == [] and len(report.exercises) >= 2 * len(written)
+    # Strict: no --nbval-lax, the same sanitizers as the series.
+    result = subprocess.run(
+        [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", "-o", "addopts=", "--nbval",
+         "--nbval-current-env", "--nbval-sanitize-with", str(out / "sanitize.cfg"), str(out)],
+        cwd=tmp_path, capture_output=True, text=True)
+    assert result.returncode == 0, result.stdout[-3000:]
+    assert " passed" in result.stdout and "failed" not in result.stdout
