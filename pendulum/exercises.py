@@ -627,8 +627,9 @@ def solution(exercise_id):
         If the id is not registered.
     """
     ex = _get(exercise_id)
-    lines = [f"[{ex.id}] solution" + (f": {ex.explanation}" if ex.explanation else "")]
-    lines.append(ex.solution if ex.solution else "(no solution written yet)")
+    lines = [f"[{ex.id}] solution" + (f": {ex.explanation}" if ex.explanation else ""),
+             "(To run it: paste it into a new cell below the answer cell, run that cell and the check.)",
+             ex.solution if ex.solution else "(no solution written yet)"]
     print("\n\n".join(lines))
 
 

@@ -30,3 +30,12 @@ def test_instructor_copy_of_the_series_passes_strict_nbval(tmp_path):
         cwd=tmp_path, capture_output=True, text=True)
     assert result.returncode == 0, result.stdout[-3000:]
     assert " passed" in result.stdout and "failed" not in result.stdout
+
+
+def test_student_copy_of_the_series_is_the_committed_notebooks(tmp_path):
+    # `python -m pendulum.course student` without --execute: the committed notebooks, which the
+    # suite's nbval run over notebooks/ checks (their checks say "no answer yet").
+    written = course.make_student(ROOT / "notebooks", tmp_path / "student", log=None)
+    assert [p.read_bytes() for p in written] == [p.read_bytes() for p in course.series(ROOT / "notebooks")]
+    report = course.lint(written)
+    assert report.problems == [] and all(e.output.startswith(f"[{e.id}] no answer yet") for e in report.exercises)

@@ -29,11 +29,11 @@ _M1_00 = 5.0  # [N m], the motor torque of exercise 00.1
                       "mass centre does not accelerate along x, and the cart starts towards +x.",
           solution="""
 # Bar 1 receives -M1 (eq. 20) and swings clockwise, towards -x; horizontal momentum stays zero
-# (no horizontal external force), so the cart goes the other way.
-answer_00_1 = "+x"
-# Check by running: the cart's acceleration at the first instant, hanging at rest with M1 = 5 N m.
+# (no horizontal external force), so the cart goes the other way. By running: the accelerations
+# at the first instant, hanging at rest with M1 = 5 N m.
 xdd, g1dd, g2dd = pd.rhs(0.0, np.array(pd.HANGING), pd.PAPER, pd.Loads(M1=5.0))[3:]
-assert xdd > 0 and g1dd < 0
+assert g1dd < 0  # bar 1 starts clockwise
+answer_00_1 = "+x" if xdd > 0 else "-x"
 """)
 def _cart_under_motor_one():
     """Hanging at rest, motor 1 switched on (M1 = 5 N m, nothing else): which way does the cart start to move?"""
@@ -51,6 +51,7 @@ def _cart_under_motor_one():
                      "that is J about the centre of mass (eq. 16): add m1 (l1/2)^2 (parallel axes)"),
                     (lambda: _paper().m1 * _paper().l1 ** 2 / 4,
                      "that treats the bar as a point mass at its centre: add its own J = m1 l1^2 / 12")),
+          explanation="A bar turning about its end: its own J about the centre (eq. 16, m l^2/12) plus its mass at the centre's distance l/2 (parallel axes): m l^2/3.",
           solution="""
 # Eq. 16 gives J about the centre; the parallel-axis theorem moves it to the end A.
 answer_00_2 = pd.PAPER.m1 * pd.PAPER.l1**2 / 12 + pd.PAPER.m1 * (pd.PAPER.l1 / 2) ** 2

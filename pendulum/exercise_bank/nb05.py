@@ -15,6 +15,7 @@ from ._common import paper as _paper
 
 @exercise("05.1", "array", shape=(2,), unit="N m", rtol=1e-6, atol=1e-9,
           hint="statics: M2 holds bar 2 about B, M1 holds both bars about A; bar i receives -M_i (eqs. 20-21).",
+          explanation="Statics: M2 holds bar 2 about B against m2 g l2/2; M1 holds both bars about A against m1 g l1/2 + m2 g (l1 + l2/2); bar i receives -M_i.",
           solution="""
 # Inverse dynamics at rest: the torques that hold both bars horizontal.
 q_flat = np.array([0.0, np.pi / 2, np.pi / 2])
@@ -61,6 +62,7 @@ def _fk_at(phase):
                      "that moves every body like the joint B: the cart and bar 1's centre also carry "
                      "the square-root term of eq. (23), which swings them along x"),
                     (lambda: _fk_at(math.pi), "that is Fk half a turn later (omega t = pi, B leftmost)")),
+          explanation="Fk is the only horizontal external force, so it equals the sum of m_i times the horizontal acceleration of each centre; at t = 0 those come from eq. (23) by hand.",
           solution="""
 # Fk is the only horizontal external force: Fk = sum m_i a_x(CM_i). At t = 0 (sin wt = 0):
 # a_x(B) = -R w^2, s'' = -R^2 w^2 / l1 (s = sqrt(l1^2 - R^2 sin^2 wt)), the cart at B_x - s,
@@ -87,6 +89,7 @@ def _cart_force_rightmost():
                      "gravity's moment about B has the lever arm (l2/2) sin(gamma2): keep the sin(gamma2)"),
                     (lambda: math.sqrt(_paper().g * math.sin(math.pi / 4) / _paper().l2),
                      "B's centripetal acceleration is R w^2 with the circle's radius R = 0.5 m, not l2")),
+          explanation="Bar 2 translates with B: M2 = -m2 g (l2/2) sin(gamma2) + m2 (l2/2) R w^2 cos(wt - gamma2). The ripple's peak reaches the gravity term at w* = sqrt(g sin(gamma2) / R).",
           solution="""
 # Newton-Euler for bar 2 (section 4): the ripple's peak m2 (l2/2) R w^2 equals gravity's m2 g (l2/2) sin(gamma2).
 answer_05_3 = np.sqrt(P.g * np.sin(SIMULATION_1) / 0.5)
@@ -122,18 +125,26 @@ _WHY05 = ("nearer full extension", "larger motor loads", "faster joints", "bar 2
                      "the loads are nearly the same (Fk identical, max |M1| within 1 %, section 4)"),
                     (lambda: "faster joints",
                      "eq. (23) gives both the same x(t) and gamma1(t), and gamma2 is constant in both")),
+          explanation="Both circles come equally close to full extension, need loads within 1 % and give the joints the same speeds (eq. 23). What differs is bar 2: below its joint B in simulation 1, above it in simulation 2, an inverted pendulum on a moving support, whose errors grow faster (section 6).",
           solution="""
-# Compare the two reference motions on one revolution (eq. 23 at 1 rad/s).
+# Measure each candidate on one revolution of both reference motions (eq. 23 at 1 rad/s).
 circles = [CircleTrajectory(g2, omega=1.0, radius=0.5, c1=1.0, params=P) for g2 in (SIMULATION_1, SIMULATION_2)]
 turn = np.linspace(0, circles[0].period, 361)
-# Equally close to full extension, the same joint speeds, loads within 1 %:
-assert np.isclose(circles[0].reach(turn)[0].max(), circles[1].reach(turn)[0].max())
-assert np.allclose(np.abs(circles[0](turn)[1]).max(), np.abs(circles[1](turn)[1]).max())
-peak_loads = [np.abs(tr.FeedForward(c, P).batch(turn)).max() for c in circles]
-assert abs(peak_loads[1] / peak_loads[0] - 1) < 0.01
-# What differs: bar 2 hangs below its joint B in simulation 1 and stands above it in simulation 2,
-# an inverted pendulum on a moving support, whose errors grow faster.
-answer_05_4 = "bar 2 above its joint"
+
+
+def bar2_height(c):  # y_E - y_B: bar 2 keeps its angle all the way round
+    pts = pd.positions(c(0.0)[0], P)
+    return pts["P2"][1] - pts["P1"][1]
+
+
+measure = {
+    "nearer full extension": lambda c: c.reach(turn)[0].max(),           # max |E - A| / (l1 + l2)
+    "larger motor loads": lambda c: np.abs(tr.FeedForward(c, P).batch(turn)).max(),
+    "faster joints": lambda c: np.abs(c(turn)[1]).max(),                  # max joint speed
+    "bar 2 above its joint": bar2_height,
+}
+# Simulation 2 leaves first: the explanation is what it clearly has more of.
+answer_05_4 = [name for name, m in measure.items() if m(circles[1]) - m(circles[0]) > 0.05 * abs(m(circles[0]))][0]
 """)
 def _why_simulation_2_leaves_first():
     """Which difference between the two reference motions makes simulation 2 leave its circle first."""
