@@ -150,9 +150,10 @@ def _copy_support_files(source, out):
             shutil.copy2(item, target)
 
 
-def _build_copy(source, out, transform, *, what, execute, timeout, kernel_name, log):
+def _build_copy(source, out, transform, *, what, change, execute, timeout, kernel_name, log):
     """Write ``transform(notebook, name) -> (notebook, count)`` of every notebook of the series
-    to ``out``, then (``execute``) run each there in a fresh kernel."""
+    to ``out``, then (``execute``) run each there in a fresh kernel; ``count`` solution cells
+    were ``change`` (for the log)."""
     import nbformat
 
     paths = series(source)
@@ -178,7 +179,7 @@ def _build_copy(source, out, transform, *, what, execute, timeout, kernel_name, 
                 raise CourseError(f"{target.name}: the {what} copy does not run:\n{exc}") from None
             nbformat.write(nb, str(target))
         if log:
-            log(f"{target}: {what} copy, {count} {'solution cell(s) ' + ('inserted' if what == 'instructor' else 'removed')}"
+            log(f"{target}: {what} copy, {count} solution cell(s) {change}"
                 + (f", executed in {time.perf_counter() - start:.1f} s" if execute else ""))
     return [target for target, _, _ in copies]
 
@@ -213,8 +214,8 @@ def make_student(source=DEFAULT_SOURCE, out=DEFAULT_STUDENT, *, execute=False, t
     CourseError
         If a notebook fails to execute.
     """
-    return _build_copy(source, out, lambda nb, name: strip_solutions(nb), what="student", execute=execute,
-                       timeout=timeout, kernel_name=kernel_name, log=log)
+    return _build_copy(source, out, lambda nb, name: strip_solutions(nb), what="student", change="removed",
+                       execute=execute, timeout=timeout, kernel_name=kernel_name, log=log)
 
 
 def make_instructor(source=DEFAULT_SOURCE, out=DEFAULT_INSTRUCTOR, *, execute=False, timeout=600,
@@ -231,7 +232,8 @@ def make_instructor(source=DEFAULT_SOURCE, out=DEFAULT_INSTRUCTOR, *, execute=Fa
     CourseError
         If a notebook does not follow the convention or fails to execute.
     """
-    return _build_copy(source, out, insert_solutions, what="instructor", execute=execute, timeout=timeout,
+    return _build_copy(source, out, insert_solutions, what="instructor", change="inserted", execute=execute,
+                       timeout=timeout,
                        kernel_name=kernel_name, log=log)
 
 

@@ -51,7 +51,8 @@ def _cart_under_motor_one():
                      "that is J about the centre of mass (eq. 16): add m1 (l1/2)^2 (parallel axes)"),
                     (lambda: _paper().m1 * _paper().l1 ** 2 / 4,
                      "that treats the bar as a point mass at its centre: add its own J = m1 l1^2 / 12")),
-          explanation="A bar turning about its end: its own J about the centre (eq. 16, m l^2/12) plus its mass at the centre's distance l/2 (parallel axes): m l^2/3.",
+          explanation=("A bar turning about its end: its own J about the centre (eq. 16, m l^2/12) "
+                       "plus its mass at the centre's distance l/2 (parallel axes): m l^2/3."),
           solution="""
 # Eq. 16 gives J about the centre; the parallel-axis theorem moves it to the end A.
 answer_00_2 = pd.PAPER.m1 * pd.PAPER.l1**2 / 12 + pd.PAPER.m1 * (pd.PAPER.l1 / 2) ** 2

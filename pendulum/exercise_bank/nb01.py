@@ -21,7 +21,8 @@ _Q01 = (0.5, math.pi / 3, math.pi / 2)
           mistakes=((lambda: np.array([_Q01[0] + _paper().l1 * np.cos(_Q01[1]) + _paper().l2 * np.cos(_Q01[2]),
                                        _paper().l1 * np.sin(_Q01[1]) + _paper().l2 * np.sin(_Q01[2])]),
                      "sine and cosine are swapped: the angles are measured from the downward vertical"),),
-          explanation="Walk from the cart A to B and on to E: each bar adds l (sin gamma, -cos gamma), with gamma measured from the downward vertical.",
+          explanation=("Walk from the cart A to B and on to E: each bar adds l (sin gamma, -cos "
+                       "gamma), with gamma measured from the downward vertical."),
           solution="""
 # The mechanism's position vector of E, evaluated at the given coordinates.
 r_E = point["E"].pos_from(O)
@@ -42,7 +43,8 @@ _Y01 = (0.0, math.pi / 2, math.pi / 2, 0.0, 1.0, 1.0)
 
 @exercise("01.2", "number", unit="m/s", rtol=1e-5,
           hint="add the velocities of eqs. 2-4 up to the tip: v_E = v_B + gamma2dot k x r_BE.",
-          explanation="With the cart at rest and both bars horizontal and turning at 1 rad/s, B moves straight down at l1 and E adds l2 in the same direction.",
+          explanation=("With the cart at rest and both bars horizontal and turning at 1 rad/s, B "
+                       "moves straight down at l1 and E adds l2 in the same direction."),
           solution="""
 # The mechanism's velocity of E, evaluated at the given state.
 v_E = point["E"].vel(N)

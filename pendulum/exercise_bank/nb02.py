@@ -15,7 +15,8 @@ from ._common import paper as _paper
 
 @exercise("02.1", "array", shape=(3, 3), rtol=1e-6, atol=1e-9,
           hint="M_kj = sum over bodies of m v^k . v^j + J w^k . w^j with the partial velocities of Table 2.",
-          explanation="Hanging, every partial velocity is horizontal; M_kj sums m v^k . v^j + J w^k . w^j over the bodies (Table 2).",
+          explanation=("Hanging, every partial velocity is horizontal; M_kj sums m v^k . v^j + J w^k "
+                       ". w^j over the bodies (Table 2)."),
           solution="""
 # Eq. (1)'s mass matrix with Table 1's values, hanging.
 table1 = dict(zip(mech.params, pd.PAPER.as_tuple()))
@@ -33,7 +34,8 @@ def _mass_matrix_hanging():
 @exercise("02.2", "expression",
           hint="only bar 2 moves with both gamma1dot (through B) and gamma2dot: m2 v_CM2^2 . v_CM2^3.",
           mistakes=((lambda: _coupling_entry() * 2, "twice too large: CM2 is at l2/2 from B"),),
-          explanation="Only bar 2 moves with both gamma1 (through B) and gamma2; its angular velocity has no gamma1 part, so the entry is m2 v_CM2^2 . v_CM2^3.",
+          explanation=("Only bar 2 moves with both gamma1 (through B) and gamma2; its angular "
+                       "velocity has no gamma1 part, so the entry is m2 v_CM2^2 . v_CM2^3."),
           solution="""
 # Only bar 2 moves with both speeds: m2 v_CM2^2 . v_CM2^3 (its w^2 . w^3 is zero), from Table 2.
 v_02_2, w_02_2 = partial_velocities(mech)

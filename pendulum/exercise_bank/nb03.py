@@ -20,7 +20,8 @@ _Y03 = (0.0, math.pi / 2, 0.0, 0.0, 0.0, 0.0)
           hint="E = T + V with V = 0 at the rail's height; at rest T = 0; g = 9.98 in Table 1.",
           mistakes=((lambda: _energy_at_rest() * 9.81 / _paper().g,
                      "you used g = 9.81: Table 1 prints g = 9.98 (see the errata), use pendulum.PAPER.g"),),
-          explanation="At rest T = 0. Bar 1 horizontal puts CM1 at the rail's height; CM2 hangs l2/2 below B: E = V = -m2 g l2 / 2.",
+          explanation=("At rest T = 0. Bar 1 horizontal puts CM1 at the rail's height; CM2 hangs l2/2"
+                       " below B: E = V = -m2 g l2 / 2."),
           solution="""
 # At rest T = 0. CM1 is at the rail's height (bar 1 horizontal), CM2 l2/2 below B: V = -m2 g l2 / 2.
 answer_03_1 = -p.m2 * p.g * p.l2 / 2
@@ -42,7 +43,9 @@ _Y03_2 = (0.0, math.pi / 2, math.pi / 2, 0.0, 0.0, 0.0)
 @exercise("03.2", "number", unit="J", rtol=1e-4,
           hint="the dampers take everything between the start and where the motion ends; "
                "the cart's momentum is conserved (no horizontal force) and starts at zero.",
-          explanation="No horizontal external force and no initial momentum: the motion can only die out hanging at rest (wherever the cart is), so the dampers take E(start) - E(hanging).",
+          explanation=("No horizontal external force and no initial momentum: the motion can only die"
+                       " out hanging at rest (wherever the cart is), so the dampers take E(start) - "
+                       "E(hanging)."),
           solution="""
 # No horizontal external force: the momentum stays 0, so the motion ends hanging at rest
 # (E = E_rest wherever the cart is); the dampers took all the energy in between.
@@ -79,7 +82,8 @@ def _mass_centre_x(y, params, bodies=("A", "CM1", "CM2")):
                                         "internal, so it is the mass centre x_G that stays put"),
                     (lambda: _mass_centre_x(_Y03_2, _paper(), ("CM1", "CM2")),
                      "that is the mass centre of the bars alone: the cart's mass counts too")),
-          explanation="Horizontal momentum stays zero, so the mass centre x_G does not move; hanging at rest, every centre is under the cart, which therefore ends at x_G(0).",
+          explanation=("Horizontal momentum stays zero, so the mass centre x_G does not move; hanging"
+                       " at rest, every centre is under the cart, which therefore ends at x_G(0)."),
           solution="""
 # Horizontal momentum is conserved (zero at rest): the mass centre stays at x_G(0), and
 # hanging at rest every mass centre is under the cart, so the cart ends at x_G(0).

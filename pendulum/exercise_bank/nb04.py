@@ -21,7 +21,9 @@ _FEX_PAPER = 10.0  # the paper's "Fex = 0 -> 10 N"
                "which horizontal forces act on the whole?",
           mistakes=((lambda: _FEX_PAPER / _paper().ma, "that accelerates the cart alone: the bars ride along"),
                     (lambda: _FEX_PAPER / (_paper().m1 + _paper().m2), "the cart's mass counts too")),
-          explanation="Only Fex pushes the whole system horizontally (Fk = 0; torques, springs and dampers act in pairs inside it). Once the bars are still relative to the cart everything accelerates at Fex / (ma + m1 + m2).",
+          explanation=("Only Fex pushes the whole system horizontally (Fk = 0; torques, springs and "
+                       "dampers act in pairs inside it). Once the bars are still relative to the cart"
+                       " everything accelerates at Fex / (ma + m1 + m2)."),
           solution="""
 # Newton's second law for cart + bars: Fex is the only horizontal external force (Fk = 0; the
 # torques, springs and dampers are internal pairs). Once settled, every point moves with the cart.
@@ -53,7 +55,8 @@ def _params04():
                      "that accelerates the cart alone: the bars ride along"),
                     (lambda: _FEX_PAPER * _limiting_acceleration(),
                      "that is Fex times the acceleration: a power is force times velocity")),
-          explanation="Impulse and momentum from rest give the speed at 30 s; then only Fex does work (the angles and E's height are constant), at the rate Fex xdot.",
+          explanation=("Impulse and momentum from rest give the speed at 30 s; then only Fex does "
+                       "work (the angles and E's height are constant), at the rate Fex xdot."),
           solution="""
 # Impulse-momentum from rest: (ma + m1 + m2) xdot_G = Fex t; settled, every point moves at xdot = xdot_G.
 # The torques work only while their angles turn and Fey only while E moves vertically: neither does now.
@@ -79,7 +82,9 @@ _LOADS04_3 = {"Fex": _FEX_PAPER, "Fey": -30.0}  # Figure 4b's tip force; motors 
                "the moments about the joint A of the horizontal forces on the hanging chain.",
           mistakes=((lambda: "behind", "that is where E settles when the cart itself is pushed "
                                        "(Fk = 10 N, Fex = 0): here the force pulls at E"),),
-          explanation="In the cart's frame, compare the moments about A of the horizontal forces on the hanging chain: Fex at E forwards, the inertial forces -m_i a at the centres backwards.",
+          explanation=("In the cart's frame, compare the moments about A of the horizontal forces on "
+                       "the hanging chain: Fex at E forwards, the inertial forces -m_i a at the "
+                       "centres backwards."),
           solution="""
 # Moments about A of the horizontal forces on the hanging chain (cart's frame, a = Fex / (ma + m1 + m2)):
 # Fex at E, l1 + l2 below A, forwards; -m1 a at CM1 and -m2 a at CM2 backwards.

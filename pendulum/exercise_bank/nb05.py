@@ -15,7 +15,8 @@ from ._common import paper as _paper
 
 @exercise("05.1", "array", shape=(2,), unit="N m", rtol=1e-6, atol=1e-9,
           hint="statics: M2 holds bar 2 about B, M1 holds both bars about A; bar i receives -M_i (eqs. 20-21).",
-          explanation="Statics: M2 holds bar 2 about B against m2 g l2/2; M1 holds both bars about A against m1 g l1/2 + m2 g (l1 + l2/2); bar i receives -M_i.",
+          explanation=("Statics: M2 holds bar 2 about B against m2 g l2/2; M1 holds both bars about A"
+                       " against m1 g l1/2 + m2 g (l1 + l2/2); bar i receives -M_i."),
           solution="""
 # Inverse dynamics at rest: the torques that hold both bars horizontal.
 q_flat = np.array([0.0, np.pi / 2, np.pi / 2])
@@ -62,7 +63,9 @@ def _fk_at(phase):
                      "that moves every body like the joint B: the cart and bar 1's centre also carry "
                      "the square-root term of eq. (23), which swings them along x"),
                     (lambda: _fk_at(math.pi), "that is Fk half a turn later (omega t = pi, B leftmost)")),
-          explanation="Fk is the only horizontal external force, so it equals the sum of m_i times the horizontal acceleration of each centre; at t = 0 those come from eq. (23) by hand.",
+          explanation=("Fk is the only horizontal external force, so it equals the sum of m_i times "
+                       "the horizontal acceleration of each centre; at t = 0 those come from eq. (23)"
+                       " by hand."),
           solution="""
 # Fk is the only horizontal external force: Fk = sum m_i a_x(CM_i). At t = 0 (sin wt = 0):
 # a_x(B) = -R w^2, s'' = -R^2 w^2 / l1 (s = sqrt(l1^2 - R^2 sin^2 wt)), the cart at B_x - s,
@@ -89,7 +92,9 @@ def _cart_force_rightmost():
                      "gravity's moment about B has the lever arm (l2/2) sin(gamma2): keep the sin(gamma2)"),
                     (lambda: math.sqrt(_paper().g * math.sin(math.pi / 4) / _paper().l2),
                      "B's centripetal acceleration is R w^2 with the circle's radius R = 0.5 m, not l2")),
-          explanation="Bar 2 translates with B: M2 = -m2 g (l2/2) sin(gamma2) + m2 (l2/2) R w^2 cos(wt - gamma2). The ripple's peak reaches the gravity term at w* = sqrt(g sin(gamma2) / R).",
+          explanation=("Bar 2 translates with B: M2 = -m2 g (l2/2) sin(gamma2) + m2 (l2/2) R w^2 "
+                       "cos(wt - gamma2). The ripple's peak reaches the gravity term at w* = sqrt(g "
+                       "sin(gamma2) / R)."),
           solution="""
 # Newton-Euler for bar 2 (section 4): the ripple's peak m2 (l2/2) R w^2 equals gravity's m2 g (l2/2) sin(gamma2).
 answer_05_3 = np.sqrt(P.g * np.sin(SIMULATION_1) / 0.5)
@@ -125,7 +130,10 @@ _WHY05 = ("nearer full extension", "larger motor loads", "faster joints", "bar 2
                      "the loads are nearly the same (Fk identical, max |M1| within 1 %, section 4)"),
                     (lambda: "faster joints",
                      "eq. (23) gives both the same x(t) and gamma1(t), and gamma2 is constant in both")),
-          explanation="Both circles come equally close to full extension, need loads within 1 % and give the joints the same speeds (eq. 23). What differs is bar 2: below its joint B in simulation 1, above it in simulation 2, an inverted pendulum on a moving support, whose errors grow faster (section 6).",
+          explanation=("Both circles come equally close to full extension, need loads within 1 % and "
+                       "give the joints the same speeds (eq. 23). What differs is bar 2: below its "
+                       "joint B in simulation 1, above it in simulation 2, an inverted pendulum on a "
+                       "moving support, whose errors grow faster (section 6)."),
           solution="""
 # Measure each candidate on one revolution of both reference motions (eq. 23 at 1 rad/s).
 circles = [CircleTrajectory(g2, omega=1.0, radius=0.5, c1=1.0, params=P) for g2 in (SIMULATION_1, SIMULATION_2)]

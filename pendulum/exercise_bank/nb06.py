@@ -29,7 +29,8 @@ def _paper_k():
 @exercise("06.1", "integer",
           hint="count the eigenvalues of A (linearized upright) with a positive real part; "
                "each bar that can fall adds one.",
-          explanation="Upright, gravity's stiffness is negative for both bars: each contributes a real pair +-lambda, one of them unstable; the free cart adds a double zero.",
+          explanation=("Upright, gravity's stiffness is negative for both bars: each contributes a "
+                       "real pair +-lambda, one of them unstable; the free cart adds a double zero."),
           solution="""
 # Each bar can fall: one real pair +-lambda per bar; the free cart adds a double zero.
 A_up, _ = pd.linearize(pd.PAPER, pd.UPRIGHT)
@@ -45,7 +46,8 @@ def _unstable_upright():
 
 @exercise("06.2", "bool",
           hint="stable means every eigenvalue of A - B K has a negative real part.",
-          explanation="The linear closed loop is d(dy)/dt = (A - B K) dy: asymptotically stable exactly when every eigenvalue of A - B K has a negative real part.",
+          explanation=("The linear closed loop is d(dy)/dt = (A - B K) dy: asymptotically stable "
+                       "exactly when every eigenvalue of A - B K has a negative real part."),
           solution="""
 # Stable means every eigenvalue of A - B K has a negative real part.
 answer_06_2 = bool(np.all(lqr.closed_loop_poles(lqr.PAPER_K, p).real < 0))

@@ -72,7 +72,9 @@ _F07_PUSH = 1.0  # [N], the push of exercise 07.2
                     (lambda: _F07_PUSH / (_chain_bars(1).ma + _chain_bars(1).m[0] / 3),
                      "m1/3 treats the foot A as a fixed pivot (inertia m l^2/3 about it); A accelerates with the "
                      "cart, so write Newton for the bar's centre and its turning about the centre")),
-          explanation="At that instant gravity has no moment and nothing moves: with H the push of the cart on the bar's foot, m1 a_G = H and (m1 l1^2/12) gamma'' = H l1/2, the foot moving with the cart, so Fk = (ma + m1/4) x''.",
+          explanation=("At that instant gravity has no moment and nothing moves: with H the push of "
+                       "the cart on the bar's foot, m1 a_G = H and (m1 l1^2/12) gamma'' = H l1/2, the"
+                       " foot moving with the cart, so Fk = (ma + m1/4) x''."),
           solution="""
 # Bar upright at rest: H = m1 a_G (H the push of the cart on the bar's foot), (m1 l1^2 / 12) gamma'' = H l1 / 2,
 # a_G = x'' + (l1 / 2) gamma'' (the foot moves with the cart): a_G = x'' / 4, so Fk = (ma + m1 / 4) x''.
@@ -108,7 +110,9 @@ _Q07_3 = (0.4, 0.3, 2.0, -1.0, 2.5, 0.7)  # any state: M[1, 1] does not depend o
                     (lambda: sum(_chain_bars(5).m) * sum(_chain_bars(5).l) ** 2 / 3,
                      "that is the whole chain turning about A as one straight stick (relative angles): "
                      "with absolute angles gamma1 turns bar 1 only")),
-          explanation="With absolute angles, turning gamma1 alone turns bar 1 about A and carries the other bars along without turning them: m1 l1^2/3 plus each further mass at distance l1.",
+          explanation=("With absolute angles, turning gamma1 alone turns bar 1 about A and carries "
+                       "the other bars along without turning them: m1 l1^2/3 plus each further mass "
+                       "at distance l1."),
           solution="""
 # Turning gamma1 alone turns bar 1 about A and carries the four bars beyond along without turning them.
 bars5 = paper_bars(5)
@@ -132,7 +136,8 @@ def _first_bar_inertia_five_bars():
           mistakes=((lambda: 2 * 5, "that counts both halves of each pair +-lambda: the -lambda half decays"),
                     (lambda: 5 + 2, "the cart's double eigenvalue 0 has real part 0, not positive"),
                     (lambda: 2, "that is the double pendulum's count (notebook 06): each bar adds one way to fall")),
-          explanation="Each bar adds one way to fall (a real pair +-lambda with one unstable), the free cart a double zero: five unstable eigenvalues.",
+          explanation=("Each bar adds one way to fall (a real pair +-lambda with one unstable), the "
+                       "free cart a double zero: five unstable eigenvalues."),
           solution="""
 # Each bar adds one way to fall (a pair +-lambda), the free cart a double zero.
 five_bars = chain_model(5)
