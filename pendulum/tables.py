@@ -87,6 +87,9 @@ def vector_latex(vector, frame, names=(r"\,\mathbf{i}", r"\,\mathbf{j}", r"\,\ma
 def errata_markdown(errata):
     """The errata as a Markdown table (equation, as printed, as derived, consequence, shown in).
 
+    The mathematics is the rows' LaTeX (``printed_tex``, ``derived_tex``,
+    ``consequence_tex``), falling back to the plain text where a row has none.
+
     Parameters
     ----------
     errata : sequence of pendulum.errata.Erratum
@@ -97,7 +100,8 @@ def errata_markdown(errata):
     """
     return markdown_table(
         ["eq.", "as printed", "as derived", "consequence", "shown in"],
-        [[r.equation, r.printed, r.derived, r.consequence, r.shown_in] for r in errata])
+        [[r.equation, r.printed_tex or r.printed, r.derived_tex or r.derived, r.consequence_tex or r.consequence,
+          r.shown_in] for r in errata])
 
 
 def _latex(value, frame, simplify=True):

@@ -34,6 +34,21 @@ def test_rows_are_complete_and_keys_unique():
     assert [r["equation"] for r in errata_table()] == [r.equation for r in ERRATA]
 
 
+def test_latex_texts_are_well_formed():
+    # The notebooks' table renders the LaTeX texts: every $ is paired, no bare "|" (it would end a table
+    # cell), and the same numbers as the plain texts (the plain and LaTeX versions say one thing).
+    import re
+
+    for row in ERRATA:
+        for field in ("printed", "derived", "consequence"):
+            tex, plain = getattr(row, field + "_tex"), getattr(row, field)
+            assert tex.strip() and tex.count("$") % 2 == 0 and "|" not in tex, (row.key, field)
+            numbers = lambda text: sorted(re.findall(r"\d+\.\d+", text))
+            assert numbers(tex) == numbers(plain), (row.key, field)
+    table = errata_markdown(ERRATA)
+    assert "gamma_dot" not in table and r"$\dot\gamma\,\frac{l}{2}\cos\gamma$" in table
+
+
 def test_each_row_names_the_notebook_that_demonstrates_it():
     for row in ERRATA:
         if not row.shown_in:
