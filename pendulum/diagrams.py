@@ -24,7 +24,9 @@ from .plotting import draw_mechanism
 __all__ = ["mass_centre_velocities", "velocity_figure", "Load", "free_body_loads", "free_body_figure"]
 
 #: Colours of the partial velocities v^1, v^2, v^3 (one per generalized speed).
-_SPEED_COLOURS = ("C2", "C1", "C4", "C5", "C6", "C7")
+_SPEED_COLOURS = ("C2", "C1", "C4", "C5", "C8", "C7")
+#: Colours of the velocities of A, CM1, CM2, ... (none shared with the partial velocities).
+_POINT_COLOURS = ("C0", "C3", "C6", "C9", "C7", "C5")
 
 
 def mass_centre_velocities(y, params=PAPER, model=None, h=1e-6):
@@ -133,9 +135,9 @@ def velocity_figure(y, params=PAPER, model=None, *, time_scale=0.3, partial_scal
     for j, (name, item) in enumerate(data.items()):
         r, v = item["r"], item["v"]
         label = rf"$v_{{{_point_tex(name)}}}$"
-        ax_v.quiver(*r, *v, angles="xy", scale_units="xy", scale=1 / time_scale, color=f"C{j}",
+        ax_v.quiver(*r, *v, angles="xy", scale_units="xy", scale=1 / time_scale, color=_POINT_COLOURS[j],
                     width=0.006, zorder=6, label=label)
-        handles_v.append(_proxy(f"C{j}", label))
+        handles_v.append(_proxy(_POINT_COLOURS[j], label))
         tips.append(r + time_scale * v)
         for k, vk in enumerate(item["partial"]):
             if np.hypot(*vk) < 1e-9:
