@@ -1,7 +1,7 @@
 """Tables for the notebooks as Markdown text (no pandas): rows of strings, LaTeX allowed in cells."""
 from __future__ import annotations
 
-__all__ = ["markdown_table", "vector_latex", "errata_markdown", "equations_markdown"]
+__all__ = ["markdown_table", "vector_latex", "aligned_latex", "errata_markdown", "equations_markdown"]
 
 
 def _cell(value):
@@ -82,6 +82,40 @@ def vector_latex(vector, frame, names=(r"\,\mathbf{i}", r"\,\mathbf{j}", r"\,\ma
     for part in parts[1:]:
         text += " - " + part[1:].lstrip() if part.startswith("-") else " + " + part
     return text
+
+
+def aligned_latex(lhs, expr, per_line=4):
+    """LaTeX for ``lhs = expr`` with the sum broken after every ``per_line`` terms.
+
+    For expressions too wide for one line of a notebook (the forcing of the
+    equations of motion): an ``aligned`` block, the terms in SymPy's printing order.
+
+    Parameters
+    ----------
+    lhs : str
+        LaTeX of the left-hand side.
+    expr : Expr
+    per_line : int, optional
+
+    Returns
+    -------
+    str
+        Without surrounding ``$``.
+    """
+    import sympy as sm
+    import sympy.physics.mechanics as me
+
+    if per_line < 1:
+        raise ValueError(f"per_line must be at least 1, got {per_line}")
+    terms = sm.sympify(expr).as_ordered_terms()
+    pieces = []
+    for n, term in enumerate(terms):
+        if n and term.could_extract_minus_sign():
+            pieces.append("- " + me.vlatex(-term))
+        else:
+            pieces.append(("+ " if n else "") + me.vlatex(term))
+    lines = [" ".join(pieces[i:i + per_line]) for i in range(0, len(pieces), per_line)]
+    return rf"\begin{{aligned}} {lhs} = {{}}& " + r" \\ &".join(lines) + r" \end{aligned}"
 
 
 def errata_markdown(errata):
