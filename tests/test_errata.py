@@ -310,6 +310,18 @@ def test_vector_latex():
     assert vector_latex(P.N.z, P.N) == r"\,\mathbf{k}"
 
 
+def test_aligned_latex_breaks_a_sum_and_keeps_every_term():
+    from pendulum.tables import aligned_latex
+
+    expr = P.M1 - P.M2 + P.l1 * P.gamma1 - 3 * P.Fk
+    text = aligned_latex("f_2", expr, per_line=2)
+    # by hand: SymPy's printing order, two terms a line, signs carried to the next line
+    assert text == r"\begin{aligned} f_2 = {}& - 3 F_{k} + M_{1} \\ &- M_{2} + l_{1} \gamma_{1} \end{aligned}"
+    assert text.count(r"\\") == 1
+    with pytest.raises(ValueError, match="per_line"):
+        aligned_latex("f", expr, per_line=0)
+
+
 def test_tidy_only_rewrites():
     # tidy folds products into cos(a - b), sin(a - b) for display; the value must not change.
     M, f = equations_of_motion(2)
