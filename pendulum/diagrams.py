@@ -24,7 +24,7 @@ from .plotting import draw_mechanism
 __all__ = ["mass_centre_velocities", "velocity_figure", "Load", "free_body_loads", "free_body_figure"]
 
 #: Colours of the partial velocities v^1, v^2, v^3 (one per generalized speed).
-_SPEED_COLOURS = ("C2", "C1", "C4", "C5", "C8", "C7")
+_SPEED_COLOURS = ("C2", "C9", "C4", "C5", "C8", "C7")   # not C1: draw_mechanism marks the angles in C1
 #: Colours of the velocities of A, CM1, CM2, ... (none shared with the partial velocities).
 _POINT_COLOURS = ("C0", "C3", "C6", "C9", "C7", "C5")
 
