@@ -34,6 +34,21 @@ def test_rows_are_complete_and_keys_unique():
     assert [r["equation"] for r in errata_table()] == [r.equation for r in ERRATA]
 
 
+def test_latex_texts_are_well_formed():
+    # The notebooks' table renders the LaTeX texts: every $ is paired, no bare "|" (it would end a table
+    # cell), and the same numbers as the plain texts (the plain and LaTeX versions say one thing).
+    import re
+
+    for row in ERRATA:
+        for field in ("printed", "derived", "consequence"):
+            tex, plain = getattr(row, field + "_tex"), getattr(row, field)
+            assert tex.strip() and tex.count("$") % 2 == 0 and "|" not in tex, (row.key, field)
+            numbers = lambda text: sorted(re.findall(r"\d+\.\d+", text))
+            assert numbers(tex) == numbers(plain), (row.key, field)
+    table = errata_markdown(ERRATA)
+    assert "gamma_dot" not in table and r"$\dot\gamma\,\frac{l}{2}\cos\gamma$" in table
+
+
 def test_each_row_names_the_notebook_that_demonstrates_it():
     for row in ERRATA:
         if not row.shown_in:
@@ -293,6 +308,18 @@ def test_markdown_table_checks_row_length():
 def test_vector_latex():
     assert vector_latex(0 * P.N.x, P.N) == "0"
     assert vector_latex(P.N.z, P.N) == r"\,\mathbf{k}"
+
+
+def test_aligned_latex_breaks_a_sum_and_keeps_every_term():
+    from pendulum.tables import aligned_latex
+
+    expr = P.M1 - P.M2 + P.l1 * P.gamma1 - 3 * P.Fk
+    text = aligned_latex("f_2", expr, per_line=2)
+    # by hand: SymPy's printing order, two terms a line, signs carried to the next line
+    assert text == r"\begin{aligned} f_2 = {}& - 3 F_{k} + M_{1} \\ &- M_{2} + l_{1} \gamma_{1} \end{aligned}"
+    assert text.count(r"\\") == 1
+    with pytest.raises(ValueError, match="per_line"):
+        aligned_latex("f", expr, per_line=0)
 
 
 def test_tidy_only_rewrites():
