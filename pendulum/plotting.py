@@ -15,7 +15,7 @@ def state_labels(n=2):
     return q + u
 
 
-def plot_states(t, y, *, labels=None, axes=None, title=None, reference=None, **line_kw):
+def plot_states(t, y, *, labels=None, axes=None, title=None, reference=None, reference_label=None, **line_kw):
     """The coordinates (left column) and speeds (right column) against time.
 
     Parameters
@@ -29,6 +29,9 @@ def plot_states(t, y, *, labels=None, axes=None, title=None, reference=None, **l
     title : str, optional
     reference : array_like, shape (2d,) or (2d, T), optional
         Drawn dashed (a target state or a reference trajectory).
+    reference_label : str, optional
+        Names the dashed line; with it, and with a ``label=`` for the run, the
+        first panel gets a legend of both.
     **line_kw
         Passed to ``Axes.plot`` (for example ``label=``).
 
@@ -51,11 +54,14 @@ def plot_states(t, y, *, labels=None, axes=None, title=None, reference=None, **l
         ax.plot(t, y[i], **line_kw)
         if reference is not None:
             r = np.asarray(reference)
-            ax.plot(t, r[i] * np.ones_like(t) if r.ndim == 1 else r[i], "k--", lw=0.8)
+            ax.plot(t, r[i] * np.ones_like(t) if r.ndim == 1 else r[i], "k--", lw=0.8,
+                    label=reference_label if i == 0 else None)
         ax.set_ylabel(labels[i])
         ax.grid(True, alpha=0.3)
     for ax in axes[-1]:
         ax.set_xlabel("$t$ [s]")
+    if reference is not None and reference_label is not None:
+        axes[0, 0].legend(loc="best", fontsize="small")
     if title:
         fig.suptitle(title)
     fig.tight_layout()
@@ -99,14 +105,24 @@ def _chain_xy(q, params, model):
 
 
 def draw_mechanism(y, params=PAPER, *, ax=None, model=None, cart_width=0.4, cart_height=0.2,
-                   annotate=True, loads=None, color="C0"):
+                   annotate=True, loads=None, color="C0", label=None, min_aspect=0.6):
     """Draw the cart and bars at state ``y`` (or coordinates ``q``).
 
     With ``annotate=True`` the angles ``gamma_i`` (from the downward vertical,
     counter-clockwise) and the points are labelled; ``loads`` (a dict such as
     ``{"Fk": 1, "Fex": 1, "Fey": -1}``) draws arrows for the named forces at
     the cart and the end effector, and curved arrows for torques ``M1, M2, Me``
-    in the direction each acts on the bar drawn.
+    in the direction each acts on the bar drawn. A force at the end effector
+    that would lie along the last bar is drawn ending at E instead of starting
+    there, so the bar does not hide it.
+
+    The axes' data limits take in everything drawn (angle arcs, torque
+    circles, arrows and a margin for their labels), and are widened to at least
+    ``min_aspect`` times their height, so that an upright chain is not drawn in
+    a strip too narrow for its labels. Limits set afterwards (``ax.set(xlim=...)``)
+    win, as before.
+
+    ``label`` names the chain's line for a legend (``ax.legend()``).
 
     Returns
     -------
@@ -128,7 +144,10 @@ def draw_mechanism(y, params=PAPER, *, ax=None, model=None, cart_width=0.4, cart
     x = q[0]
     ax.add_patch(Rectangle((x - cart_width / 2, -cart_height / 2), cart_width, cart_height,
                            fc="0.85", ec="k", zorder=2))
-    ax.plot(joints[:, 0], joints[:, 1], "-", color=color, lw=4, solid_capstyle="round", zorder=3)
+    ax.plot(joints[:, 0], joints[:, 1], "-", color=color, lw=4, solid_capstyle="round", zorder=3, label=label)
+    chain_length = float(np.sum(np.hypot(*np.diff(joints, axis=0).T)))
+    # Points the drawing reaches beyond the joints (arcs, arrows, label anchors): they set the limits.
+    reach = [np.array([x - cart_width / 2, -cart_height / 2]), np.array([x + cart_width / 2, cart_height / 2])]
     ax.plot(joints[:-1, 0], joints[:-1, 1], "o", color="k", ms=5, zorder=4)
     ax.plot(cms[:, 0], cms[:, 1], "s", color="w", mec="k", ms=5, zorder=4)
     ax.plot(*joints[-1], "o", color="C3", ms=7, zorder=4)
@@ -148,21 +167,31 @@ def draw_mechanism(y, params=PAPER, *, ax=None, model=None, cart_width=0.4, cart
             g = q[i]
             th = np.linspace(-np.pi / 2, -np.pi / 2 + g, 30)
             ax.plot(jx + r * np.cos(th), jy + r * np.sin(th), color="C1", lw=1)
+            reach += [np.array([jx + r * np.cos(a), jy + r * np.sin(a)]) for a in th]
             mid = -np.pi / 2 + g / 2
-            ax.annotate(rf"$\gamma_{i}$", (jx + 1.15 * r * np.cos(mid), jy + 1.15 * r * np.sin(mid)),
-                        color="C1", ha="center", va="center")
+            anchor = np.array([jx + 1.15 * r * np.cos(mid), jy + 1.15 * r * np.sin(mid)])
+            ax.annotate(rf"$\gamma_{i}$", anchor, color="C1", ha="center", va="center")
+            reach.append(anchor + 0.06 * chain_length * np.sign([np.cos(mid), np.sin(mid)]))
     if loads:
         scale = 0.35
         E = joints[-1]
         arrows = {"Fk": ((x, 0.0), (loads.get("Fk", 0), 0)),
                   "Fex": (E, (loads.get("Fex", 0), 0)), "Fey": (E, (0, loads.get("Fey", 0)))}
+        back = joints[-2] - joints[-1]  # from E along the last bar
+        back = back / (np.hypot(*back) or 1.0)
         for name, (base, vec) in arrows.items():
             if name in loads and loads[name]:
                 v = np.sign(vec) * scale
-                ax.add_patch(FancyArrowPatch(base, (base[0] + v[0], base[1] + v[1]),
-                                             arrowstyle="-|>", mutation_scale=12, color="C2", lw=1.5))
-                ax.annotate(f"${name[0]}_{{{name[1:]}}}$", (base[0] + v[0], base[1] + v[1]),
+                tail, head = np.array(base, dtype=float), np.array(base, dtype=float) + v
+                text_at = head  # the label at the free end of the arrow
+                if name != "Fk" and float(np.dot(v, back)) > 0.8 * scale:
+                    tail, head = tail - v, tail  # along the bar: draw it ending at E
+                    text_at = tail
+                ax.add_patch(FancyArrowPatch(tuple(tail), tuple(head), arrowstyle="-|>", mutation_scale=12,
+                                             color="C2", lw=1.5, zorder=6))
+                ax.annotate(f"${name[0]}_{{{name[1:]}}}$", tuple(text_at),
                             color="C2", xytext=(3, 3), textcoords="offset points")
+                reach += [tail, head, text_at + 0.08 * chain_length]
         torque_at = {"M1": (0, -1), "M2": (1, -1), "Me": (d - 2, +1)}  # (joint index, sign on the bar drawn)
         for name, (j, sign) in torque_at.items():
             if loads.get(name):
@@ -170,7 +199,7 @@ def draw_mechanism(y, params=PAPER, *, ax=None, model=None, cart_width=0.4, cart
                 s = np.sign(loads[name]) * sign
                 # Three quarters of a circle, scaled to the chain so it stays readable,
                 # arrowhead at the end that shows the sense of rotation.
-                r = 0.09 * float(np.sum(np.hypot(*np.diff(joints, axis=0).T)))
+                r = 0.09 * chain_length
                 th = np.linspace(0.25 * np.pi, 1.75 * np.pi, 40)[:: 1 if s > 0 else -1]
                 ax.plot(cx + r * np.cos(th[:-2]), cy + r * np.sin(th[:-2]), color="C4", lw=1.3, zorder=5)
                 ax.add_patch(FancyArrowPatch((cx + r * np.cos(th[-3]), cy + r * np.sin(th[-3])),
@@ -179,6 +208,21 @@ def draw_mechanism(y, params=PAPER, *, ax=None, model=None, cart_width=0.4, cart
                                              zorder=5))
                 ax.annotate(f"${name[0]}_{{{name[1:]}}}$", (cx - 0.7 * r, cy + 0.7 * r), color="C4",
                             xytext=(-2, 2), textcoords="offset points", ha="right", va="bottom")
+                reach += [np.array([cx - r, cy - r]), np.array([cx + r, cy + r]),
+                          np.array([cx - 0.7 * r - 0.08 * chain_length, cy + 0.7 * r + 0.05 * chain_length])]
+    if annotate:
+        # Room for the point labels (written up and to the right of each point).
+        reach += [p + 0.08 * chain_length for p in np.vstack([joints, cms])]
+    pts = np.vstack([joints, cms, np.array(reach)])
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    pad = 0.04 * chain_length
+    lo, hi = lo - pad, hi + pad
+    width, height = hi - lo
+    if width < min_aspect * height:  # widen about the middle: a sketch, not a strip
+        mid = 0.5 * (lo[0] + hi[0])
+        lo[0], hi[0] = mid - 0.5 * min_aspect * height, mid + 0.5 * min_aspect * height
+    ax.update_datalim(np.array([lo, hi]))
+    ax.autoscale_view()
     ax.set_aspect("equal")
     ax.set_xlabel("$x_0$ [m]")
     ax.set_ylabel("$y_0$ [m]")
