@@ -2,7 +2,8 @@
 
 Without dampers and loads the energy is a constant of motion, so how far
 ``E(t)`` wanders from ``E(0)`` measures the integrator's error without a
-reference solution (which a chaotic motion would make unreliable anyway).
+reference solution (which this motion, sensitive to its initial state, would make
+unreliable anyway).
 :func:`work_precision` runs each integrator setting on the same motion and
 records that drift against the work: right-hand-side evaluations and wall time.
 It is shown in notebook 03 and run with repetitions by
@@ -29,8 +30,8 @@ __all__ = ["Setting", "Run", "DEFAULT_SETTINGS", "FREE_STATE", "work_precision",
 
 #: The free motion compared: the paper's eq. (22) state (x = 1, both bars up)
 #: with bar 1 tipped by 0.2 rad, released from rest. It falls through the whole
-#: range of motion (a hard, chaotic test); notebook 03 uses it for the damped
-#: case too.
+#: range of motion (a hard test, sensitive to the initial state); notebook 03
+#: uses it for the damped case too.
 FREE_STATE = (1.0, math.pi - 0.2, math.pi, 0.0, 0.0, 0.0)
 
 _METHODS = ("RK45", "RK23", "DOP853", "Radau", "BDF", "LSODA")
@@ -95,11 +96,13 @@ class Run:
     final_drift: float
 
 
-#: The comparison of notebook 03: SciPy's defaults (``rtol=1e-3``,
-#: ``atol=1e-6``, the same as MATLAB's ode45 the paper used), then each method
-#: at a few tolerances.
+#: The comparison of notebook 03: SciPy's RK45 at its defaults (``rtol=1e-3``,
+#: ``atol=1e-6``: the same Dormand-Prince pair and default tolerances as MATLAB's
+#: ode45, which the paper names, but SciPy's error norm and first step differ,
+#: so the run is *like* ode45's defaults, not the same), then each method at a
+#: few tolerances.
 DEFAULT_SETTINGS = (
-    Setting("RK45", 1e-3, 1e-6, "RK45 SciPy defaults (= ode45)"),
+    Setting("RK45", 1e-3, 1e-6, "RK45 SciPy defaults (like ode45's)"),
     Setting("RK45", 1e-6, 1e-9),
     Setting("RK45", 1e-9, 1e-12),
     Setting("DOP853", 1e-3, 1e-6),

@@ -43,7 +43,7 @@ def test_drift_shrinks_with_the_tolerance():
 
 def test_scipy_defaults_lose_the_energy_and_the_package_default_keeps_it():
     # Energy is a constant of motion here (no dampers, no loads): the drift
-    # is the integrator's error. SciPy's (= MATLAB ode45's) defaults lose
+    # is the integrator's error. SciPy's defaults (like MATLAB ode45's) lose
     # percents of it over 20 s; the package default keeps it below 1e-8.
     loose, ours = wp.work_precision(settings=[wp.Setting("RK45", 1e-3, 1e-6),
                                               wp.Setting(DEFAULT_METHOD, DEFAULT_RTOL, DEFAULT_ATOL)])
