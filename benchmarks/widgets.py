@@ -12,6 +12,7 @@ Target (issue 12): a redraw of notebook 03's damped-motion explorer within 0.3 s
 """
 import math
 import time
+import timeit
 
 import matplotlib
 
@@ -39,12 +40,8 @@ CASES = {
 
 
 def best(fn, repeat=3):
-    times = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return min(times)
+    """The fastest of ``repeat`` calls [s]: the least disturbed by the machine's other work."""
+    return min(timeit.repeat(fn, number=1, repeat=repeat))
 
 
 def redraw(figure_fn, values, split=None):
