@@ -50,20 +50,44 @@ def _fixed(value, digits=2):
     return f"{round(float(value), digits) + 0.0:.{digits}f}"
 
 
-def _explorer(figure_fn, sliders, fixed):
-    """Sliders over ``figure_fn``: redraw on release (``continuous_update=False``:
-    each redraw is a simulation)."""
+def _png(fig):
+    """The figure as PNG bytes, at the figure's own dpi: one Agg draw, without
+    ``savefig``'s tight-bbox pass (which draws the figure twice)."""
+    import io
+
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    canvas = fig.canvas if isinstance(fig.canvas, FigureCanvasAgg) else FigureCanvasAgg(fig)
+    buf = io.BytesIO()
+    canvas.print_png(buf)
+    return buf.getvalue()
+
+
+def _explorer(build, sliders, fixed):
+    """Sliders over one figure, built once by ``build(**values, **fixed)``, which
+    returns ``(fig, update)``; each slider release calls ``update(**values)``,
+    which changes the artists' data in place, and the figure is shown again as a
+    PNG (an ``ipywidgets.Image``). No new figure, no layout pass per move:
+    ``benchmarks/widgets.py`` times a redraw. ``continuous_update=False`` on
+    every slider, so dragging costs one redraw, on release."""
     import ipywidgets as widgets
     import matplotlib.pyplot as plt
-    from IPython.display import display
 
-    def redraw(**values):
-        fig = figure_fn(**values, **fixed)
-        display(fig)
-        plt.close(fig)  # else the inline backend shows it a second time
+    current = {name: s.value for name, s in sliders.items()}
+    fig, update = build(**current, **fixed)
+    plt.close(fig)  # off pyplot's list (the inline backend would show it again); it still renders
+    image = widgets.Image(value=_png(fig), format="png")
 
-    out = widgets.interactive_output(redraw, sliders)
-    return widgets.VBox([widgets.HBox(list(sliders.values()), layout=widgets.Layout(flex_flow="row wrap")), out])
+    def redraw(_change=None):
+        update(**{name: s.value for name, s in sliders.items()})
+        image.value = _png(fig)
+
+    for s in sliders.values():
+        s.observe(redraw, names="value")
+    box = widgets.VBox([widgets.HBox(list(sliders.values()), layout=widgets.Layout(flex_flow="row wrap")), image])
+    box.redraw = redraw  # for tests and benchmarks/widgets.py: one redraw with the current values
+    box.figure = fig
+    return box
 
 
 def _float_slider(value, low, high, step, description, readout_format=".2f"):
@@ -76,8 +100,44 @@ def _float_slider(value, low, high, step, description, readout_format=".2f"):
 
 # --------------------------------------------------------------------------- free and damped motion
 
+def _free_motion_data(b1, b2, gamma1, gamma2, t_end, params, samples, rtol):
+    from .dynamics import energy
+    from .simulation import simulate
+
+    t_end = check_finite_number("t_end", t_end, low=0, strict=True)
+    gamma1 = check_finite_number("gamma1", gamma1)
+    gamma2 = check_finite_number("gamma2", gamma2)
+    p = params.replace(b1=b1, b2=b2)
+    y0 = np.array([0.0, gamma1, gamma2, 0.0, 0.0, 0.0])
+    t = np.linspace(0.0, t_end, int(samples))
+    sol = simulate(y0, (0.0, t_end), p, t_eval=t, rtol=rtol, atol=rtol)
+    E = energy(sol.y, p)
+    title = (f"free motion, b1 = {p.b1:.2f}, b2 = {p.b2:.2f} N m s/rad: "
+             f"E = {_fixed(E[0])} J at t = 0, {_fixed(E[-1])} J at t = {t_end:g} s")
+    return sol.t, sol.y, title
+
+
+def _free_motion_build(b1=0.7, b2=0.7, gamma1=math.pi / 2, gamma2=math.pi / 2, *, t_end=10.0, params=PAPER,
+                       samples=401, rtol=1e-10):
+    from .plotting import plot_states
+
+    t, y, title = _free_motion_data(b1, b2, gamma1, gamma2, t_end, params, samples, rtol)
+    fig = plot_states(t, y, title=title)
+    lines = [ax.lines[0] for ax in np.array(fig.axes).reshape(-1, 2).T.ravel()]  # x, g1, g2, xd, g1d, g2d
+
+    def update(b1, b2, gamma1, gamma2):
+        t, y, title = _free_motion_data(b1, b2, gamma1, gamma2, t_end, params, samples, rtol)
+        for line, row in zip(lines, y):
+            line.set_data(t, row)
+            line.axes.relim()
+            line.axes.autoscale_view()
+        fig._suptitle.set_text(title)
+
+    return fig, update
+
+
 def free_motion_figure(b1=0.7, b2=0.7, gamma1=math.pi / 2, gamma2=math.pi / 2, *, t_end=10.0,
-                       params=PAPER, samples=401):
+                       params=PAPER, samples=401, rtol=1e-10):
     """States of the unforced motion released at rest, with joint dampers ``b1, b2``.
 
     Parameters
@@ -93,6 +153,9 @@ def free_motion_figure(b1=0.7, b2=0.7, gamma1=math.pi / 2, gamma2=math.pi / 2, *
         Everything else (default Table 1; its ``b1, b2`` are replaced).
     samples : int
         Points plotted.
+    rtol : float
+        Integration tolerance (``rtol = atol``; default the package's 1e-10; the
+        explorer redraws at 1e-8, twice as fast and the same to the eye).
 
     Returns
     -------
@@ -100,20 +163,8 @@ def free_motion_figure(b1=0.7, b2=0.7, gamma1=math.pi / 2, gamma2=math.pi / 2, *
         :func:`pendulum.plotting.plot_states`, titled with the energy at the
         start and the end (it only falls, by the dampers' work).
     """
-    from .dynamics import energy
-    from .plotting import plot_states
-    from .simulation import simulate
-
-    t_end = check_finite_number("t_end", t_end, low=0, strict=True)
-    gamma1 = check_finite_number("gamma1", gamma1)
-    gamma2 = check_finite_number("gamma2", gamma2)
-    p = params.replace(b1=b1, b2=b2)
-    y0 = np.array([0.0, gamma1, gamma2, 0.0, 0.0, 0.0])
-    t = np.linspace(0.0, t_end, int(samples))
-    sol = simulate(y0, (0.0, t_end), p, t_eval=t)
-    E = energy(sol.y, p)
-    return plot_states(sol.t, sol.y, title=(f"free motion, b1 = {p.b1:.2f}, b2 = {p.b2:.2f} N m s/rad: "
-                                            f"E = {_fixed(E[0])} J at t = 0, {_fixed(E[-1])} J at t = {t_end:g} s"))
+    return _free_motion_build(b1, b2, gamma1, gamma2, t_end=t_end, params=params, samples=samples,
+                              rtol=rtol)[0]
 
 
 def free_motion_explorer(params=PAPER, t_end=10.0):
@@ -138,7 +189,7 @@ def free_motion_explorer(params=PAPER, t_end=10.0):
         "gamma1": _float_slider(d["gamma1"], -math.pi, math.pi, math.pi / 60, "gamma1(0) [rad]"),
         "gamma2": _float_slider(d["gamma2"], -math.pi, math.pi, math.pi / 60, "gamma2(0) [rad]"),
     }
-    return _explorer(free_motion_figure, sliders, {"t_end": t_end, "params": params})
+    return _explorer(_free_motion_build, sliders, {"t_end": t_end, "params": params, "rtol": 1e-8})
 
 
 # --------------------------------------------------------------------------- inverse dynamics circle
@@ -165,36 +216,63 @@ def circle_speed_figure(omega=1.0, gamma2=math.pi / 4, *, params=PAPER, samples=
     -------
     Figure
     """
-    import matplotlib.pyplot as plt
+    return _circle_speed_build(omega, gamma2, params=params, samples=samples)[0]
 
+
+def _circle_speed_data(omega, gamma2, params, samples):
     from .dynamics import positions
     from .inverse import inverse_dynamics
-    from .plotting import draw_mechanism
     from .trajectory import CircleTrajectory
 
     traj = CircleTrajectory(gamma2, omega=omega, params=params)
     t = np.linspace(0.0, traj.period, int(samples))
     q, qd, qdd = traj(t)
     loads = inverse_dynamics(q, qd, qdd, params)
-    pts = positions(q, params)
+    peak = np.max(np.abs(loads), axis=1)
+    title = (f"omega = {omega:.2f} rad/s, one turn: max |Fk| = {_fixed(peak[0], 1)} N,\n"
+             f"max |M1| = {_fixed(peak[1], 1)} N m, max |M2| = {_fixed(peak[2], 1)} N m")
+    return traj, positions(q, params), np.degrees(omega * t), loads, title
+
+
+def _circle_speed_path(ax, traj, pts, params):
+    from .plotting import draw_mechanism
+
+    draw_mechanism(traj.state(0.0), params, ax=ax, annotate=False)
+    ax.plot(*pts["P1"], "--", color="C1", lw=1, label="joint B")
+    ax.plot(*pts["P2"], "-", color="C3", lw=1, label="end effector E")
+    ax.legend(loc="lower left", fontsize="small")
+
+
+def _circle_speed_build(omega=1.0, gamma2=math.pi / 4, *, params=PAPER, samples=241):
+    import matplotlib.pyplot as plt
+
+    traj, pts, phase, loads, title = _circle_speed_data(omega, gamma2, params, samples)
     fig, (ax_path, ax_loads) = plt.subplots(1, 2, figsize=(10, 3.8), gridspec_kw={"width_ratios": [1, 1.4]})
-    draw_mechanism(traj.state(0.0), params, ax=ax_path, annotate=False)
-    ax_path.plot(*pts["P1"], "--", color="C1", lw=1, label="joint B")
-    ax_path.plot(*pts["P2"], "-", color="C3", lw=1, label="end effector E")
-    ax_path.legend(loc="lower left", fontsize="small")
-    phase = np.degrees(omega * t)
+    _circle_speed_path(ax_path, traj, pts, params)
+    lines = []
     for row, (name, unit) in enumerate((("Fk", "N"), ("M1", "N m"), ("M2", "N m"))):
-        ax_loads.plot(phase, loads[row], label=f"{name} [{unit}]")
+        lines += ax_loads.plot(phase, loads[row], label=f"{name} [{unit}]")
     ax_loads.set_xlabel(r"angle on the circle $\omega t$ [deg]")
     ax_loads.set_xlim(0, 360)
     ax_loads.grid(True, alpha=0.3)
     ax_loads.legend(loc="best", fontsize="small")
-    peak = np.max(np.abs(loads), axis=1)
-    ax_loads.set_title(f"omega = {omega:.2f} rad/s, one turn: max |Fk| = {_fixed(peak[0], 1)} N,\n"
-                       f"max |M1| = {_fixed(peak[1], 1)} N m, max |M2| = {_fixed(peak[2], 1)} N m",
-                       fontsize="small")
+    ax_loads.set_title(title, fontsize="small")
     fig.tight_layout()
-    return fig
+    shown = {"gamma2": gamma2}
+
+    def update(omega, gamma2):
+        traj, pts, phase, loads, title = _circle_speed_data(omega, gamma2, params, samples)
+        if gamma2 != shown["gamma2"]:  # the geometry depends on gamma2 only, not on omega
+            ax_path.cla()
+            _circle_speed_path(ax_path, traj, pts, params)
+            shown["gamma2"] = gamma2
+        for line, row in zip(lines, loads):
+            line.set_data(phase, row)
+        ax_loads.relim()
+        ax_loads.autoscale_view(scalex=False)
+        ax_loads.set_title(title, fontsize="small")
+
+    return fig, update
 
 
 def circle_speed_explorer(params=PAPER):
@@ -212,7 +290,7 @@ def circle_speed_explorer(params=PAPER):
         "gamma2": widgets.Dropdown(options=[("simulation 1: pi/4", math.pi / 4), ("simulation 2: 3 pi/4", 3 * math.pi / 4)],
                                    value=d["gamma2"], description="gamma2"),
     }
-    return _explorer(circle_speed_figure, sliders, {"params": params})
+    return _explorer(_circle_speed_build, sliders, {"params": params})
 
 
 # --------------------------------------------------------------------------- LQR
@@ -255,9 +333,16 @@ def lqr_figure(q_x=1.0, q_angles=1.0, q_rates=1.0, R=1.0, tilt_deg=10.0, *, t_en
     -------
     Figure
     """
-    import matplotlib.pyplot as plt
+    return _lqr_build(q_x, q_angles, q_rates, R, tilt_deg, t_end=t_end, params=params, samples=samples)[0]
 
-    from .lqr import PAPER_K, closed_loop_poles, feedback_force, feedback_loads, lqr_gain
+
+#: The angle axis of :func:`lqr_figure` is clipped here [deg]: a run that falls is
+#: drawn up to the moment a bar passes the horizontal (90 deg), and said to fall.
+ANGLE_CLIP_DEG = 120.0
+
+
+def _lqr_data(q_x, q_angles, q_rates, R, tilt_deg, t_end, params, samples):
+    from .lqr import closed_loop_poles, feedback_force, feedback_loads, lqr_gain
     from .linearization import UPRIGHT
     from .simulation import IntegrationError, simulate
 
@@ -268,26 +353,16 @@ def lqr_figure(q_x=1.0, q_angles=1.0, q_rates=1.0, R=1.0, tilt_deg=10.0, *, t_en
     Q = np.diag([q_x, q_angles, q_angles, q_rates, q_rates, q_rates])
     K = lqr_gain(params, Q=Q, R=R)
     poles = closed_loop_poles(K, params)
-    paper_poles = closed_loop_poles(PAPER_K, params)
 
     Xd = np.array(UPRIGHT)
     y0 = Xd + np.array([0.0, tilt, 0.0, 0.0, 0.0, 0.0])
     t = np.linspace(0.0, t_end, int(samples))
-    fig, (ax_p, ax_t) = plt.subplots(1, 2, figsize=(10, 3.8), gridspec_kw={"width_ratios": [1, 1.5]})
-    ax_p.plot(paper_poles.real, paper_poles.imag, "x", color="0.5", ms=7, label="paper's K (eq. 24)")
-    ax_p.plot(poles.real, poles.imag, "o", color="C3", mfc="none", ms=7, label="this Q, R")
-    ax_p.axvline(0, color="k", lw=0.8)
-    ax_p.set_xlabel("Re [1/s]")
-    ax_p.set_ylabel("Im [1/s]")
-    ax_p.grid(True, alpha=0.3)
-    ax_p.legend(loc="best", fontsize="small")
-    ax_p.set_title(f"slowest pole Re = {_fixed(poles.real.max(), 3)} 1/s", fontsize="small")
     loads = feedback_loads(K)
     times, states, failed = [t[:1]], [y0[:, None]], None
-    # One-second pieces, so that a run that falls is stopped where it falls: a
-    # spinning bar under a large gain would otherwise cost the slider seconds.
-    # rtol = 1e-8 is far below what the plot can show.
-    edges = np.unique(np.append(np.arange(0.0, t_end, 1.0), t_end))
+    # Pieces, short at first, so that a run that falls is stopped soon after it
+    # falls: a spinning bar under a large gain would otherwise cost the slider
+    # seconds. rtol = 1e-8 is far below what the plot can show.
+    edges = np.unique(np.clip(np.array([0.0, 1.0, 2.0, 3.0, 5.0, 10.0, t_end]), 0.0, t_end))
     for a, b in zip(edges[:-1], edges[1:]):
         inside = t[(t > a) & (t <= b)]
         try:
@@ -302,26 +377,74 @@ def lqr_figure(q_x=1.0, q_angles=1.0, q_rates=1.0, R=1.0, tilt_deg=10.0, *, t_en
             break
     T, Y = np.concatenate(times), np.concatenate(states, axis=1)
     dev = Y - Xd[:, None]
-    ax_t.plot(T, dev[0], label="x - 1 [m]")
-    ax_t.plot(T, np.degrees(dev[1]), label="gamma1 - pi [deg]")
-    ax_t.plot(T, np.degrees(dev[2]), label="gamma2 - pi [deg]")
     over = np.any(np.abs(dev[1:3]) > math.pi / 2, axis=0)
     fallen = bool(over.any())
+    if fallen:  # draw up to the first sample past the horizontal, not the spinning after it
+        keep = int(np.argmax(over)) + 1
+        T, Y, dev = T[:keep], Y[:, :keep], dev[:, :keep]
     force = np.max(np.abs(feedback_force(K, Y)))
     if failed:
         verdict = f"the simulation failed at t = {T[-1]:.1f} s"
     elif fallen:
-        verdict = f"falls (a bar passes the horizontal at t = {T[np.argmax(over)]:.2f} s)"
+        verdict = f"falls (a bar passes the horizontal at t = {T[-1]:.2f} s)"
     elif np.max(np.abs(dev[:, -1])) < 1e-2:
         verdict = "recovers"
     else:
         verdict = f"still upright, not settled at t = {t_end:g} s"
-    ax_t.set_title(f"tilt {tilt_deg:.1f} deg: {verdict}; max |Fk| = {_fixed(force, 1)} N", fontsize="small")
+    title = f"tilt {tilt_deg:.1f} deg: {verdict}; max |Fk| = {_fixed(force, 1)} N"
+    return poles, T, dev, title, fallen
+
+
+def _lqr_build(q_x=1.0, q_angles=1.0, q_rates=1.0, R=1.0, tilt_deg=10.0, *, t_end=20.0, params=PAPER,
+               samples=481):
+    import matplotlib.pyplot as plt
+
+    from .lqr import PAPER_K, closed_loop_poles
+
+    paper_poles = closed_loop_poles(PAPER_K, params)
+    poles, T, dev, title, fallen = _lqr_data(q_x, q_angles, q_rates, R, tilt_deg, t_end, params, samples)
+    fig, (ax_p, ax_t) = plt.subplots(1, 2, figsize=(10, 3.8), gridspec_kw={"width_ratios": [1, 1.5]})
+    ax_p.plot(paper_poles.real, paper_poles.imag, "x", color="0.5", ms=7, label="paper's K (eq. 24)")
+    (pole_marks,) = ax_p.plot(poles.real, poles.imag, "o", color="C3", mfc="none", ms=7, label="this Q, R")
+    ax_p.axvline(0, color="k", lw=0.8)
+    ax_p.set_xlabel("Re [1/s]")
+    ax_p.set_ylabel("Im [1/s]")
+    ax_p.grid(True, alpha=0.3)
+    ax_p.legend(loc="best", fontsize="small")
+    ax_p.set_title(f"slowest pole Re = {_fixed(poles.real.max(), 3)} 1/s", fontsize="small")
+    traces = [ax_t.plot(T, dev[0], label="x - 1 [m]")[0],
+              ax_t.plot(T, np.degrees(dev[1]), label="gamma1 - pi [deg]")[0],
+              ax_t.plot(T, np.degrees(dev[2]), label="gamma2 - pi [deg]")[0]]
+    fell = ax_t.text(0.98, 0.05, "FELL", transform=ax_t.transAxes, ha="right", va="bottom", color="C3",
+                     fontsize="x-large", fontweight="bold", visible=fallen)
+    ax_t.set_title(title, fontsize="small")
     ax_t.legend(loc="best", fontsize="small")
     ax_t.set_xlabel("$t$ [s]")
     ax_t.grid(True, alpha=0.3)
+
+    def limits(T, dev):
+        ax_t.set_xlim(0.0, t_end)
+        values = np.concatenate([dev[0], np.degrees(dev[1:3]).ravel()])
+        top = min(1.05 * np.max(np.abs(values)), ANGLE_CLIP_DEG)
+        ax_t.set_ylim(-top, top)
+
+    limits(T, dev)
     fig.tight_layout()
-    return fig
+
+    def update(q_x, q_angles, q_rates, R, tilt_deg):
+        poles, T, dev, title, fallen = _lqr_data(q_x, q_angles, q_rates, R, tilt_deg, t_end, params, samples)
+        pole_marks.set_data(poles.real, poles.imag)
+        ax_p.relim()
+        ax_p.autoscale_view()
+        ax_p.set_title(f"slowest pole Re = {_fixed(poles.real.max(), 3)} 1/s", fontsize="small")
+        traces[0].set_data(T, dev[0])
+        traces[1].set_data(T, np.degrees(dev[1]))
+        traces[2].set_data(T, np.degrees(dev[2]))
+        limits(T, dev)
+        ax_t.set_title(title, fontsize="small")
+        fell.set_visible(fallen)
+
+    return fig, update
 
 
 def lqr_explorer(params=PAPER, t_end=20.0):
@@ -349,4 +472,4 @@ def lqr_explorer(params=PAPER, t_end=20.0):
                                         description="tilt of bar 1 [deg]", continuous_update=False,
                                         style={"description_width": "initial"}),
     }
-    return _explorer(lqr_figure, sliders, {"t_end": t_end, "params": params})
+    return _explorer(_lqr_build, sliders, {"t_end": t_end, "params": params})

@@ -33,21 +33,53 @@ def test_sliders_start_at_the_static_figure(explorer, figure):
                if hasattr(c, "continuous_update"))
 
 
-def test_explorer_redraws_with_the_slider_values(monkeypatch):
+def test_explorer_redraws_with_the_slider_values():
     import ipywidgets
 
     calls = []
 
-    def fake_figure(a=1.0, *, fixed=None):
-        calls.append((a, fixed))
-        fig, _ = plt.subplots()
-        return fig
+    def fake_build(a=1.0, *, fixed=None):
+        calls.append(("build", a, fixed))
+        fig, ax = plt.subplots()
+        (line,) = ax.plot([0, 1], [0, a])
+
+        def update(a):
+            calls.append(("update", a))
+            line.set_data([0, 1], [0, a])
+
+        return fig, update
 
     slider = ipywidgets.FloatSlider(value=1.0)
-    widgets._explorer(fake_figure, {"a": slider}, {"fixed": "kept"})
+    box = widgets._explorer(fake_build, {"a": slider}, {"fixed": "kept"})
+    first = box.children[1].value
     slider.value = 2.5
-    assert calls[0] == (1.0, "kept") and calls[-1] == (2.5, "kept")
-    assert plt.get_fignums() == [], "each redraw closes its figure"
+    # Built once, then updated in place (no new figure per move), and the image changes.
+    assert calls == [("build", 1.0, "kept"), ("update", 2.5)]
+    assert box.children[1].value != first and bytes(box.children[1].value).startswith(b"\x89PNG")
+    assert plt.get_fignums() == [], "the explorer's figure is not left on pyplot's list"
+
+
+@pytest.mark.parametrize("explorer, figure", EXPLORERS)
+def test_redraw_after_moves_equals_the_static_figure(explorer, figure):
+    # Updating the artists in place must draw what a fresh static figure draws for the
+    # same values: move every slider away and back, then compare the titles and data.
+    box = explorer()
+    controls = list(box.children[0].children)
+    start = [c.value for c in controls]
+    for c in controls:
+        if hasattr(c, "options"):
+            c.value = c.options[-1][1]
+        else:
+            c.value = min(c.max, c.value * 1.5 + 1) if not isinstance(c, __import__("ipywidgets").FloatLogSlider) \
+                else c.value * 10 ** c.step
+    for c, v in zip(controls, start):
+        c.value = v
+    fresh = figure()
+    assert _title(box.figure) == _title(fresh)
+    for ax_a, ax_b in zip(box.figure.axes, fresh.axes):
+        for la, lb in zip(ax_a.lines, ax_b.lines):
+            assert np.allclose(la.get_ydata(), lb.get_ydata(), rtol=1e-4, atol=1e-6)
+    plt.close(fresh)
 
 
 def _title(fig):
@@ -106,6 +138,12 @@ def test_lqr_figure_verdicts():
     plt.close(fig)
     fig = widgets.lqr_figure(tilt_deg=60.0, t_end=4.0)
     assert "falls" in _title(fig)
+    # A fall is drawn up to the bar passing the horizontal, on an axis clipped to +-120 deg,
+    # not the spinning after it (which reached thousands of degrees).
+    ax = fig.axes[1]
+    assert max(np.abs(line.get_ydata()).max() for line in ax.lines) < 180
+    assert ax.get_ylim()[1] <= widgets.ANGLE_CLIP_DEG
+    assert any(t.get_text() == "FELL" and t.get_visible() for t in ax.texts)
     plt.close(fig)
 
 
