@@ -34,7 +34,9 @@ def animate(sol, params=PAPER, *, model=None, fps=20, duration=None, trace=True,
     xlim, ylim : (float, float), optional
         Axis limits (default: fitted to the motion).
     dpi, figsize : optional
-        Kept small so that a notebook with an animation stays a few MB.
+        Kept small so that a notebook with an animation stays a few MB. The axes
+        fill the figure (equal scales; the limits given are widened to its shape)
+        and the legend sits below them.
 
     Returns
     -------
@@ -67,7 +69,6 @@ def animate(sol, params=PAPER, *, model=None, fps=20, duration=None, trace=True,
     pad = 0.3
     ax.set_xlim(xlim or (allx.min() - pad, allx.max() + pad))
     ax.set_ylim(ylim or (min(ally.min(), -0.2) - pad, max(ally.max(), 0.2) + pad))
-    ax.set_aspect("equal")
     ax.axhline(0, color="0.6", lw=1, zorder=0)
     ax.set_xlabel("$x_0$ [m]")
     ax.set_ylabel("$y_0$ [m]")
@@ -82,10 +83,25 @@ def animate(sol, params=PAPER, *, model=None, fps=20, duration=None, trace=True,
                           label=None if labels is None else labels[k])
         (path,) = ax.plot([], [], "-", color=color, lw=0.8, alpha=0.6)
         artists.append((cart, bars, path, chain))
+    bottom = 0.0
     if labels is not None:
-        ax.legend(loc="upper right", fontsize="small")
+        # Below the axes, outside them: inside, it covered the top of the upright bars.
+        fig.legend(loc="lower center", ncol=len(runs), fontsize="small", frameon=False)
+        bottom = 0.09 * 3.6 / figsize[1]
     stamp = ax.text(0.02, 0.95, "", transform=ax.transAxes, va="top")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0.0, bottom, 1.0, 1.0))
+    # Equal scales, and the axes fill the figure: widen the shorter of the two ranges to the
+    # shape of the axes box (set_aspect alone would shrink the box to the limits' shape).
+    box = ax.get_position()
+    box_ratio = (box.height * figsize[1]) / (box.width * figsize[0])
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    if (y1 - y0) / (x1 - x0) < box_ratio:
+        half, mid = 0.5 * (x1 - x0) * box_ratio, 0.5 * (y0 + y1)
+        ax.set_ylim(mid - half, mid + half)
+    else:
+        half, mid = 0.5 * (y1 - y0) / box_ratio, 0.5 * (x0 + x1)
+        ax.set_xlim(mid - half, mid + half)
+    ax.set_aspect("equal", adjustable="box")
 
     def update(i):
         out = []
