@@ -158,3 +158,24 @@ def test_bad_values_raise_naming_the_field(call, field):
     # The message starts with the field's name (a bare substring such as "R" would match almost anything).
     with pytest.raises(ValueError, match=rf"^{field} must"):
         call()
+
+
+def test_lqr_figure_verdict_turns_where_the_batch_does():
+    # Notebook 06 sweeps bar 1's tilt with attraction.basin (one batch, its own tolerances);
+    # the explorer's verdict (one start at rtol 1e-8, 20 s) must turn at the same degree,
+    # and the explorer's start (10 deg) must be inside.
+    from pendulum import attraction
+
+    K = pd.lqr_gain()
+    tilt = np.arange(0.0, 41.0)
+    starts = np.repeat(np.array(pd.UPRIGHT)[:, None], tilt.size, axis=1)
+    starts[1] += np.radians(tilt)
+    sweep = attraction.basin(starts, K, pd.PAPER, t_end=30.0)
+    n_ok = int(sweep.converged.sum())
+    assert sweep.converged[:n_ok].all() and sweep.fell[n_ok:].all()
+    edge = tilt[n_ok - 1]
+    assert 10.0 < edge
+    for value, verdict in ((edge, "recovers"), (edge + 1, "falls")):
+        fig = widgets.lqr_figure(tilt_deg=value)
+        assert verdict in _title(fig), (value, _title(fig))
+        plt.close(fig)
