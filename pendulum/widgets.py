@@ -423,7 +423,9 @@ def _lqr_build(q_x=1.0, q_angles=1.0, q_rates=1.0, R=1.0, tilt_deg=10.0, *, t_en
     ax_t.grid(True, alpha=0.3)
 
     def limits(T, dev):
-        ax_t.set_xlim(0.0, t_end)
+        # A fall takes a fraction of a second: show it over a readable stretch, not over t_end.
+        fell_at = T[-1] if fell.get_visible() else None
+        ax_t.set_xlim(0.0, t_end if fell_at is None else min(t_end, max(1.0, 2.0 * fell_at)))
         values = np.concatenate([dev[0], np.degrees(dev[1:3]).ravel()])
         top = min(1.05 * np.max(np.abs(values)), ANGLE_CLIP_DEG)
         ax_t.set_ylim(-top, top)
@@ -440,9 +442,9 @@ def _lqr_build(q_x=1.0, q_angles=1.0, q_rates=1.0, R=1.0, tilt_deg=10.0, *, t_en
         traces[0].set_data(T, dev[0])
         traces[1].set_data(T, np.degrees(dev[1]))
         traces[2].set_data(T, np.degrees(dev[2]))
+        fell.set_visible(fallen)
         limits(T, dev)
         ax_t.set_title(title, fontsize="small")
-        fell.set_visible(fallen)
 
     return fig, update
 

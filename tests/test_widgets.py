@@ -143,6 +143,7 @@ def test_lqr_figure_verdicts():
     ax = fig.axes[1]
     assert max(np.abs(line.get_ydata()).max() for line in ax.lines) < 180
     assert ax.get_ylim()[1] <= widgets.ANGLE_CLIP_DEG
+    assert ax.get_xlim()[1] < 4.0  # the fall is shown over a readable stretch, not the whole run
     assert any(t.get_text() == "FELL" and t.get_visible() for t in ax.texts)
     plt.close(fig)
 
