@@ -356,7 +356,8 @@ def _lqr_data(q_x, q_angles, q_rates, R, tilt_deg, t_end, params, samples):
 
     Xd = np.array(UPRIGHT)
     y0 = Xd + np.array([0.0, tilt, 0.0, 0.0, 0.0, 0.0])
-    t = np.linspace(0.0, t_end, int(samples))
+    # Denser in the first seconds, where a fall happens (a fall drawn from eight samples is a zigzag).
+    t = np.union1d(np.linspace(0.0, t_end, int(samples)), np.linspace(0.0, min(3.0, t_end), 151))
     loads = feedback_loads(K)
     times, states, failed = [t[:1]], [y0[:, None]], None
     # Pieces, short at first, so that a run that falls is stopped soon after it
