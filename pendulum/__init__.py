@@ -13,6 +13,7 @@ from .lqr import lqr_gain
 from .model import NumericalModel, numerical_model
 from .parameters import PAPER, Loads, Parameters
 from .simulation import IntegrationError, simulate
+from .swingup import SwingUp, swing_up
 
 __version__ = "0.1.0"
 
@@ -21,4 +22,5 @@ __all__ = [
     "mass_matrix", "forcing", "rhs", "energy", "power", "positions",
     "simulate", "IntegrationError", "inverse_dynamics", "linearize",
     "UPRIGHT", "HANGING", "numerical_model", "NumericalModel", "lqr_gain",
+    "swing_up", "SwingUp",
 ]
