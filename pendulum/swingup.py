@@ -197,91 +197,71 @@ def _node_jacobians(y, a, params):
 # The cart's path: the flat output
 
 
-def _shifted_legendre(k):
-    """Power-series coefficients (in s) of the Legendre polynomial P_k(2 s - 1)."""
-    from numpy.polynomial import legendre, polynomial
-
-    c = legendre.leg2poly([0.0] * k + [1.0])
-    out = np.zeros(1)
-    for j, cj in enumerate(c):
-        out = polynomial.polyadd(out, cj * polynomial.polypow([-1.0, 2.0], j))
-    return out
+def _bump(s):
+    """``B = 64 s^3 (1 - s)^3`` and its first two derivatives in ``s``, in factored form
+    (so that they vanish exactly at ``s = 0`` and ``s = 1``)."""
+    r = 1.0 - s
+    return (64.0 * s ** 3 * r ** 3, 192.0 * s ** 2 * r ** 2 * (r - s),
+            384.0 * s * r * ((r - s) ** 2 - s * r))
 
 
 @dataclass(frozen=True)
 class CartPath:
-    """``x(t) = sum_k c_k b_k(t / T)`` [m], ``b_k(s) = 64 s^3 (1 - s)^3 P_k(2 s - 1)``.
+    """``x(t) = 64 s^3 (1 - s)^3 sum_k c_k P_k(2 s - 1)`` [m], ``s = t / T``.
 
-    Each term has ``x, xdot, xddot`` zero at ``t = 0`` and ``t = T``, so every
-    path starts and ends at ``x = 0`` at rest with zero acceleration (and hence,
-    hanging or upright at rest, with ``Fk = 0``). ``64 s^3 (1-s)^3`` is 1 at
-    ``s = 1/2``; the shifted Legendre factors keep the terms well conditioned.
+    ``P_k`` are Legendre polynomials (well conditioned on the interval). The
+    factor ``s^3 (1 - s)^3`` makes ``x, xdot, xddot`` zero at ``t = 0`` and
+    ``t = T`` for every choice of the coefficients ``c_k``: every path starts
+    and ends at ``x = 0`` at rest with zero acceleration (and hence, hanging or
+    upright at rest, with ``Fk = 0``). ``64 s^3 (1 - s)^3`` is 1 at ``s = 1/2``.
     """
 
     duration: float
     coefficients: tuple
 
     def __post_init__(self):
-        from numpy.polynomial import polynomial
+        from numpy.polynomial import legendre
 
-        c = np.zeros(1)
-        for ck, pk in zip(self.coefficients, self._powers()):
-            c = polynomial.polyadd(c, ck * pk)
-        d1 = polynomial.polyder(c)
-        # highest power first, for math-only Horner evaluation at one time
-        object.__setattr__(self, "_horner", tuple(tuple(float(v) for v in p[::-1])
-                                                  for p in (c, d1, polynomial.polyder(d1))))
+        q = legendre.leg2poly(np.asarray(self.coefficients, dtype=float))
+        # q(u), q'(u), q''(u) in powers of u = 2 s - 1, highest first (Horner at one time)
+        polys = [q, np.polynomial.polynomial.polyder(q), np.polynomial.polynomial.polyder(q, 2)]
+        object.__setattr__(self, "_horner", tuple(tuple(float(v) for v in p[::-1]) for p in polys))
+
+    @staticmethod
+    def _combine(s, q, dq, ddq, T):
+        B, dB, ddB = _bump(s)
+        # d/ds of q(2 s - 1) is 2 q'(u)
+        return (B * q, (dB * q + 2.0 * B * dq) / T,
+                (ddB * q + 4.0 * dB * dq + 4.0 * B * ddq) / T ** 2)
 
     def at(self, t):
         """``(x, xdot, xddot)`` at one time ``t`` (floats; fast)."""
         s = t / self.duration
-        out = []
+        u = 2.0 * s - 1.0
+        vals = []
         for p in self._horner:
             v = 0.0
             for ck in p:
-                v = v * s + ck
-            out.append(v)
-        T = self.duration
-        return out[0], out[1] / T, out[2] / (T * T)
-
-    def _powers(self):
-        from numpy.polynomial import polynomial
-
-        bump = 64 * polynomial.polymul(polynomial.polypow([0.0, 1.0], 3),
-                                       polynomial.polypow([1.0, -1.0], 3))
-        return [polynomial.polymul(bump, _shifted_legendre(k)) for k in range(len(self.coefficients))]
+                v = v * u + ck
+            vals.append(v)
+        return self._combine(s, *vals, self.duration)
 
     def derivatives(self, t):
         """``(x, xdot, xddot)`` at times ``t`` (arrays of the shape of ``t``)."""
-        from numpy.polynomial import polynomial
+        from numpy.polynomial import legendre
 
-        T = self.duration
-        s = np.asarray(t, dtype=float) / T
-        c = np.zeros(1)
-        for ck, pk in zip(self.coefficients, self._powers()):
-            c = polynomial.polyadd(c, ck * pk)
-        d1 = polynomial.polyder(c)
-        d2 = polynomial.polyder(d1)
-        return (polynomial.polyval(s, c), polynomial.polyval(s, d1) / T,
-                polynomial.polyval(s, d2) / T ** 2)
+        s = np.asarray(t, dtype=float) / self.duration
+        u = 2.0 * s - 1.0
+        c = np.asarray(self.coefficients, dtype=float)
+        return self._combine(s, legendre.legval(u, c), legendre.legval(u, legendre.legder(c)),
+                             legendre.legval(u, legendre.legder(c, 2)), self.duration)
 
-    def basis(self, t):
-        """``(b_k, b_k'', ...)``: each term and its second time derivative, shapes ``(K, N)``."""
-        from numpy.polynomial import polynomial
-
-        T = self.duration
-        s = np.asarray(t, dtype=float) / T
-        P = self._powers()
-        return (np.array([polynomial.polyval(s, p) for p in P]),
-                np.array([polynomial.polyval(s, polynomial.polyder(p, 2)) for p in P]) / T ** 2)
-
-    @classmethod
-    def fit(cls, t, x, duration, n_terms=N_TERMS):
-        """Least-squares fit of ``n_terms`` terms to samples ``x(t)``."""
-        path = cls(duration, (0.0,) * n_terms)
-        b, _ = path.basis(t)
-        c, *_ = np.linalg.lstsq(b.T, np.asarray(x, dtype=float), rcond=None)
-        return cls(duration, tuple(float(v) for v in c))
+    def terms(self, t):
+        """``(b, bdot, bddot)``: each term ``b_k`` (unit coefficient) and its time
+        derivatives at times ``t``, each of shape ``(K, N)``; ``x = c @ b``."""
+        K = len(self.coefficients)
+        out = [CartPath(self.duration, tuple(np.eye(K)[k])).derivatives(t) for k in range(K)]
+        return tuple(np.array([o[j] for o in out]) for j in range(3))
 
 
 # --------------------------------------------------------------------------------------
@@ -340,13 +320,8 @@ def collocate(params=PAPER, *, duration=DEFAULT_DURATION, rail=DEFAULT_RAIL,
     w[0] = w[-1] = h / 2
     K = n_terms
     path0 = CartPath(T, (0.0,) * K)
-    X = np.array(path0.basis(t)[0]).T                       # x = X c
-    P = path0._powers()
-    from numpy.polynomial import polynomial
-
-    XD = np.array([polynomial.polyval(t / T, polynomial.polyder(p)) for p in P]).T / T
-    XDD = np.array(path0.basis(t)[1]).T
-    X_rail = np.array(path0.basis(np.linspace(0.0, T, 4 * intervals + 1))[0]).T
+    X, XD, XDD = (b.T for b in path0.terms(t))              # x = X c, xdot = XD c, xddot = XDD c
+    X_rail = path0.terms(np.linspace(0.0, T, 4 * intervals + 1))[0].T
     if guess is None:
         s = t / T
         Z0 = np.zeros((4, n))
@@ -488,11 +463,12 @@ def solve_internal_bvp(path, t_guess, z_guess, params=PAPER, *, free=N_FREE, tol
     base = CartPath(path.duration, tuple(fixed))
 
     def fun(t, z, p):
-        b, b2 = base.basis(t)
+        b, bd, bdd = base.terms(t)
         x, xd, a = base.derivatives(t)
         x = x + p @ b[:free]
-        a = a + p @ b2[:free]
-        y = np.vstack([x, z[0], z[1], np.zeros_like(x), z[2], z[3]])
+        xd = xd + p @ bd[:free]
+        a = a + p @ bdd[:free]
+        y = np.vstack([x, z[0], z[1], xd, z[2], z[3]])
         g = internal_accelerations(y, a, params)
         return np.vstack([z[2], z[3], g[0], g[1]])
 
