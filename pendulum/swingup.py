@@ -41,7 +41,7 @@ from .simulation import IntegrationError
 
 __all__ = ["swing_up", "SwingUp", "CartPath", "collocate", "Collocation", "solve_internal_bvp",
            "internal_accelerations", "cart_force", "DEFAULT_DURATION", "DEFAULT_RAIL",
-           "DEFAULT_FORCE_LIMIT", "WARM_START"]
+           "DEFAULT_FORCE_LIMIT", "WARM_START", "COLLOCATED", "shipped_start", "TRACKING_Q"]
 
 #: Defaults (notebook 08 explains them). 2.5 s: about 8 of the bars' time constants
 #: sqrt(l/g) = 0.32 s, long enough that the minimum-force plan needs 66 N, little
@@ -544,12 +544,72 @@ WARM_START = {
 }
 
 
+#: The collocation's own result behind :data:`WARM_START` (its path coefficients, 8 digits,
+#: and internal states at its 51 nodes, 6 digits): notebook 08's optional section
+#: re-solves the BVP from it.
+COLLOCATED = {
+    "duration": 2.5,
+    "coefficients": [
+        5.6415562, 3.4244979, 18.574901, 14.136034,
+        17.300905, 14.662898, 9.5506421, 10.152264,
+        3.9826182, 3.9010219, 1.1495116, 0.95641174,
+    ],
+    "states": [
+        [
+            0.0, -0.0134665, -0.0715999, -0.18759, -0.336431, -0.479007, -0.586859, -0.646677,
+            -0.65466, -0.613775, -0.536357, -0.442295, -0.348709, -0.263965, -0.190204, -0.126076,
+            -0.0673131, -0.0072861, 0.0610666, 0.141631, 0.230683, 0.316631, 0.398857, 0.506626,
+            0.669806, 0.88188, 1.11363, 1.33879, 1.54134, 1.71578, 1.86405, 1.99095,
+            2.10112, 2.19876, 2.28822, 2.37432, 2.4616, 2.55311, 2.64911, 2.74685,
+            2.84192, 2.931, 3.01421, 3.09451, 3.17319, 3.24326, 3.28641, 3.28062,
+            3.22413, 3.16344, 3.14159,
+        ],
+        [
+            0.0, 0.00413997, 0.0198584, 0.0404689, 0.0390588, -0.00830708, -0.10378, -0.236184,
+            -0.397001, -0.58145, -0.775488, -0.95235, -1.08886, -1.17619, -1.21463, -1.20695,
+            -1.15558, -1.06092, -0.919684, -0.72284, -0.45429, -0.0955416, 0.341794, 0.784865,
+            1.14773, 1.39891, 1.55531, 1.65188, 1.72452, 1.79671, 1.87666, 1.96385,
+            2.05549, 2.149, 2.24224, 2.33345, 2.4212, 2.50455, 2.5833, 2.65807,
+            2.72984, 2.79886, 2.86386, 2.92246, 2.9727, 3.01435, 3.04889, 3.07977,
+            3.11049, 3.13384, 3.14159,
+        ],
+        [
+            0.0, -0.53866, -1.78668, -2.85294, -3.10068, -2.60237, -1.71173, -0.680986,
+            0.361683, 1.2737, 1.82301, 1.93947, 1.804, 1.58572, 1.36475, 1.20033,
+            1.15019, 1.25089, 1.48322, 1.73935, 1.82272, 1.61522, 1.67381, 2.63698,
+            3.89019, 4.59276, 4.67709, 4.32936, 3.77283, 3.20454, 2.72643, 2.34943,
+            2.05755, 1.84783, 1.73084, 1.71292, 1.77836, 1.88195, 1.95833, 1.95124,
+            1.85135, 1.71214, 1.61619, 1.59563, 1.55145, 1.2515, 0.474503, -0.706157,
+            -1.5535, -0.873921, 0.0,
+        ],
+        [
+            0.0, 0.165599, 0.463137, 0.361283, -0.417684, -1.47695, -2.34196, -2.95421,
+            -3.47847, -3.89948, -3.86205, -3.21242, -2.24798, -1.24504, -0.292582, 0.599481,
+            1.45552, 2.33074, 3.3188, 4.55493, 6.18707, 8.16287, 9.33055, 8.3923,
+            6.12245, 3.92449, 2.33144, 1.53137, 1.3745, 1.51295, 1.68503, 1.80263,
+            1.863, 1.87718, 1.85266, 1.79572, 1.71422, 1.61985, 1.53003, 1.46076,
+            1.41, 1.3508, 1.24927, 1.09471, 0.914848, 0.751273, 0.630126, 0.605099,
+            0.623997, 0.309991, 0.0,
+        ],
+    ],
+}
+
+def shipped_start(which="bvp"):
+    """``(path, t, z)`` of a shipped solution: ``"bvp"`` (:data:`WARM_START`) or
+    ``"collocation"`` (:data:`COLLOCATED`); ``z`` holds the internal states on ``t``."""
+    table = {"bvp": WARM_START, "collocation": COLLOCATED}
+    if which not in table:
+        raise ValueError(f"which must be 'bvp' or 'collocation', got {which!r}")
+    data = table[which]
+    z = np.array(data["states"], dtype=float)
+    t = np.linspace(0.0, data["duration"], z.shape[1])
+    return CartPath(data["duration"], tuple(data["coefficients"])), t, z
+
+
 def _warm_start(duration, params):
-    if WARM_START is None or params != PAPER or duration != WARM_START["duration"]:
+    if params != PAPER or duration != WARM_START["duration"]:
         return None
-    z = np.array(WARM_START["states"], dtype=float)
-    t = np.linspace(0.0, duration, z.shape[1])
-    return CartPath(duration, tuple(WARM_START["coefficients"])), t, z
+    return shipped_start("bvp")
 
 
 # --------------------------------------------------------------------------------------
