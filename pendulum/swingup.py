@@ -44,14 +44,15 @@ __all__ = ["swing_up", "SwingUp", "CartPath", "collocate", "Collocation", "solve
            "DEFAULT_FORCE_LIMIT", "WARM_START", "COLLOCATED", "shipped_start", "TRACKING_Q"]
 
 #: Defaults (notebook 08 explains them). 2.5 s: about 8 of the bars' time constants
-#: sqrt(l/g) = 0.32 s, long enough that the minimum-force plan needs 66 N, little
-#: more than the machine's weight (5 kg x 9.98 = 50 N); shorter plans need more
-#: force, longer ones more rail (at 4 s the minimum-force plan wants more than +-2 m).
+#: sqrt(l/g) = 0.32 s; the plan then needs |x| <= 1.33 m and |Fk| <= 83 N, 1.7 times the
+#: machine's weight (5 kg x 9.98 = 50 N). In trials with minimum-force collocation, a
+#: shorter swing needed more force and a longer one more rail (at 4 s it ran into a
+#: +-2 m rail).
 DEFAULT_DURATION = 2.5
 #: The largest |x| allowed [m]: a 3 m track (plus the cart) for a 2 m tall pendulum.
 DEFAULT_RAIL = 1.5
-#: The largest |Fk| allowed [N]: a belt-driven cart's motor; 1.5 times the plan's
-#: peak, leaving room for the feedback.
+#: The largest |Fk| allowed [N]: a belt-driven cart's motor; 1.2 times the plan's
+#: peak, leaving room for the feedback (+5 % masses need 87 N).
 DEFAULT_FORCE_LIMIT = 100.0
 
 #: The LQR state weight, along the swing and upright (``R = 1``). Notebook 06's
@@ -771,8 +772,10 @@ def swing_up(params=PAPER, *, duration=DEFAULT_DURATION, rail=DEFAULT_RAIL,
 
     The nominal trajectory solves Graichen's BVP (:func:`solve_internal_bvp`).
     Its initial guess is the shipped :data:`WARM_START` for the paper's model
-    and the default duration, else a direct collocation (:func:`collocate`,
-    bounded by ``maxiter`` iterations of SLSQP on ``intervals`` intervals).
+    and the default duration (about a second; the rail and the force limit are
+    then checked, not optimised), else a direct collocation (:func:`collocate`
+    with these limits, bounded by ``maxiter`` iterations of SLSQP on
+    ``intervals`` intervals: minutes).
 
     Parameters
     ----------
@@ -786,6 +789,8 @@ def swing_up(params=PAPER, *, duration=DEFAULT_DURATION, rail=DEFAULT_RAIL,
         The largest ``|Fk|`` [N], ``> 0``.
     samples : int
         Points of the stored trajectory ``t``, ``y``, ``force``.
+    intervals, maxiter : int
+        Grid and iteration bound of the collocation (when there is no warm start).
 
     Returns
     -------
