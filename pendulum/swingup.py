@@ -24,8 +24,9 @@ bars (notebook 08 shows it). The guess comes from **direct collocation**
 (:func:`collocate`: trapezoidal defects on a grid, minimum ``int Fk^2 dt``
 subject to the rail and the force limit, by SLSQP), which converges from the
 naive guess; the BVP then polishes it into a solution of the model's equations.
-Collocation on 50 intervals takes about two minutes, too slow for a notebook,
-so the solution for the defaults is shipped (:data:`WARM_START`) and the BVP
+Collocation on 50 intervals takes about 140 times one 20 s simulation (15 s on
+a quiet 2-core machine, ``benchmarks/swing_up.py --collocation``), too slow for
+a notebook, so the solution for the defaults is shipped (:data:`WARM_START`) and the BVP
 re-solved from it.
 """
 from __future__ import annotations
@@ -491,7 +492,7 @@ def solve_internal_bvp(path, t_guess, z_guess, params=PAPER, *, free=N_FREE, tol
 #: The default plan's solution (Table 1, ``duration = 2.5 s``), shipped so that
 #: :func:`swing_up` need not run the 10-30 s collocation: obtained by
 #: ``collocate(PAPER, duration=2.5, rail=1.5, force_limit=100, intervals=50)``
-#: from the naive guess (50 SLSQP iterations, about 2 minutes), then
+#: from the naive guess (50 SLSQP iterations, about 15 s), then
 #: ``solve_internal_bvp`` from the collocation's path and internal states; the
 #: BVP's path coefficients (8 digits) and its internal states at 51 equally
 #: spaced times (6 digits) are kept. ``tests/test_swingup.py`` checks that the BVP re-solved from this
