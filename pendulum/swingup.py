@@ -835,7 +835,9 @@ def swing_up(params=PAPER, *, duration=DEFAULT_DURATION, rail=DEFAULT_RAIL,
     object.__setattr__(plan, "force", F)
     x_max = float(np.abs(y[0]).max())
     if x_max > rail:
-        raise ValueError(f"rail = {rail:g} m is too short for the plan: it needs |x| up to {x_max:.3f} m")
+        raise ValueError(f"rail = {rail:g} m is too short for the plan: it needs |x| up to {x_max:.3f} m "
+                         "(the BVP's free parameters move the collocation's path; allow more rail "
+                         "or choose another duration)")
     F_max = float(np.abs(F).max())
     if F_max > force_limit:
         raise ValueError(f"force_limit = {force_limit:g} N is too low for the plan: it needs "

@@ -163,3 +163,13 @@ def test_controller_clips_at_the_force_limit(plan):
     y = plan.state(1.0) + np.array([0, 0.5, -0.5, 0, 0, 0])
     assert abs(ctl(1.0, y)) == plan.force_limit
     assert abs(plan.controller(limit=False)(1.0, y)) > plan.force_limit
+
+
+def test_without_warm_start_collocation_then_bvp():
+    # Another duration has no shipped start: collocation from the naive guess, then the BVP.
+    # Its plan must meet the same boundary conditions and its own limits (checked here against
+    # the stored trajectory, independently of swing_up's own check).
+    plan = pd.swing_up(duration=3.0, rail=2.0)
+    np.testing.assert_allclose(plan.y[:, 0], pd.HANGING, atol=1e-9)
+    np.testing.assert_allclose(plan.y[:, -1], plan.y_final, atol=1e-9)
+    assert np.abs(plan.y[0]).max() <= 2.0 and np.abs(plan.force).max() <= plan.force_limit
