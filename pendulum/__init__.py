@@ -13,9 +13,18 @@ from .lqr import lqr_gain
 from .model import NumericalModel, numerical_model
 from .parameters import PAPER, Loads, Parameters
 from .simulation import IntegrationError, simulate
-from .swingup import SwingUp, swing_up
 
 __version__ = "0.1.0"
+
+
+def __getattr__(name):
+    # swing_up, SwingUp (notebook 08) load on first use: importing them here would add ~9 ms.
+    if name in ("swing_up", "SwingUp"):
+        from . import swingup
+
+        return getattr(swingup, name)
+    raise AttributeError(f"module 'pendulum' has no attribute {name!r}")
+
 
 __all__ = [
     "Parameters", "PAPER", "Loads",
