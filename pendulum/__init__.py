@@ -16,9 +16,20 @@ from .simulation import IntegrationError, simulate
 
 __version__ = "0.1.0"
 
+
+def __getattr__(name):
+    # swing_up, SwingUp (notebook 08) load on first use: importing them here would add ~9 ms.
+    if name in ("swing_up", "SwingUp"):
+        from . import swingup
+
+        return getattr(swingup, name)
+    raise AttributeError(f"module 'pendulum' has no attribute {name!r}")
+
+
 __all__ = [
     "Parameters", "PAPER", "Loads",
     "mass_matrix", "forcing", "rhs", "energy", "power", "positions",
     "simulate", "IntegrationError", "inverse_dynamics", "linearize",
     "UPRIGHT", "HANGING", "NotAnEquilibriumWarning", "numerical_model", "NumericalModel", "lqr_gain",
+    "swing_up", "SwingUp",
 ]
