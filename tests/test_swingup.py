@@ -78,7 +78,7 @@ def test_node_jacobians_match_the_linearisation():
     a = 3.0
     f, F, Df, Da, dFdy, dFda = su._node_jacobians(y, a, P)
     np.testing.assert_allclose(f, pd.rhs(0, y, P, pd.Loads(Fk=F)), atol=1e-12)
-    A, B = pd.linearize(P, y, loads=pd.Loads(Fk=F))
+    A, B = pd.linearize(P, y, loads=pd.Loads(Fk=F), equilibrium="ignore")   # a moving state, on purpose
     np.testing.assert_allclose(Df - np.outer(B[:, 0], dFdy), A, atol=1e-10)
     h = 1e-6
     fd = [(su.cart_force(y + h * e, a) - su.cart_force(y - h * e, a)) / (2 * h) for e in np.eye(6)]
