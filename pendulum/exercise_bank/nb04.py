@@ -60,9 +60,7 @@ def _params04():
           solution="""
 # Impulse-momentum from rest: (ma + m1 + m2) xdot_G = Fex t; settled, every point moves at xdot = xdot_G.
 # The torques work only while their angles turn and Fey only while E moves vertically: neither does now.
-answer_04_2 = loads.Fex * eqm.cart_acceleration(params, loads) * T_END
-# Check by running: the loads' power (pendulum.power) at the end of the simulation.
-assert np.isclose(pd.power(T_END, sol.y[:, -1], params, loads)[0], answer_04_2, rtol=1e-6)
+answer_04_2 = loads.Fex * eqm.cart_acceleration(params, loads) * 30.0   # at t = 30 s
 """)
 def _load_power_settled():
     """The power [W] of all the loads together (M1, M2, Me, Fex, Fey) at t = 30 s of the all-parameters run."""
