@@ -1,11 +1,11 @@
 """The notebook series as a course: the handout copy and the exercise lint, and the command line.
 
-The static site is rendered by :mod:`pendulum.site`; this module's command line runs it too.
+The book (the static site) is built by :mod:`pendulum.book`; this module's command line runs it too.
 
 Three commands (``python -m pendulum.course --help``)::
 
     python -m pendulum.course handout   # notebooks/ -> build/handout/: solutions removed, executed
-    python -m pendulum.course site      # notebooks/ -> build/site/index.html + one page per notebook
+    python -m pendulum.course site      # notebooks/ -> build/site/index.html: the book (Sphinx)
     python -m pendulum.course lint      # the exercise cells follow CONTRIBUTING.md's convention
 
 The series is every ``NN-name.ipynb`` in the source folder, in the order of
@@ -32,7 +32,7 @@ from pathlib import Path
 
 from .series import (SERIES_GLOB, DEFAULT_SOURCE, CourseError, execute_notebook, series,
                      cell_tags as _tags, read_notebook as _read)
-from .site import DEFAULT_SITE, build_site, first_heading
+from .book import DEFAULT_SITE, build_site, first_heading
 
 __all__ = ["SERIES_GLOB", "CourseError", "series", "strip_solutions", "execute_notebook", "make_handout",
            "first_heading", "build_site", "ExerciseCells", "LintReport", "exercise_cells", "lint",
@@ -362,13 +362,10 @@ def main(argv=None):
     p.add_argument("--out", default=str(DEFAULT_HANDOUT), help="output folder (default: %(default)s)")
     p.add_argument("--no-execute", action="store_true", help="only strip the solutions")
     p.add_argument("--timeout", type=float, default=600, help="seconds per cell (default: %(default)s)")
-    p = sub.add_parser("site", help="render the executed series to static HTML with an index page")
+    p = sub.add_parser("site", help="build the book (Sphinx, MyST-NB) from the executed series")
     p.add_argument("--source", default=str(DEFAULT_SOURCE), help="folder of the series (default: %(default)s)")
     p.add_argument("--out", default=str(DEFAULT_SITE), help="output folder (default: %(default)s)")
     p.add_argument("--execute", action="store_true", help="execute the notebooks before rendering")
-    p.add_argument("--mathjax", default="auto",
-                   help="'auto' (default: local copy if jupyter-server-mathjax is installed, else cdn), "
-                        "'local', 'cdn' (offline the formulas stay TeX), 'none', or a MathJax 2.7 URL")
     p.add_argument("--timeout", type=float, default=600, help="seconds per cell (default: %(default)s)")
     p = sub.add_parser("lint", help="check the exercise cells against CONTRIBUTING.md's convention")
     p.add_argument("notebooks", nargs="*", help=f"notebooks (default: {DEFAULT_SOURCE}/{SERIES_GLOB})")
@@ -380,8 +377,7 @@ def main(argv=None):
         if args.command == "handout":
             make_handout(args.source, args.out, execute=not args.no_execute, timeout=args.timeout)
         elif args.command == "site":
-            index = build_site(args.source, args.out, execute=args.execute, mathjax=args.mathjax,
-                               timeout=args.timeout)
+            index = build_site(args.source, args.out, execute=args.execute, timeout=args.timeout)
             print(f"open {index.resolve().as_uri()}")
         else:
             paths = args.notebooks or series(DEFAULT_SOURCE)

@@ -1,0 +1,116 @@
+"""The book of the real series in headless Chromium, offline: every page renders its math, with no
+console error; the animations' frames load; no request leaves the machine (issue 14).
+
+Needs Debian's ``chromium`` and ``chromium-driver`` (``/usr/bin/chromedriver``) and selenium (test
+extra); skipped, saying which is missing, where they are absent. Set ``PENDULUM_SCREENSHOTS`` to a
+folder to keep one screenshot per page there (else they go to a temporary folder).
+"""
+import os
+import shutil
+from pathlib import Path
+
+import pytest
+
+from pendulum import book
+from pendulum.book import extension
+from pendulum.series import read_notebook, series
+
+ROOT = Path(__file__).resolve().parents[1]
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+CHROMEDRIVER = shutil.which("chromedriver") or ("/usr/bin/chromedriver" if Path("/usr/bin/chromedriver").exists()
+                                                 else None)
+
+webdriver = pytest.importorskip("selenium.webdriver", reason="selenium is not installed (pip install -e '.[test]')")
+if not (CHROMIUM and CHROMEDRIVER):
+    pytest.skip("headless Chromium check needs Debian's chromium and chromium-driver "
+                "(apt-get install chromium chromium-driver); not found on PATH", allow_module_level=True)
+
+# MathJax 2 has finished once its queue runs this callback; "done" also when a page loads no MathJax.
+_WAIT_FOR_MATHJAX = """
+const done = arguments[arguments.length - 1];
+if (!window.MathJax || !MathJax.Hub) { done("no MathJax"); return; }
+MathJax.Hub.Queue(() => done("typeset"));
+"""
+
+_PAGE_FACTS = """
+const text = document.body.innerText;
+const frames = [...document.querySelectorAll('img[id^="_anim_img"]')];
+return {
+  title: document.title,
+  errors: (text.match(/Math Processing Error/g) || []).length + document.querySelectorAll('.MathJax_Error, merror, .noError').length,
+  typeset: document.querySelectorAll('script[type^="math/tex"]').length,
+  raw_tex: text.includes('\\\\(') || text.includes('\\\\['),
+  frames: frames.map(img => img.naturalWidth),
+  widget_notes: document.querySelectorAll('.pendulum-widget-note').length,
+};
+"""
+
+
+@pytest.fixture(scope="module")
+def site(tmp_path_factory):
+    out = tmp_path_factory.mktemp("book") / "site"
+    book.build_site(ROOT / "notebooks", out, log=None)
+    return out
+
+
+@pytest.fixture(scope="module")
+def browser(tmp_path_factory):
+    from selenium.webdriver.chrome.service import Service
+
+    options = webdriver.ChromeOptions()
+    options.binary_location = CHROMIUM
+    for flag in ["--headless", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--no-first-run",
+                 "--disable-background-networking", "--disable-component-update", "--disable-sync",
+                 f"--user-data-dir={tmp_path_factory.mktemp('chromium-profile')}", "--window-size=1280,1600",
+                 # Offline: every request that is not a file goes to a closed port and fails, so a page
+                 # that needs the network logs an error below.
+                 "--proxy-server=http://127.0.0.1:9", "--proxy-bypass-list=<-loopback>"]:
+        options.add_argument(flag)
+    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
+    driver.set_script_timeout(120)
+    yield driver
+    driver.quit()
+
+
+def _pages(site):
+    names = [p.stem for p in series(ROOT / "notebooks")]
+    return ["index", "errata", *names, "search"]
+
+
+def test_every_page_renders_offline_with_math_and_no_console_error(site, browser, tmp_path):
+    shots = Path(os.environ.get("PENDULUM_SCREENSHOTS") or tmp_path)
+    shots.mkdir(parents=True, exist_ok=True)
+    notebooks = {p.stem for p in series(ROOT / "notebooks")}
+    for page in _pages(site):
+        path = site / f"{page}.html"
+        assert path.exists(), page
+        browser.get(path.as_uri())
+        assert browser.execute_async_script(_WAIT_FOR_MATHJAX) == "typeset", f"{page}: MathJax did not load"
+        facts = browser.execute_script(_PAGE_FACTS)
+        browser.save_screenshot(str(shots / f"{page}.png"))
+        errors = [entry["message"] for entry in browser.get_log("browser") if entry["level"] == "SEVERE"]
+        assert errors == [], f"{page}: console errors {errors}"
+        assert facts["errors"] == 0, f"{page}: {facts['errors']} math error(s)"
+        assert "\\(" not in facts["title"] and "$" not in facts["title"], facts["title"]
+        if page in notebooks or page == "index":
+            assert facts["typeset"] > 0, f"{page}: no formula was typeset"
+        assert not facts["raw_tex"], f"{page}: TeX delimiters left in the visible text (math not typeset)"
+        assert all(width > 0 for width in facts["frames"]), f"{page}: an animation frame did not load"
+        if page in notebooks:
+            stored = extension.offline_outputs(read_notebook(ROOT / "notebooks" / f"{page}.ipynb"))
+            widgets = sum(extension.WIDGET_NOTE in o.get("data", {}).get("text/html", "")
+                          for c in stored.cells for o in c.get("outputs", []))
+            assert facts["widget_notes"] == widgets, page
+    assert len(list(shots.glob("*.png"))) == len(_pages(site))
+
+
+def test_an_animation_plays_offline(site, browser):
+    # 03 has the first animation; its frames are data URIs swapped by matplotlib's inline player.
+    browser.get((site / "03-free-and-damped-motion.html").as_uri())
+    img = browser.find_element("css selector", 'img[id^="_anim_img"]')
+    first = img.get_attribute("src")
+    anim = img.get_attribute("id").replace("_anim_img", "anim")
+    browser.execute_script(f"{anim}.next_frame();")
+    assert img.get_attribute("src") != first and img.get_attribute("src").startswith("data:image/")
+    assert [e for e in browser.get_log("browser") if e["level"] == "SEVERE"] == []
