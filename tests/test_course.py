@@ -1,7 +1,5 @@
 """pendulum.course on a tiny series made here: the handout strips solutions and
-executes, the site renders linked pages, the lint finds broken exercise cells."""
-from html.parser import HTMLParser
-from pathlib import Path
+executes, the lint finds broken exercise cells (the book: test_book.py)."""
 
 import nbformat
 import pytest
@@ -20,22 +18,6 @@ def _notebook(cells):
     return nb
 
 
-def _animation_html():
-    """A real two-frame ``to_jshtml`` animation (what pendulum.animation.animation_html returns)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    from matplotlib.animation import FuncAnimation
-
-    fig, ax = plt.subplots(figsize=(1, 1), dpi=20)
-    (line,) = ax.plot([0, 1], [0, 0])
-    anim = FuncAnimation(fig, lambda i: line.set_data([0, 1], [0, i]), frames=2)
-    text = anim.to_jshtml()
-    plt.close(fig)
-    return text
-
-
 def _exercise_notebook(check_output=None):
     """Notebook 00 with exercise 00.1 (a real registered id) in the cell convention."""
     cells = [v4.new_markdown_cell("# The system: Table 1 and Figure 1\n\nThree bodies, three coordinates.")]
@@ -44,60 +26,6 @@ def _exercise_notebook(check_output=None):
         cells[-1].outputs = [v4.new_output("stream", name="stdout", text=check_output)]
         cells[-1].execution_count = 1
     return _notebook(cells)
-
-
-def _series(folder):
-    """Three notebooks with stored outputs (no kernel needed to render them)."""
-    folder.mkdir()
-    nb0 = _exercise_notebook("[00.1] correct.\n")
-    widget = {"application/vnd.jupyter.widget-view+json": {"model_id": "0", "version_major": 2,
-                                                           "version_minor": 0}, "text/plain": "VBox()"}
-    nb1 = _notebook([
-        v4.new_markdown_cell("Preface without a heading."),
-        v4.new_markdown_cell("## Kinematics: eqs. (2)-(13), Table 2\n\nVelocities $v_{CM1}$."),
-        v4.new_code_cell("anim", execution_count=1, outputs=[
-            v4.new_output("display_data", data={"text/html": _animation_html(), "text/plain": "HTML"})]),
-        v4.new_code_cell("# NBVAL_IGNORE_OUTPUT\nexplorer", execution_count=2,
-                         outputs=[v4.new_output("display_data", data=widget)]),
-    ])
-    nb1.metadata["widgets"] = {"application/vnd.jupyter.widget-state+json": {"state": {}}}
-    nb2 = _notebook([v4.new_markdown_cell("# LQR: eq. (24)"),
-                     v4.new_code_cell("1 + 1", execution_count=1,
-                                      outputs=[v4.new_output("execute_result", data={"text/plain": "2"},
-                                                             execution_count=1)])])
-    names = ["00-the-system", "01-kinematics", "02-lqr"]
-    for name, nb in zip(names, (nb0, nb1, nb2)):
-        nbformat.write(nb, str(folder / f"{name}.ipynb"))
-    (folder / "notes.txt").write_text("support file")
-    return names
-
-
-class _Links(HTMLParser):
-    def __init__(self):
-        super().__init__()
-        self.links, self.sources, self.title, self._in_title = [], [], "", False
-
-    def handle_starttag(self, tag, attrs):
-        attrs = dict(attrs)
-        if tag == "a" and "href" in attrs:
-            self.links.append((attrs.get("rel"), attrs["href"]))
-        for key in ("src", "href"):
-            if key in attrs and tag in ("script", "link", "img", "iframe"):
-                self.sources.append(attrs[key])
-        self._in_title = tag == "title"
-
-    def handle_endtag(self, tag):
-        self._in_title = False
-
-    def handle_data(self, data):
-        if self._in_title:
-            self.title += data
-
-
-def _parse(path):
-    parser = _Links()
-    parser.feed(Path(path).read_text(encoding="utf-8"))
-    return parser
 
 
 # --------------------------------------------------------------------------- handout
@@ -139,85 +67,11 @@ def test_handout_reports_a_notebook_that_needs_its_solution(tmp_path):
         course.make_handout(src, tmp_path / "out", timeout=120, log=None)
 
 
-# --------------------------------------------------------------------------- site
-
-def test_site_pages_link_to_each_other(tmp_path):
-    names = _series(tmp_path / "notebooks")
-    index = course.build_site(tmp_path / "notebooks", tmp_path / "site", mathjax="none", log=None)
-    site = tmp_path / "site"
-    assert index == site / "index.html"
-    pages = [f"{name}.html" for name in names]
-    assert sorted(p.name for p in site.glob("*.html")) == sorted(pages + ["index.html"])
-
-    top = _parse(index)
-    assert [href for _, href in top.links] == pages
-    titles = ["The system: Table 1 and Figure 1", "Kinematics: eqs. (2)-(13), Table 2", "LQR: eq. (24)"]
-    for k, page in enumerate(pages):
-        parsed = _parse(site / page)
-        assert parsed.title == titles[k], "each page names its paper section (first heading)"
-        navigation = {(rel, href) for rel, href in parsed.links if rel}
-        expected = {("index", "index.html")}
-        if k > 0:
-            expected.add(("prev", pages[k - 1]))
-        if k + 1 < len(pages):
-            expected.add(("next", pages[k + 1]))
-        assert navigation == expected
-        for rel, href in parsed.links:
-            if not href.startswith("#"):
-                assert (site / href).exists(), f"{page} links to a missing {href}"
-        # Nothing is loaded from elsewhere: figures, CSS and scripts are inline.
-        assert parsed.sources == [] or all(s.startswith("data:") for s in parsed.sources), parsed.sources
-
-
-def test_site_content_works_offline(tmp_path):
-    _series(tmp_path / "notebooks")
-    course.build_site(tmp_path / "notebooks", tmp_path / "site", mathjax="none", log=None)
-    page0 = (tmp_path / "site" / "00-the-system.html").read_text(encoding="utf-8")
-    page1 = (tmp_path / "site" / "01-kinematics.html").read_text(encoding="utf-8")
-    solution = page0.split('<details class="pendulum-solution">', 1)[1].split("</details>", 1)[0]
-    assert "# ma + m1 + m2" in solution, "the solution is rendered, collapsed"
-    # The animation's player is inline JavaScript with its frames as data URIs;
-    # its icon font (a CDN link) is replaced by text symbols.
-    assert "new Animation(" in page1 and "data:image/png;base64" in page1
-    assert "font-awesome" not in page1 and ".fa-play::before" in page1
-    assert "pendulum-widget-note" in page1 and "widget-state+json" not in page1
-    assert "require.min.js" not in page1 and "MathJax.Hub" not in page1
-
-
-def test_site_with_cdn_mathjax_loads_only_mathjax(tmp_path):
-    _series(tmp_path / "notebooks")
-    course.build_site(tmp_path / "notebooks", tmp_path / "site", mathjax="cdn", log=None)
-    parsed = _parse(tmp_path / "site" / "02-lqr.html")
-    remote = [s for s in parsed.sources if s.startswith(("http:", "https:", "//"))]
-    assert len(remote) == 1 and "mathjax" in remote[0].lower()
-
-
-def test_site_with_local_mathjax_needs_no_network(tmp_path):
-    # The default when jupyter-server-mathjax is installed (it is, in the test extra):
-    # MathJax is copied next to the pages, and nothing is loaded from outside.
-    pytest.importorskip("jupyter_server_mathjax")
-    _series(tmp_path / "notebooks")
-    course.build_site(tmp_path / "notebooks", tmp_path / "site", log=None)
-    for page in ["index.html", "02-lqr.html"]:
-        parsed = _parse(tmp_path / "site" / page)
-        remote = [s for s in parsed.sources if s.startswith(("http:", "https:", "//"))]
-        assert remote == []
-        local = [s for s in parsed.sources if "MathJax.js" in s]
-        assert local and all((tmp_path / "site" / s.split("?")[0]).exists() for s in local)
-
-
-def test_site_rejects_an_empty_source(tmp_path):
-    (tmp_path / "empty").mkdir()
-    with pytest.raises(ValueError, match="no .* notebooks"):
-        course.build_site(tmp_path / "empty", tmp_path / "site", log=None)
-    with pytest.raises(ValueError, match="source must be a folder"):
-        course.build_site(tmp_path / "missing", tmp_path / "site", log=None)
-
-
 def test_command_line(tmp_path, capsys):
-    _series(tmp_path / "notebooks")
-    status = course.main(["site", "--source", str(tmp_path / "notebooks"), "--out", str(tmp_path / "s"),
-                          "--mathjax", "none"])
+    (tmp_path / "notebooks").mkdir()
+    nbformat.write(_exercise_notebook("[00.1] correct.\n"), str(tmp_path / "notebooks" / "00-the-system.ipynb"))
+    # The book itself is tested in test_book.py; here only that the command builds it.
+    status = course.main(["site", "--source", str(tmp_path / "notebooks"), "--out", str(tmp_path / "s")])
     assert status == 0 and (tmp_path / "s" / "index.html").exists()
     assert course.main(["handout", "--source", str(tmp_path / "missing")]) == 1
     assert "error: source must be a folder" in capsys.readouterr().err
@@ -226,13 +80,6 @@ def test_command_line(tmp_path, capsys):
 
 
 # --------------------------------------------------------------------------- lint
-
-def test_first_heading():
-    nb = _notebook([v4.new_markdown_cell("no heading"),
-                    v4.new_markdown_cell("text\n\n## 03 · **Free** and `damped` [motion](x.md) ##\n")])
-    assert course.first_heading(nb) == "03 · Free and damped motion"
-    assert course.first_heading(_notebook([v4.new_code_cell("# a comment")])) is None
-
 
 def test_lint_accepts_the_convention():
     report = course.exercise_cells(_exercise_notebook("[00.1] correct.\n"), "00-the-system.ipynb")
@@ -289,16 +136,3 @@ def test_new_exercise_validates():
         course.new_exercise("42.1", "?", "answer_42_1 = 1")
     with pytest.raises(ValueError, match="must assign answer_00_1"):
         course.new_exercise("00.1", "?", "x = 5")
-
-
-def test_local_mathjax_pages_select_the_shipped_fonts(tmp_path):
-    # jupyter-server-mathjax ships only STIX-Web; without selecting it MathJax fails
-    # on primes ("[Math Processing Error]", seen in headless Chromium).
-    pytest.importorskip("jupyter_server_mathjax")
-    _series(tmp_path / "notebooks")
-    course.build_site(tmp_path / "notebooks", tmp_path / "site", log=None)
-    fonts = tmp_path / "site" / "mathjax" / "fonts" / "HTML-CSS"
-    assert sorted(p.name for p in fonts.iterdir()) == ["STIX-Web"]
-    for page in ["index.html", "02-lqr.html"]:
-        text = (tmp_path / "site" / page).read_text()
-        assert text.index('webFont: "STIX-Web"') < text.index("mathjax/MathJax.js")

@@ -1,0 +1,233 @@
+"""pendulum.book on a tiny series made here (the pages, titles, buttons, offline assets) and the
+index summaries of the real series (issue 14). The browser check is tests/test_book_browser.py."""
+import re
+from html.parser import HTMLParser
+from pathlib import Path
+
+import nbformat
+import pytest
+
+from pendulum import book, course
+from pendulum.book import extension
+from pendulum.errata import ERRATA
+
+v4 = nbformat.v4
+ROOT = Path(__file__).resolve().parents[1]
+SOLUTION = "answer_00_1 = 5.0  # ma + m1 + m2"
+NAMES = ["00-the-system", "01-kinematics", "07-n-bars"]
+
+
+def _notebook(cells):
+    nb = v4.new_notebook()
+    nb.cells = cells
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+    return nb
+
+
+def _animation_html():
+    """A real two-frame ``to_jshtml`` animation (what pendulum.animation.animation_html returns)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.animation import FuncAnimation
+
+    fig, ax = plt.subplots(figsize=(1, 1), dpi=20)
+    (line,) = ax.plot([0, 1], [0, 0])
+    anim = FuncAnimation(fig, lambda i: line.set_data([0, 1], [0, i]), frames=2)
+    text = anim.to_jshtml()
+    plt.close(fig)
+    return text
+
+
+def _series(folder):
+    """Three notebooks with stored outputs: an exercise, an animation and a slider, math in a heading."""
+    folder.mkdir(parents=True)
+    cells = [v4.new_markdown_cell("# The system: Table 1 and Figure 1\n\nThree bodies, three coordinates.")]
+    cells += course.new_exercise("00.1", "**Exercise 00.1.** What is the total mass [kg]?", SOLUTION)
+    cells[-1].outputs = [v4.new_output("stream", name="stdout", text="[00.1] correct.\n")]
+    widget = {"application/vnd.jupyter.widget-view+json": {"model_id": "0", "version_major": 2,
+                                                           "version_minor": 0}, "text/plain": "VBox()"}
+    nb1 = _notebook([
+        v4.new_markdown_cell("# Kinematics: eqs. (2)-(13), Table 2\n\nVelocities $v_{CM1}$ follow:"),
+        v4.new_code_cell("anim", execution_count=1, outputs=[
+            v4.new_output("display_data", data={"text/html": _animation_html(), "text/plain": "HTML"})]),
+        v4.new_code_cell("# NBVAL_IGNORE_OUTPUT\nexplorer", execution_count=2,
+                         outputs=[v4.new_output("display_data", data=widget)]),
+    ])
+    nb1.metadata["widgets"] = {"application/vnd.jupyter.widget-state+json": {"state": {}}}
+    nb7 = _notebook([v4.new_markdown_cell(r"# Beyond the paper: $n$ bars and $\gamma_2$"),
+                     v4.new_code_cell("1 + 1", execution_count=1,
+                                      outputs=[v4.new_output("execute_result", data={"text/plain": "2"},
+                                                             execution_count=1)])])
+    for name, nb in zip(NAMES, (_notebook(cells), nb1, nb7)):
+        nbformat.write(nb, str(folder / f"{name}.ipynb"))
+    (folder / "INSTRUCTORS.md").write_text("# Instructor's guide\n\nStart with [00](00-the-system.ipynb).\n")
+    (folder / "GLOSSARY.md").write_text("# Glossary\n\n**partial velocity**: $\\partial v / \\partial u_k$.\n")
+
+
+class _Page(HTMLParser):
+    """The title, links and loaded resources of one HTML page."""
+
+    def __init__(self, path):
+        super().__init__()
+        self.links, self.sources, self.title, self._in_title = [], [], "", False
+        self.feed(Path(path).read_text(encoding="utf-8"))
+
+    def handle_starttag(self, tag, attrs):
+        attrs = dict(attrs)
+        if tag == "a" and attrs.get("href"):
+            self.links.append(attrs["href"])
+        if tag in ("script", "img", "iframe") and attrs.get("src"):
+            self.sources.append(attrs["src"])
+        if tag == "link" and attrs.get("href") and attrs.get("rel") in ("stylesheet", "preload", "icon"):
+            self.sources.append(attrs["href"])
+        self._in_title = tag == "title"
+
+    def handle_endtag(self, tag):
+        self._in_title = False
+
+    def handle_data(self, data):
+        if self._in_title:
+            self.title += data
+
+
+@pytest.fixture(scope="module")
+def site(tmp_path_factory):
+    source = tmp_path_factory.mktemp("tiny") / "notebooks"
+    _series(source)
+    out = source.parent / "site"
+    assert book.build_site(source, out, log=None) == out / "index.html"
+    return source, out
+
+
+def test_the_book_has_a_page_per_notebook_the_course_pages_and_search(site):
+    source, out = site
+    for page in [*NAMES, "index", "errata", "instructors", "glossary", "search"]:
+        assert (out / f"{page}.html").exists(), page
+    index = _Page(out / "index.html")
+    order = [link for link in index.links if link.removesuffix(".html") in NAMES]
+    assert list(dict.fromkeys(order)) == [f"{name}.html" for name in NAMES], "the series, in order"
+    for page in ("instructors.html", "glossary.html", "errata.html"):
+        assert page in index.links, f"the sidebar lists {page}"
+    assert "searchindex.js" in index.sources and (out / "searchindex.js").exists()
+
+
+def test_pages_load_nothing_from_the_network(site):
+    _, out = site
+    for path in out.glob("*.html"):
+        page = _Page(path)
+        remote = [s for s in page.sources if s.startswith(("http:", "https:", "//"))]
+        assert remote == [], f"{path.name} loads {remote}"
+        for src in page.sources:
+            if not src.startswith("data:"):
+                assert (out / src.split("?")[0]).exists(), f"{path.name} loads a missing {src}"
+    text = (out / "01-kinematics.html").read_text(encoding="utf-8")
+    assert "font-awesome" not in text and "new Animation(" in text and "data:image/png;base64" in text
+    assert any("mathjax/MathJax.js" in s for s in _Page(out / "errata.html").sources), "MathJax on every page"
+
+
+def test_browser_titles_are_plain_text(site):
+    _, out = site
+    title = _Page(out / "07-n-bars.html").title
+    assert title.startswith("Beyond the paper: n bars and γ2"), title
+    assert _Page(out / "00-the-system.html").title.startswith("The system: Table 1 and Figure 1")
+
+
+def test_solutions_are_collapsed_and_sliders_are_a_note(site):
+    _, out = site
+    page0 = (out / "00-the-system.html").read_text(encoding="utf-8")
+    details = re.findall(r"<details.*?</details>", page0, re.S)
+    assert len(details) == 1 and "Show the solution" in details[0] and "ma + m1 + m2" in details[0]
+    page1 = (out / "01-kinematics.html").read_text(encoding="utf-8")
+    assert page1.count('class="pendulum-widget-note"') == 1 and "widget-state+json" not in page1
+    assert "VBox()" not in page1 and "above this cell" in extension.WIDGET_NOTE
+
+
+def test_launch_and_download_buttons(site):
+    source, out = site
+    for name in NAMES:
+        links = _Page(out / f"{name}.html").links
+        binder = f"{book.BINDER_URL}/v2/gh/{book.REPOSITORY}/{book.BRANCH}?urlpath=lab/tree/notebooks/{name}.ipynb"
+        assert binder in links, name
+        assert book.REPOSITORY_URL in links
+        download = out / "_sources" / f"{name}.ipynb"
+        assert f"_sources/{name}.ipynb" in links
+        assert download.read_bytes() == (source / f"{name}.ipynb").read_bytes(), "the notebook itself"
+
+
+def test_errata_page():
+    text = book.errata_page(["06-lqr"])
+    for row in ERRATA:
+        assert row.equation.replace("|", r"\|") in text, row.key
+    assert "[06-lqr](06-lqr.ipynb)" in text and "(05-inverse-dynamics.ipynb)" not in text
+
+
+def test_course_pages_are_found_in_the_source_then_in_notebooks(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "notebooks").mkdir()
+    (tmp_path / "executed").mkdir()
+    (tmp_path / "notebooks" / "GLOSSARY.md").write_text("# Glossary\n")
+    assert book._extra_page_sources("executed") == {"glossary": Path("notebooks") / "GLOSSARY.md"}
+    (tmp_path / "executed" / "INSTRUCTORS.md").write_text("# Guide\n")
+    assert list(book._extra_page_sources("executed")) == ["instructors", "glossary"]
+
+
+def test_summary_keeps_whole_sentences_that_end():
+    def nb(*paragraphs):
+        return _notebook([v4.new_markdown_cell("# Title\n\n" + "\n\n".join(paragraphs))])
+
+    assert book.summary(nb("It moves. It is $x = 1. B$ here. So:", "$$x$$")) == "It moves. It is $x = 1. B$ here."
+    assert book.summary(nb("The equation is:", "$$x$$", "- a list", "Then prose. More")) == "Then prose."
+    assert book.summary(nb('He said "Stop. Go." Then left.')) == 'He said "Stop. Go." Then left.'
+    long = "A sentence of some length here. " * 20
+    text = book.summary(nb(long), limit=100)
+    assert text == " ".join(["A sentence of some length here."] * 3)
+    assert book.summary(nb("A single sentence longer than the limit, kept whole."), limit=10).endswith("whole.")
+    assert book.summary(_notebook([v4.new_markdown_cell("no heading")])) == ""
+
+
+def test_summaries_of_the_series_are_whole_sentences_of_the_notebook():
+    for path in course.series(ROOT / "notebooks"):
+        nb = nbformat.read(str(path), as_version=4)
+        text = book.summary(nb)
+        assert text and re.search(r"[.!?][\"')\u201d]*$", text), (path.name, text)
+        assert "$$" not in text and len(re.findall(r"(?<!\\)\$", text)) % 2 == 0, (path.name, text)
+        prose = " ".join(" ".join(c.source.split()) for c in nb.cells if c.cell_type == "markdown")
+        assert text in prose, path.name
+
+
+def test_every_slider_has_its_static_figure_above_it():
+    # The note on the book's pages says so.
+    sliders = 0
+    for path in course.series(ROOT / "notebooks"):
+        nb = nbformat.read(str(path), as_version=4)
+        for k, cell in enumerate(nb.cells):
+            outputs = cell.get("outputs", [])
+            if any(extension.WIDGET_MIME in o.get("data", {}) for o in outputs):
+                code_before = [c for c in nb.cells[:k] if c.cell_type == "code"]
+                assert code_before and any("image/png" in o.get("data", {}) for o in code_before[-1].outputs), \
+                    f"{path.name} cell {k}: the cell above a slider must show its static figure"
+                sliders += 1
+    assert sliders > 0, "the series has sliders (README); none found"
+
+
+def test_tex_to_text():
+    assert extension.tex_to_text(r"\gamma_2") == "\N{GREEK SMALL LETTER GAMMA}2"
+    assert extension.tex_to_text(r"\Omega^{k}") == "\N{GREEK CAPITAL LETTER OMEGA}k"
+    assert extension.tex_to_text(r"\mathbf{n}") == "n"
+
+
+def test_first_heading():
+    nb = _notebook([v4.new_markdown_cell("no heading"),
+                    v4.new_markdown_cell("text\n\n## 03 · **Free** and `damped` [motion](x.md) ##\n")])
+    assert book.first_heading(nb) == "03 · Free and damped motion"
+    assert book.first_heading(_notebook([v4.new_code_cell("# a comment")])) is None
+
+
+def test_build_rejects_an_empty_source(tmp_path):
+    (tmp_path / "empty").mkdir()
+    with pytest.raises(ValueError, match="no .* notebooks"):
+        book.build_site(tmp_path / "empty", tmp_path / "site", log=None)
+    with pytest.raises(ValueError, match="source must be a folder"):
+        book.build_site(tmp_path / "missing", tmp_path / "site", log=None)
