@@ -1,22 +1,11 @@
+# conda (classrooms) and Binder: Python from conda-forge, every package at the version of
+# requirements/lock.txt, the set the stored notebook outputs were made and tested with (README,
+# "Tested versions"). The package itself: `pip install --no-deps -e .` (postBuild does it on Binder).
 name: pendulum
 channels:
   - conda-forge
 dependencies:
-  - python>=3.11
-  - numpy>=1.26
-  - scipy>=1.11
-  - sympy>=1.13
-  - control>=0.10.1
-  - matplotlib>=3.8
-  - ipywidgets>=8
-  - jupyter
-  - jupyterlab
-  - ipykernel
-  - nbconvert>=7
-  - nbclient
-  - nbformat
-  - jupyter-server-mathjax
-  - pytest>=8
-  - hypothesis>=6.100
-  - nbval>=0.11
+  - python=3.11
   - pip
+  - pip:
+      - -r requirements/lock.txt
