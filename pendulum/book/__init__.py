@@ -201,7 +201,9 @@ def errata_page(pages=()):
     rows = [dataclasses.replace(row, shown_in=linked(row.shown_in)) for row in ERRATA]
     return ("# Errata\n\nWhere the paper's printed equations disagree with the model derived in the notebooks. "
             "Each row is demonstrated in the notebook named, by a cell that fails if the erratum were not real; "
-            "the table is `pendulum.errata.ERRATA`.\n\n" + errata_markdown(rows) + "\n")
+            "the table is `pendulum.errata.ERRATA`.\n\n"
+            # In a container so that static/pendulum.css can fit its five wide columns to the page.
+            "```{container} pendulum-errata\n" + errata_markdown(rows) + "\n```\n")
 
 
 def _extra_page_sources(source):
