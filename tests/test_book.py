@@ -97,7 +97,10 @@ def site(tmp_path_factory):
     source = tmp_path_factory.mktemp("tiny") / "notebooks"
     _series(source)
     out = source.parent / "site"
-    assert book.build_site(source, out, log=None) == out / "index.html"
+    lines = []
+    assert book.build_site(source, out, log=lines.append) == out / "index.html"
+    # Sphinx's warnings are logged; a clean book logs only its summary line.
+    assert len(lines) == 1 and lines[0].startswith(f"{out / 'index.html'}: 3 notebook(s)"), lines
     return source, out
 
 

@@ -49,7 +49,9 @@ return {
 @pytest.fixture(scope="module")
 def site(tmp_path_factory):
     out = tmp_path_factory.mktemp("book") / "site"
-    book.build_site(ROOT / "notebooks", out, log=None)
+    lines = []
+    book.build_site(ROOT / "notebooks", out, log=lines.append)
+    assert len(lines) == 1, f"Sphinx warned: {lines[:-1]}"
     return out
 
 
