@@ -336,8 +336,10 @@ def equilibria(params=PAPER, loads=None, reading="derived", *, spacing=0.5):
             # the iteration to non-finite values, which just means no root here.
             sol = root(lambda g: _grad(g[0], g[1], *const), [g1, g1 + phi],
                        jac=lambda g: _hess(g[0], g[1], *const), method="hybr", tol=1e-13)
-            if (not sol.success or not np.all(np.isfinite(sol.x))
-                    or np.max(np.abs(_grad(sol.x[0], sol.x[1], *const))) > 1e-9):
+            # A root is judged by its residual, not by sol.success: hybr reports "not making good
+            # progress" when its first step already lands on the root (e.g. g = 0, where the
+            # equations are linear), and that root is as good as any.
+            if not np.all(np.isfinite(sol.x)) or np.max(np.abs(_grad(sol.x[0], sol.x[1], *const))) > 1e-9:
                 continue
             gam = _reduce(np.array(sol.x, dtype=float), params)
             if any(_distance(gam, e.gamma, params) < 1e-7 for e in found):

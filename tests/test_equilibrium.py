@@ -153,3 +153,14 @@ def test_bad_input():
     too_much = 1.1 * p.g * (p.m1 / 2 + p.m2) * p.l1
     with pytest.raises(ValueError, match="no stable equilibrium"):
         eqm.settled(p, pd.Loads(M1=too_much))
+
+
+def test_a_root_found_on_the_first_step_counts():
+    # Hypothesis found this case: with g = 0 the statics is linear, scipy's hybr lands on the root
+    # at once and then reports "not making good progress"; the root must still be found, at the
+    # angles of the linear torque balance (k1 g1 = Me - M1, k2 (g2 - g1) = Me - M2).
+    p = pd.PAPER.replace(g=0.0, k1=15.0, k2=5.0)
+    loads = pd.Loads(M1=1.0, M2=2.8735351562500004, Me=0.5)
+    (found,) = eqm.equilibria(p, loads)
+    g1 = (loads.Me - loads.M1) / p.k1
+    assert found.gamma == pytest.approx([g1, g1 + (loads.Me - loads.M2) / p.k2], abs=1e-9)
