@@ -8,24 +8,16 @@ the search (one ``pendulum.simulate`` of the same case over 20 s), so that a
 machine's speed drift shows. Target: every k1 within a factor 2 of k1 = 40.
 """
 import math
-import time
 
 import numpy as np
 
 import pendulum as pd
 from pendulum import equilibrium as eqm
 
+from _timing import best  # benchmarks/_timing.py, next to this script
+
 LOADS = pd.Loads(M1=-15, M2=15, Me=15, Fex=10, Fey=-30)
 K1 = (40.0, 1.0, 0.1, 0.01, 1e-6, 1e-9, 0.0)
-
-
-def best(fn, repeat=5):
-    times = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return min(times)
 
 
 def main():

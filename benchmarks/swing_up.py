@@ -11,23 +11,16 @@ import numpy as np
 import pendulum as pd
 from pendulum import swingup
 
-
-def best(fn, repeat=3):
-    times = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return min(times)
+from _timing import best  # benchmarks/_timing.py, next to this script
 
 
 def main():
     y0 = np.array([0.0, 2.0, 1.0, 0.0, 0.0, 0.0])
     pd.simulate(y0, (0, 1), pd.PAPER)  # warm up (compile the generated code)
-    base = best(lambda: pd.simulate(y0, (0, 20), pd.PAPER))
-    plan_time = best(pd.swing_up)
+    base = best(lambda: pd.simulate(y0, (0, 20), pd.PAPER), repeat=3)
+    plan_time = best(pd.swing_up, repeat=3)
     plan = pd.swing_up()
-    gains_time = best(lambda: pd.swing_up().gains())
+    gains_time = best(lambda: pd.swing_up().gains(), repeat=3)
     print(f"baseline: pd.simulate, free motion over 20 s     {base:6.2f} s")
     print(f"pd.swing_up() (BVP from the warm start)           {plan_time:6.2f} s  "
           f"({plan_time / base:.1f} baselines; {plan.bvp.nodes} mesh nodes)")
