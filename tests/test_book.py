@@ -13,7 +13,6 @@ from pendulum.errata import ERRATA
 
 v4 = nbformat.v4
 ROOT = Path(__file__).resolve().parents[1]
-SOLUTION = "answer_00_1 = 5.0  # ma + m1 + m2"
 NAMES = ["00-the-system", "01-kinematics", "07-n-bars"]
 
 
@@ -44,8 +43,10 @@ def _series(folder):
     """Three notebooks with stored outputs: an exercise, an animation and a slider, math in a heading."""
     folder.mkdir(parents=True)
     cells = [v4.new_markdown_cell("# The system: Table 1 and Figure 1\n\nThree bodies, three coordinates.")]
-    cells += course.new_exercise("00.1", "**Exercise 00.1.** What is the total mass [kg]?", SOLUTION)
-    cells[-1].outputs = [v4.new_output("stream", name="stdout", text="[00.1] correct.\n")]
+    cells += course.new_exercise("00.1", "**Exercise 00.1.** Which way does the cart start to move?")
+    cells[-1].outputs = [v4.new_output("stream", name="stdout", text="[00.1] no answer yet: ...\n")]
+    # An instructor copy: the book must fold its solution cell.
+    nb0, _ = course.insert_solutions(_notebook(cells), "00-the-system.ipynb")
     widget = {"application/vnd.jupyter.widget-view+json": {"model_id": "0", "version_major": 2,
                                                            "version_minor": 0}, "text/plain": "VBox()"}
     nb1 = _notebook([
@@ -60,7 +61,7 @@ def _series(folder):
                      v4.new_code_cell("1 + 1", execution_count=1,
                                       outputs=[v4.new_output("execute_result", data={"text/plain": "2"},
                                                              execution_count=1)])])
-    for name, nb in zip(NAMES, (_notebook(cells), nb1, nb7)):
+    for name, nb in zip(NAMES, (nb0, nb1, nb7)):
         nbformat.write(nb, str(folder / f"{name}.ipynb"))
     (folder / "INSTRUCTORS.md").write_text("# Instructor's guide\n\nStart with [00](00-the-system.ipynb).\n")
     (folder / "GLOSSARY.md").write_text("# Glossary\n\n**partial velocity**: $\\partial v / \\partial u_k$.\n")
@@ -106,12 +107,12 @@ def site(tmp_path_factory):
 
 def test_the_book_has_a_page_per_notebook_the_course_pages_and_search(site):
     source, out = site
-    for page in [*NAMES, "index", "errata", "instructors", "glossary", "search"]:
+    for page in [*NAMES, "index", "errata", "INSTRUCTORS", "GLOSSARY", "search"]:
         assert (out / f"{page}.html").exists(), page
     index = _Page(out / "index.html")
     order = [link for link in index.links if link.removesuffix(".html") in NAMES]
     assert list(dict.fromkeys(order)) == [f"{name}.html" for name in NAMES], "the series, in order"
-    for page in ("instructors.html", "glossary.html", "errata.html"):
+    for page in ("INSTRUCTORS.html", "GLOSSARY.html", "errata.html"):
         assert page in index.links, f"the sidebar lists {page}"
     assert "searchindex.js" in index.sources and (out / "searchindex.js").exists()
 
@@ -141,7 +142,7 @@ def test_solutions_are_collapsed_and_sliders_are_a_note(site):
     _, out = site
     page0 = (out / "00-the-system.html").read_text(encoding="utf-8")
     details = re.findall(r"<details.*?</details>", page0, re.S)
-    assert len(details) == 1 and "Show the solution" in details[0] and "ma + m1 + m2" in details[0]
+    assert len(details) == 1 and "Show the solution" in details[0] and "swings clockwise" in details[0]
     page1 = (out / "01-kinematics.html").read_text(encoding="utf-8")
     assert page1.count('class="pendulum-widget-note"') == 1 and "widget-state+json" not in page1
     assert "VBox()" not in page1 and "above this cell" in extension.WIDGET_NOTE
@@ -171,9 +172,9 @@ def test_course_pages_are_found_in_the_source_then_in_notebooks(tmp_path, monkey
     (tmp_path / "notebooks").mkdir()
     (tmp_path / "executed").mkdir()
     (tmp_path / "notebooks" / "GLOSSARY.md").write_text("# Glossary\n")
-    assert book._extra_page_sources("executed") == {"glossary": Path("notebooks") / "GLOSSARY.md"}
+    assert book._extra_page_sources("executed") == {"GLOSSARY": Path("notebooks") / "GLOSSARY.md"}
     (tmp_path / "executed" / "INSTRUCTORS.md").write_text("# Guide\n")
-    assert list(book._extra_page_sources("executed")) == ["instructors", "glossary"]
+    assert list(book._extra_page_sources("executed")) == ["INSTRUCTORS", "GLOSSARY"]
 
 
 def test_summary_keeps_whole_sentences_that_end():

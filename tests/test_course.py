@@ -87,7 +87,8 @@ def test_a_copy_that_does_not_run_is_reported(tmp_path):
 
 def test_command_line(tmp_path, capsys):
     (tmp_path / "notebooks").mkdir()
-    nbformat.write(_exercise_notebook("[00.1] correct.\n"), str(tmp_path / "notebooks" / "00-the-system.ipynb"))
+    instructor, _ = course.insert_solutions(_exercise_notebook(NO_ANSWER), "00-the-system.ipynb")
+    nbformat.write(instructor, str(tmp_path / "notebooks" / "00-the-system.ipynb"))
     # The book itself is tested in test_book.py; here only that the command builds it.
     status = course.main(["site", "--source", str(tmp_path / "notebooks"), "--out", str(tmp_path / "s")])
     assert status == 0 and (tmp_path / "s" / "index.html").exists()

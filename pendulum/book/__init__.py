@@ -42,8 +42,9 @@ BINDER_URL = "https://mybinder.org"
 
 DEFAULT_SITE = Path("build/site")
 
-#: Markdown pages of the course, picked up when present: file name -> page name in the book.
-EXTRA_PAGES = {"INSTRUCTORS.md": "instructors", "GLOSSARY.md": "glossary"}
+#: Markdown pages of the course, picked up when present: file name -> page name in the book. The names are
+#: kept, so that the notebooks' links (``[partial velocity](GLOSSARY.md#mechanics)``) work in the book too.
+EXTRA_PAGES = {"INSTRUCTORS.md": "INSTRUCTORS", "GLOSSARY.md": "GLOSSARY"}
 
 _CONF_DIR = Path(__file__).parent
 

@@ -13,6 +13,8 @@ html_title = "The double pendulum on a cart"
 extensions = ["myst_nb", "pendulum.book.extension"]
 exclude_patterns = ["**.ipynb_checkpoints"]
 myst_enable_extensions = ["dollarmath", "amsmath"]
+# Anchors for headings down to ###, so that links such as GLOSSARY.md#mechanics resolve.
+myst_heading_anchors = 3
 # MyST would mark each page "no MathJax here" and re-enable it by class in a MathJax 3/4 configuration, which
 # the MathJax 2 used here (below) does not read. MathJax 2 looks only for \( \) and \[ \], outside code.
 myst_update_mathjax = False
