@@ -52,8 +52,9 @@ _Y03_2 = (0.0, math.pi / 2, math.pi / 2, 0.0, 0.0, 0.0)
 y_flat = np.array([0.0, np.pi / 2, np.pi / 2, 0.0, 0.0, 0.0])
 answer_03_2 = float(pd.energy(y_flat, p)) - E_rest
 # Check by running: the dampers' work over 60 s (the energy above rest decays like exp(-0.38 t)).
-run_03_2 = pd.simulate(y_flat, (0, 60), pdamp, dense_output=True)
-assert np.isclose(energy_balance(run_03_2, pdamp).dissipated[-1], answer_03_2, rtol=1e-6)
+p_damped = p.replace(b1=0.7, b2=0.7)
+run_03_2 = pd.simulate(y_flat, (0, 60), p_damped, dense_output=True)
+assert np.isclose(energy_balance(run_03_2, p_damped).dissipated[-1], answer_03_2, rtol=1e-6)
 """)
 def _energy_dissipated():
     """Energy the dampers (b1 = b2 = 0.7) dissipate, from both bars horizontal at rest until the motion dies out."""
@@ -90,7 +91,7 @@ def _mass_centre_x(y, params, bodies=("A", "CM1", "CM2")):
 y_flat = np.array([0.0, np.pi / 2, np.pi / 2, 0.0, 0.0, 0.0])
 answer_03_3 = float(mass_centre_x(y_flat, p))
 # Check by running: the cart after 60 s of damped motion.
-assert abs(pd.simulate(y_flat, (0, 60), pdamp).y[0, -1] - answer_03_3) < 1e-3
+assert abs(pd.simulate(y_flat, (0, 60), p.replace(b1=0.7, b2=0.7)).y[0, -1] - answer_03_3) < 1e-3
 """)
 def _cart_final_position():
     """Where the cart comes to rest, x [m], after the damped motion (b1 = b2 = 0.7) from both bars horizontal at rest with the cart at x = 0."""
