@@ -76,33 +76,22 @@ def test_07_3_first_diagonal_entry_is_state_independent(capsys):
         assert not ok and word in out
 
 
-def _hand_upright_linearization(p):
-    """A of the uniform-bar chain at upright rest from notebook 07's formulas (section 5.1)."""
-    n, m, l = p.n, np.array(p.m), np.array(p.l)
-    beyond = np.array([m[j + 1:].sum() for j in range(n)])
-    M0 = np.zeros((n + 1, n + 1))
-    M0[0, 0] = p.ma + m.sum()
-    for j in range(n):
-        M0[0, j + 1] = M0[j + 1, 0] = -l[j] * (m[j] / 2 + beyond[j])
-        M0[j + 1, j + 1] = l[j] ** 2 * (m[j] / 3 + beyond[j])
-        for k in range(j + 1, n):
-            M0[j + 1, k + 1] = M0[k + 1, j + 1] = l[j] * l[k] * (m[k] / 2 + beyond[k])
-    K0 = np.diag([0.0, *(-p.g * l * (m / 2 + beyond))])
-    d = n + 1
-    return np.block([[np.zeros((d, d)), np.eye(d)], [-np.linalg.solve(M0, K0), np.zeros((d, d))]]), K0
-
-
-def test_07_4_one_unstable_mode_per_bar(capsys):
-    p = paper_bars(5)
-    A0, K0 = _hand_upright_linearization(p)
-    m = chain_model(5)
-    A, _ = m.linearize(p, m.upright(x=1.0))
-    assert np.allclose(A, A0, rtol=1e-12, atol=1e-10)
-    # M0 is positive definite, so (Sylvester) M0^-1 K0 has as many negative eigenvalues
-    # as K0 has negative entries: lambda^2 > 0, one real pair +-lambda per bar.
-    assert np.sum(np.diag(K0) < 0) == 5
-    assert np.sum(np.linalg.eigvals(A0).real > 1e-9) == 5
-    assert ex.expected("07.4") == 5
-    for wrong in (10, 7, 2, 4):
+def test_07_4_one_unstable_mode_per_upright_bar(capsys):
+    p, m = paper_bars(5), chain_model(5)
+    y = np.array([1.0, 0.0, 0.0, np.pi, np.pi, np.pi] + [0.0] * 6)   # bars 1-2 hanging, 3-5 upright
+    # By hand: the potential's Hessian in absolute angles is diagonal, +g l_j (m_j/2 + masses beyond)
+    # for a hanging bar, minus that for an upright one (V = -g l_j (m_j/2 + beyond) cos gamma_j).
+    ms, l = np.array(p.m), np.array(p.l)
+    beyond = np.array([ms[j + 1:].sum() for j in range(p.n)])
+    K = np.diag([0.0, *(p.g * l * (ms / 2 + beyond) * np.array([1, 1, -1, -1, -1]))])
+    M = np.asarray(m.mass_matrix(y[:6], p), dtype=float)
+    A, _ = m.linearize(p, y)
+    assert np.allclose(M @ A[6:, :6], -K, atol=1e-9)          # the generated Jacobian is that stiffness
+    # Sylvester: M > 0, so lambda^2 (the eigenvalues of -M^-1 K) has as many positive values as K has
+    # negative entries, each a real pair +-lambda.
+    assert np.all(np.linalg.eigvalsh(M) > 0) and np.sum(np.diag(K) < 0) == 3
+    assert np.sum(np.linalg.eigvals(A).real > 1e-9) == 3
+    assert ex.expected("07.4") == 3
+    for wrong in (5, 6, 2):
         ok, out = _check(capsys, "07.4", wrong)
         assert not ok and out.startswith("[07.4] not yet")

@@ -131,26 +131,30 @@ def _first_bar_inertia_five_bars():
 
 
 @exercise("07.4", "integer",
-          hint="count the eigenvalues of A (linearized all upright, at rest) with a positive real part; "
-               "the spectrum is symmetric (+-lambda) and the free cart adds a double 0.",
-          mistakes=((lambda: 2 * 5, "that counts both halves of each pair +-lambda: the -lambda half decays"),
-                    (lambda: 5 + 2, "the cart's double eigenvalue 0 has real part 0, not positive"),
-                    (lambda: 2, "that is the double pendulum's count (notebook 06): each bar adds one way to fall")),
-          explanation=("Each bar adds one way to fall (a real pair +-lambda with one unstable), the "
-                       "free cart a double zero: five unstable eigenvalues."),
+          hint="M is positive definite and, in absolute angles, the potential's Hessian is diagonal: each "
+               "negative entry (a bar standing upright) gives one real pair +-lambda, one of them unstable.",
+          mistakes=((lambda: 5, "that is the count with every bar upright: here bars 1 and 2 hang"),
+                    (lambda: 2 * 3, "that counts both halves of each pair +-lambda: the -lambda half decays"),
+                    (lambda: 2, "that counts the hanging bars: they oscillate, the upright ones fall")),
+          explanation=("In absolute angles the potential's Hessian is diagonal, +g l_j (m_j/2 + the masses "
+                       "beyond) for a hanging bar and minus that for an upright one. M is positive definite, "
+                       "so (Sylvester's law of inertia) each negative entry gives one real pair +-lambda: "
+                       "three unstable eigenvalues."),
           solution="""
-# Each bar adds one way to fall (a pair +-lambda), the free cart a double zero.
+# One unstable real pair per upright bar (Sylvester: M > 0, the potential's Hessian diagonal in absolute angles).
 five_bars = chain_model(5)
-A5, _ = five_bars.linearize(paper_bars(5), five_bars.upright(x=1.0))
+y_mixed = np.array([1.0, 0.0, 0.0, np.pi, np.pi, np.pi] + [0.0] * 6)
+A5, _ = five_bars.linearize(paper_bars(5), y_mixed)
 answer_07_4 = int(np.sum(np.linalg.eigvals(A5).real > 1e-9))
 """)
-def _unstable_five_bars():
-    """Number of eigenvalues with a positive real part of the five-bar chain (paper bars) linearized upright."""
+def _unstable_mixed_five_bars():
+    """Number of eigenvalues with a positive real part of the five-bar chain (paper bars) linearized at rest
+    with bars 1-2 hanging and bars 3-5 upright."""
     from ..chain import chain_model
 
-    # The generated Jacobians of the n = 5 model; tests/test_exercises_07.py holds
-    # the count against the hand-derived M0, K0 of notebook 07, section 5.1.
+    # The generated Jacobians of the n = 5 model; tests/test_exercises_07.py holds the count
+    # against Sylvester's law of inertia applied to the hand-written potential Hessian.
     m = chain_model(5)
-    A, _ = m.linearize(_chain_bars(5), m.upright(x=1.0))
+    A, _ = m.linearize(_chain_bars(5), np.array([1.0, 0.0, 0.0, np.pi, np.pi, np.pi] + [0.0] * 6))
     eig = np.linalg.eigvals(A)
     return int(np.sum(eig.real > 1e-9 * np.abs(eig).max()))
