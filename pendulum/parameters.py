@@ -19,7 +19,7 @@ import numpy as np
 __all__ = ["Parameters", "PAPER", "Loads", "PARAMETER_RANGES", "ArgumentTypeError", "LoadValueError",
            "check_finite_number", "check_number", "check_integer", "check_flag", "check_choice",
            "check_names", "real_array", "check_state", "check_time", "check_time_span", "check_times",
-           "check_tolerance", "check_parameter", "check_load", "check_load_value"]
+           "check_tolerance", "check_parameter", "check_params", "check_load", "check_load_value"]
 
 
 class ArgumentTypeError(TypeError, ValueError):
@@ -496,3 +496,10 @@ def check_tolerance(name, value, size):
     if not (np.all(np.isfinite(tol)) and np.all(tol > 0)):
         raise ValueError(f"{name} must have finite entries > 0, got {tol.tolist()}")
     return tol
+
+
+def check_params(params, name="params"):
+    """``params`` itself if it is a :class:`Parameters`, else an :class:`ArgumentTypeError` naming it."""
+    if not isinstance(params, Parameters):
+        raise ArgumentTypeError(f"{name} must be a Parameters object, got {type(params).__name__}")
+    return params

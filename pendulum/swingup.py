@@ -37,7 +37,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .model import numerical_model
-from .parameters import PAPER, Parameters, check_finite_number
+from .parameters import PAPER, Parameters, check_finite_number, check_params as _check_params
 from .simulation import IntegrationError
 
 __all__ = ["swing_up", "SwingUp", "CartPath", "collocate", "Collocation", "solve_internal_bvp",
@@ -73,12 +73,6 @@ _HANGING = np.zeros(6)
 
 def _upright(x):
     return np.array([x, math.pi, math.pi, 0.0, 0.0, 0.0])
-
-
-def _check_params(params):
-    if not isinstance(params, Parameters):
-        raise ValueError(f"params must be a Parameters object, got {type(params).__name__}")
-    return params
 
 
 # --------------------------------------------------------------------------------------
@@ -641,7 +635,7 @@ class SwingUp:
     params : Parameters
         The model the plan was computed for.
     path : CartPath
-        The cart's path ``x(t)`` (the flat output).
+        The cart's path ``x(t)``, the planned input (not a flat output: the bars' motion is the BVP's).
     bvp : BVPResult
     """
 

@@ -28,16 +28,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from .model import numerical_model
-from .parameters import PAPER, Loads, Parameters, check_finite_number
+from .parameters import PAPER, Loads, check_finite_number, check_params as _check_params
 
 __all__ = ["FeedForward", "ComputedTorque", "effector_error", "track", "Run", "divergence_time", "Divergence",
            "frozen_eigenvalues", "floquet_multipliers", "random_force"]
-
-
-def _check_params(params):
-    if not isinstance(params, Parameters):
-        raise ValueError(f"params must be a Parameters object, got {type(params).__name__}")
-    return params
 
 
 class _FastInverse:
