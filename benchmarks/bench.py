@@ -22,8 +22,8 @@ def naive_rhs():
     """The obvious route: lambdify M and f, then numpy.linalg.solve per call."""
     import sympy as sm
 
-    from pendulum.gibbs_appell import equations_of_motion
-    from pendulum.mechanism import cart_chain
+    from pendulum.symbolic.gibbs_appell import equations_of_motion
+    from pendulum.symbolic.mechanism import cart_chain
 
     mech = cart_chain(2)
     M, f = equations_of_motion(2)
@@ -64,7 +64,7 @@ def main():
     print(f"  pendulum.rhs (checked, public)   : {t_public * 1e6:7.2f}   ({t_naive / t_public:4.1f}x faster)")
     print(f"  rhs_function (what simulate uses): {t_fast * 1e6:7.2f}   ({t_naive / t_fast:4.1f}x faster)")
     # A callable load (each value it returns is checked, issue 15): the LQR feedback of notebook 06.
-    from pendulum.lqr import PAPER_K, feedback_loads
+    from pendulum.analysis.lqr import PAPER_K, feedback_loads
 
     fb = pd.numerical_model(2).rhs_function(params, feedback_loads(PAPER_K))
     t_fb = best(lambda: fb(0.0, y), 20000)

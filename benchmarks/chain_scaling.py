@@ -23,12 +23,12 @@ from pendulum.chain import measure_cost
 
 
 def stages(max_n):
-    """Time the parts of :func:`pendulum.gibbs_appell.equations_of_motion` (method eq1)."""
+    """Time the parts of :func:`pendulum.symbolic.gibbs_appell.equations_of_motion` (method eq1)."""
     import sympy as sm
     from sympy.core.cache import clear_cache
 
-    from pendulum import gibbs_appell as ga
-    from pendulum.mechanism import cart_chain
+    from pendulum.symbolic import gibbs_appell as ga
+    from pendulum.symbolic.mechanism import cart_chain
 
     print(f"{'n':>2} {'inertia s':>9} {'active s':>8} {'expand s':>8} {'split s':>8} {'terms':>6}")
     for n in range(1, max_n + 1):

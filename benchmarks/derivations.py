@@ -4,16 +4,16 @@ Run: ``python benchmarks/derivations.py``. Each route is derived from scratch:
 SymPy's cache is cleared first and the package's ``lru_cache`` is bypassed
 through ``__wrapped__``; the mechanism description (``cart_chain``) is shared and
 not timed. Routes: the paper's eq. 1 and the Gibbs function
-(``pendulum.gibbs_appell.equations_of_motion``), Kane's and Lagrange's methods
-(``pendulum.crosscheck``). The times depend on the machine and its load.
+(``pendulum.symbolic.gibbs_appell.equations_of_motion``), Kane's and Lagrange's methods
+(``pendulum.symbolic.crosscheck``). The times depend on the machine and its load.
 """
 import time
 
 from sympy.core.cache import clear_cache
 
-from pendulum.crosscheck import kane_equations, lagrange_equations
-from pendulum.gibbs_appell import equations_of_motion
-from pendulum.mechanism import cart_chain
+from pendulum.symbolic.crosscheck import kane_equations, lagrange_equations
+from pendulum.symbolic.gibbs_appell import equations_of_motion
+from pendulum.symbolic.mechanism import cart_chain
 
 ROUTES = {"eq. 1": lambda n: equations_of_motion.__wrapped__(n, "eq1"),
           "Gibbs function": lambda n: equations_of_motion.__wrapped__(n, "gibbs"),

@@ -12,7 +12,7 @@ import math
 import numpy as np
 
 import pendulum as pd
-from pendulum import equilibrium as eqm
+from pendulum.analysis import statics as eqm
 
 from _timing import best  # benchmarks/_timing.py, next to this script
 

@@ -9,7 +9,7 @@ import time
 import numpy as np
 
 import pendulum as pd
-from pendulum import swingup
+from pendulum.analysis import swingup
 
 from _timing import best  # benchmarks/_timing.py, next to this script
 

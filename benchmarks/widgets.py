@@ -1,4 +1,4 @@
-"""Slider redraw times of the explorers in pendulum.widgets, beside a baseline timed in the same run.
+"""Slider redraw times of the explorers in pendulum.viz.widgets, beside a baseline timed in the same run.
 
 A redraw is what one slider release costs the kernel: the explorer's ``update``
 (simulation or inverse dynamics, artists changed in place) and the PNG the
@@ -25,8 +25,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 import pendulum as pd  # noqa: E402
-from pendulum import widgets  # noqa: E402
-from pendulum.plotting import use_course_style  # noqa: E402
+from pendulum.viz import widgets  # noqa: E402
+from pendulum.viz.plotting import use_course_style  # noqa: E402
 
 # Slider moves per explorer: (name, value) pairs applied one after another, each a redraw.
 MOVES = {

@@ -1,8 +1,8 @@
 """A cart carrying a chain of ``n`` uniform bars: parameters, loads and the model in one object.
 
-Nothing here derives anything. The mechanism is :func:`pendulum.mechanism.cart_chain`,
+Nothing here derives anything. The mechanism is :func:`pendulum.symbolic.mechanism.cart_chain`,
 its equations come from the same Gibbs-Appell code as the paper's system
-(:func:`pendulum.gibbs_appell.equations_of_motion`), and the numbers from the
+(:func:`pendulum.symbolic.gibbs_appell.equations_of_motion`), and the numbers from the
 same generated, disk-cached model (:func:`pendulum.numerical_model`). This
 module adds what a user of an ``n``-bar chain needs around them:
 
@@ -18,7 +18,7 @@ module adds what a user of an ``n``-bar chain needs around them:
 
 State ``y = [x, gamma_1..gamma_n, xdot, gamma_1dot..gamma_ndot]``, absolute
 angles, ``gamma = 0`` hanging, ``gamma = pi`` upright (see
-:mod:`pendulum.mechanism`).
+:mod:`pendulum.symbolic.mechanism`).
 """
 from __future__ import annotations
 
@@ -30,8 +30,8 @@ from functools import lru_cache
 
 import numpy as np
 
-from .model import NumericalModel, numerical_model
-from .parameters import (PAPER, ArgumentTypeError, check_finite_number, check_integer, check_load,
+from pendulum.model import NumericalModel, numerical_model
+from pendulum.parameters import (PAPER, ArgumentTypeError, check_finite_number, check_integer, check_load,
                          check_parameter)
 
 __all__ = [
@@ -118,7 +118,7 @@ class ChainParameters:
         return len(self.m)
 
     def as_tuple(self):
-        """Values in the order of :attr:`pendulum.mechanism.Mechanism.params`:
+        """Values in the order of :attr:`pendulum.symbolic.mechanism.Mechanism.params`:
         ``g, ma, m1..mn, l1..ln, k1..kn, b1..bn``."""
         return self._tuple
 
@@ -214,7 +214,7 @@ class ChainLoads:
         set_("_tuple", (self.Fk, *self.M, self.Me, self.Fex, self.Fey))
 
     def as_tuple(self):
-        """The loads in the order of :attr:`pendulum.mechanism.Mechanism.inputs`:
+        """The loads in the order of :attr:`pendulum.symbolic.mechanism.Mechanism.inputs`:
         ``Fk, M1..Mn, Me, Fex, Fey``."""
         return self._tuple
 
@@ -266,21 +266,21 @@ class ChainModel:
     # -- symbolic (imported and derived on first use) -----------------------
     @property
     def mechanism(self):
-        """The :class:`pendulum.mechanism.Mechanism` (bodies, loads, symbols)."""
-        from .mechanism import cart_chain
+        """The :class:`pendulum.symbolic.mechanism.Mechanism` (bodies, loads, symbols)."""
+        from pendulum.symbolic.mechanism import cart_chain
 
         return cart_chain(self.n)
 
     @property
     def equations(self):
         """``(M, f)`` with ``M(q) qdd = f``, by the Gibbs-Appell method (paper eq. 1)."""
-        from .gibbs_appell import equations_of_motion
+        from pendulum.symbolic.gibbs_appell import equations_of_motion
 
         return equations_of_motion(self.n)
 
     def kane_equations(self):
         """``(M, f)`` by ``sympy.physics.mechanics.KanesMethod`` (the independent oracle)."""
-        from .crosscheck import kane_equations
+        from pendulum.symbolic.crosscheck import kane_equations
 
         return kane_equations(self.n)
 
@@ -344,7 +344,7 @@ class ChainModel:
 
     def simulate(self, y0, t_span, params, loads=None, **options):
         """:func:`pendulum.simulate` on this model (same options and defaults)."""
-        from .simulation import simulate
+        from pendulum.simulation import simulate
 
         return simulate(y0, t_span, self._params(params), self._loads(loads),
                         model=self.numerical, **options)
@@ -355,7 +355,7 @@ class ChainModel:
         ``inputs`` are names among ``Fk, M1..Mn, Me, Fex, Fey``; ``equilibrium``
         as there (warn if ``y_eq`` is not an equilibrium).
         """
-        from .linearization import linearize
+        from pendulum.linearization import linearize
 
         return linearize(self._params(params), y_eq, self._loads(loads), inputs=inputs,
                          model=self.numerical, equilibrium=equilibrium)
@@ -460,7 +460,7 @@ def textbook_cart_pole_rhs(t, y, params, Fk=0.0):
 
 def _lower_and_forcing(n):
     """The expressions the generated ``accelerations`` function computes before its solve."""
-    from .gibbs_appell import equations_of_motion
+    from pendulum.symbolic.gibbs_appell import equations_of_motion
 
     M, f = equations_of_motion(n)
     d = n + 1
@@ -513,8 +513,8 @@ def _first_call_seconds(fn, n):
 def measure_cost(n, *, codegen=False, rhs_calls=2000, repeats=3):
     """Wall-clock cost of each stage for ``n`` bars, never from a cache.
 
-    The mechanism (:func:`~pendulum.mechanism.cart_chain`) and its Gibbs-Appell
-    equations (:func:`~pendulum.gibbs_appell.equations_of_motion`) are timed
+    The mechanism (:func:`~pendulum.symbolic.mechanism.cart_chain`) and its Gibbs-Appell
+    equations (:func:`~pendulum.symbolic.gibbs_appell.equations_of_motion`) are timed
     one after the other, each after clearing SymPy's cache and each either as
     the call that fills its ``lru_cache`` or, if that was filled before,
     through ``__wrapped__`` (so calling this twice costs the derivation twice
@@ -541,8 +541,8 @@ def measure_cost(n, *, codegen=False, rhs_calls=2000, repeats=3):
         ``codegen_s`` (``None`` unless ``codegen``), ``rhs_us`` (one call,
         microseconds); ``ops_before``, ``ops_after`` from :func:`expression_size`.
     """
-    from .gibbs_appell import equations_of_motion
-    from .mechanism import cart_chain
+    from pendulum.symbolic.gibbs_appell import equations_of_motion
+    from pendulum.symbolic.mechanism import cart_chain
 
     _check_n(n)
     if rhs_calls < 1 or repeats < 1:

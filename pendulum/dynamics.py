@@ -6,8 +6,8 @@ gamma2dot]``; a batch of states has shape ``(6, N)``.
 """
 from __future__ import annotations
 
-from .model import numerical_model
-from .parameters import PAPER
+from pendulum.model import numerical_model
+from pendulum.parameters import PAPER
 
 __all__ = ["mass_matrix", "forcing", "rhs", "energy", "power", "positions"]
 

@@ -3,8 +3,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .model import check_model, numerical_model
-from .parameters import PAPER
+from pendulum.model import check_model, numerical_model
+from pendulum.parameters import PAPER
 
 __all__ = ["inverse_dynamics"]
 

@@ -5,8 +5,8 @@ import warnings
 
 import numpy as np
 
-from .model import check_model, numerical_model
-from .parameters import PAPER, check_choice, check_names
+from pendulum.model import check_model, numerical_model
+from pendulum.parameters import PAPER, check_choice, check_names
 
 __all__ = ["linearize", "UPRIGHT", "HANGING", "NotAnEquilibriumWarning", "equilibrium_residual"]
 

@@ -1,7 +1,7 @@
 """The numerical model of a cart with ``n`` bars, generated once from the Gibbs-Appell equations.
 
-:func:`numerical_model` derives the equations (:mod:`pendulum.gibbs_appell`),
-generates straight-line functions for them (:mod:`pendulum.codegen`) and
+:func:`numerical_model` derives the equations (:mod:`pendulum.symbolic.gibbs_appell`),
+generates straight-line functions for them (:mod:`pendulum.symbolic.codegen`) and
 caches the result, so every caller shares one model; the module-level
 functions of :mod:`pendulum` are this model for ``n = 2``.
 """
@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .parameters import (ArgumentTypeError, check_flag, check_integer, check_load, check_state,
+from pendulum.parameters import (ArgumentTypeError, check_flag, check_integer, check_load, check_state,
                          check_time, evaluate_loads)
 
 __all__ = ["NumericalModel", "numerical_model"]
@@ -44,9 +44,9 @@ def _sources(n):
     """Generate the source of every numerical function of the ``n``-bar model."""
     import sympy as sm
 
-    from . import codegen
-    from .gibbs_appell import equations_of_motion
-    from .mechanism import cart_chain
+    from pendulum.symbolic import codegen
+    from pendulum.symbolic.gibbs_appell import equations_of_motion
+    from pendulum.symbolic.mechanism import cart_chain
 
     mech = cart_chain(n)
     M, f = equations_of_motion(n)
@@ -93,7 +93,7 @@ def _sources(n):
     return src, names
 
 
-_DERIVATION_FILES = ("mechanism.py", "gibbs_appell.py", "codegen.py", "model.py")
+_DERIVATION_FILES = ("symbolic/mechanism.py", "symbolic/gibbs_appell.py", "symbolic/codegen.py", "model.py")
 
 
 def _cache_key(n):
@@ -113,7 +113,7 @@ def cache_dir():
     return Path(os.environ.get("PENDULUM_CACHE", Path.home() / ".cache" / "pendulum"))
 
 
-#: Generated sources shipped with the package (``python -m pendulum.regenerate``
+#: Generated sources shipped with the package (``python -m pendulum.symbolic.regenerate``
 #: rewrites them), so that a fresh install does not need SymPy to start.
 SHIPPED = Path(__file__).parent / "_generated"
 
@@ -429,7 +429,7 @@ def numerical_model(n: int = 2) -> NumericalModel:
 
 def write_shipped_sources(ns=(1, 2, 3, 4, 5)):
     """Regenerate the sources shipped in ``pendulum/_generated`` (run
-    ``python -m pendulum.regenerate`` after changing the derivation; a test
+    ``python -m pendulum.symbolic.regenerate`` after changing the derivation; a test
     fails while they are stale)."""
     SHIPPED.mkdir(exist_ok=True)
     for old in SHIPPED.glob("chain*.json"):

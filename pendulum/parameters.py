@@ -354,7 +354,7 @@ class Parameters:
                                             self.k1, self.k2, self.b1, self.b2))
 
     def as_tuple(self):
-        """Values in the order of :attr:`pendulum.mechanism.Mechanism.params`:
+        """Values in the order of :attr:`pendulum.symbolic.mechanism.Mechanism.params`:
         ``g, ma, m1, m2, l1, l2, k1, k2, b1, b2``."""
         return self._tuple
 
@@ -373,7 +373,7 @@ class Parameters:
 
 
 #: Table 1 of the paper. ``g = 9.98`` is printed there; it is almost certainly
-#: a typo for 9.81 (see :mod:`pendulum.errata`), but the package keeps the
+#: a typo for 9.81 (see :mod:`pendulum.symbolic.errata`), but the package keeps the
 #: printed value so that results can be compared with the paper's.
 PAPER = Parameters(g=9.98, ma=1.0, m1=2.0, m2=2.0, l1=1.0, l2=1.0)
 
@@ -430,7 +430,7 @@ class Loads:
         object.__setattr__(self, "_tuple", tuple(getattr(self, name) for name in _LOAD_NAMES))
 
     def as_tuple(self):
-        """The loads in the order of :attr:`pendulum.mechanism.Mechanism.inputs`."""
+        """The loads in the order of :attr:`pendulum.symbolic.mechanism.Mechanism.inputs`."""
         return self._tuple
 
     @property

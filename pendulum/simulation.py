@@ -15,8 +15,8 @@ import time
 
 import numpy as np
 
-from .model import check_model, numerical_model
-from .parameters import (PAPER, LoadValueError, check_choice, check_flag, check_number, check_state,
+from pendulum.model import check_model, numerical_model
+from pendulum.parameters import (PAPER, LoadValueError, check_choice, check_flag, check_number, check_state,
                          check_time_span, check_times, check_tolerance)
 
 __all__ = ["simulate", "IntegrationError", "DEFAULT_METHOD", "DEFAULT_RTOL", "DEFAULT_ATOL",

@@ -1,4 +1,4 @@
-"""Regions of attraction from batched nonlinear simulations (pendulum.attraction).
+"""Regions of attraction from batched nonlinear simulations (pendulum.analysis.attraction).
 
 Expected values come from symmetry (mirroring about x = 1), linear theory near
 the target, exact logic (a start that never reaches the force limit is not
@@ -14,7 +14,8 @@ from hypothesis import strategies as st
 from scipy.linalg import expm
 
 import pendulum as pd
-from pendulum import attraction, lqr
+from pendulum.analysis import attraction
+from pendulum.analysis import lqr
 
 XD = np.array(pd.UPRIGHT)
 K = lqr.lqr_gain()

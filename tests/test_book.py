@@ -1,4 +1,4 @@
-"""pendulum.book on a tiny series made here (the pages, titles, buttons, offline assets) and the
+"""pendulum.course.book on a tiny series made here (the pages, titles, buttons, offline assets) and the
 index summaries of the real series (issue 14). The browser check is tests/test_book_browser.py."""
 import re
 from html.parser import HTMLParser
@@ -7,9 +7,10 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from pendulum import book, course
-from pendulum.book import extension
-from pendulum.errata import ERRATA
+from pendulum.course import book
+from pendulum.course import cli as course
+from pendulum.course.book import extension
+from pendulum.symbolic.errata import ERRATA
 
 v4 = nbformat.v4
 ROOT = Path(__file__).resolve().parents[1]
@@ -24,7 +25,7 @@ def _notebook(cells):
 
 
 def _animation_html():
-    """A real two-frame ``to_jshtml`` animation (what pendulum.animation.animation_html returns)."""
+    """A real two-frame ``to_jshtml`` animation (what pendulum.viz.animation.animation_html returns)."""
     import matplotlib
 
     matplotlib.use("Agg")

@@ -11,9 +11,9 @@ from pathlib import Path
 
 import pytest
 
-from pendulum import book
-from pendulum.book import extension
-from pendulum.series import read_notebook, series
+from pendulum.course import book
+from pendulum.course.book import extension
+from pendulum.course.series import read_notebook, series
 
 ROOT = Path(__file__).resolve().parents[1]
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")

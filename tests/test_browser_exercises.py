@@ -166,9 +166,9 @@ def test_a_student_in_jupyterlab(lab, browser, tmp_path):
         " && window.jupyterapp.shell.currentWidget.content);"))
     _wait_idle(browser, 120)
     answer = browser.execute_script(_CELL_INDEX, "answer_03_1 = ")
-    check = browser.execute_script(_CELL_INDEX, "import pendulum.exercises\n\npendulum.exercises.check(\"03.1\"")
+    check = browser.execute_script(_CELL_INDEX, "import pendulum.course.exercises\n\npendulum.course.exercises.check(\"03.1\"")
     assert answer > 0 and check == answer + 1, (answer, check)
-    later = browser.execute_script(_CELL_INDEX, "import pendulum.exercises\n\npendulum.exercises.check(\"03.3\"")
+    later = browser.execute_script(_CELL_INDEX, "import pendulum.course.exercises\n\npendulum.course.exercises.check(\"03.3\"")
 
     # 1. A wrong answer, then Run All: the check sees the student's value.
     _type_answer(browser, answer, "answer_03_1 = 5  # a wrong answer [J]")

@@ -17,9 +17,9 @@ from hypothesis import strategies as st
 import pendulum as pd
 from pendulum.chain import (ChainLoads, ChainParameters, chain_model, expression_size, measure_cost,
                             paper_bars, textbook_cart_pole_accelerations, textbook_cart_pole_rhs)
-from pendulum.crosscheck import kane_equations
-from pendulum.gibbs_appell import equations_of_motion
-from pendulum.mechanism import cart_chain
+from pendulum.symbolic.crosscheck import kane_equations
+from pendulum.symbolic.gibbs_appell import equations_of_motion
+from pendulum.symbolic.mechanism import cart_chain
 
 positive = st.floats(0.2, 3.0)
 

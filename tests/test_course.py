@@ -4,7 +4,8 @@ lint finds broken exercise cells (the book: test_book.py)."""
 import nbformat
 import pytest
 
-from pendulum import course, exercises
+from pendulum.course import cli as course
+from pendulum.course import exercises
 
 v4 = nbformat.v4
 

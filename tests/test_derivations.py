@@ -3,9 +3,9 @@ import numpy as np
 import pytest
 import sympy as sm
 
-from pendulum.crosscheck import kane_equations, lagrange_equations
-from pendulum.gibbs_appell import equations_of_motion
-from pendulum.mechanism import cart_chain
+from pendulum.symbolic.crosscheck import kane_equations, lagrange_equations
+from pendulum.symbolic.gibbs_appell import equations_of_motion
+from pendulum.symbolic.mechanism import cart_chain
 
 
 def _is_zero(matrix):

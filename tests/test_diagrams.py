@@ -1,6 +1,6 @@
 """The annotated diagrams draw what the mechanics says.
 
-Expected values: the paper's printed Table 2 and eqs. 2-4 (typed in pendulum.paper, checked against the
+Expected values: the paper's printed Table 2 and eqs. 2-4 (typed in pendulum.symbolic.paper, checked against the
 derivation in tests/test_errata.py), evaluated at a state, and the signs of the printed eqs. 19-21.
 """
 import matplotlib
@@ -13,8 +13,8 @@ import pytest
 from matplotlib.quiver import Quiver
 
 import pendulum as pd
-from pendulum import diagrams
-from pendulum import paper as P
+from pendulum.viz import diagrams
+from pendulum.symbolic import paper as P
 
 Y = np.array([0.2, 0.6, 1.4, 0.5, 1.0, -0.8])
 

@@ -6,8 +6,8 @@ from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 
 import pendulum as pd
-from pendulum.energy_balance import energy_balance
-from pendulum.errata import paper_eq21_loads
+from pendulum.analysis.energy_balance import energy_balance
+from pendulum.symbolic.errata import paper_eq21_loads
 
 ALL_PARAMS = pd.PAPER.replace(b1=5, b2=5, k1=40, k2=20)
 ALL_LOADS = pd.Loads(M1=-15, M2=15, Me=15, Fex=10, Fey=-30)

@@ -1,4 +1,4 @@
-"""Every erratum is real: the paper's printed text (pendulum.paper) against the derived model.
+"""Every erratum is real: the paper's printed text (pendulum.symbolic.paper) against the derived model.
 
 Each test would fail if the erratum it checks were not real; the expected
 values come from the paper's print, hand algebra or physical laws, stated in
@@ -14,10 +14,10 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 import pendulum as pd
-from pendulum import paper as P
-from pendulum.errata import ERRATA, erratum, errata_table, paper_eq21_loads
-from pendulum.gibbs_appell import equations_of_motion, generalized_active_forces, partial_velocities
-from pendulum.tables import errata_markdown, markdown_table, vector_latex
+from pendulum.symbolic import paper as P
+from pendulum.symbolic.errata import ERRATA, erratum, errata_table, paper_eq21_loads
+from pendulum.symbolic.gibbs_appell import equations_of_motion, generalized_active_forces, partial_velocities
+from pendulum.viz.tables import errata_markdown, markdown_table, vector_latex
 
 NOTEBOOKS = Path(__file__).resolve().parent.parent / "notebooks"
 KEYS = {row.key for row in ERRATA}
@@ -208,8 +208,8 @@ def _printed_wrenches(moment_cm2):
 
 
 def test_eq1_terms_sum_to_the_packages_eq1():
-    # pendulum.gibbs_appell assembles eq. 1 with its own loop; the two must agree.
-    from pendulum.gibbs_appell import generalized_inertia_forces
+    # pendulum.symbolic.gibbs_appell assembles eq. 1 with its own loop; the two must agree.
+    from pendulum.symbolic.gibbs_appell import generalized_inertia_forces
 
     inertia, force = P.eq1_terms()
     lhs = sm.Matrix([sum(c) for c in zip(*inertia)])
@@ -311,7 +311,7 @@ def test_vector_latex():
 
 
 def test_aligned_latex_breaks_a_sum_and_keeps_every_term():
-    from pendulum.tables import aligned_latex
+    from pendulum.viz.tables import aligned_latex
 
     expr = P.M1 - P.M2 + P.l1 * P.gamma1 - 3 * P.Fk
     text = aligned_latex("f_2", expr, per_line=2)

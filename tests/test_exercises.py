@@ -1,4 +1,4 @@
-"""pendulum.exercises: check() accepts right answers, explains wrong ones, never raises;
+"""pendulum.course.exercises: check() accepts right answers, explains wrong ones, never raises;
 the registered expected values agree with independent sources."""
 import math
 import re
@@ -12,8 +12,8 @@ from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
 import pendulum as pd
-from pendulum import exercises as ex
-from pendulum.exercise_bank import nb01, nb03
+from pendulum.course import exercises as ex
+from pendulum.course.bank import nb01, nb03
 
 
 def _check(capsys, id_, answer):
@@ -71,11 +71,11 @@ def test_every_exercise_has_a_solution_shown_only_on_request(id_, capsys):
 
 
 def test_the_bank_has_one_module_per_notebook():
-    from pendulum import exercise_bank
+    from pendulum.course import bank as exercise_bank
 
     assert exercise_bank.MODULES == [f"nb{nn}" for nn in sorted({i[:2] for i in ex.ids()})]
     for id_ in ex.ids():
-        assert ex.REGISTRY[id_].solve.__module__ == f"pendulum.exercise_bank.nb{id_[:2]}"
+        assert ex.REGISTRY[id_].solve.__module__ == f"pendulum.course.bank.nb{id_[:2]}"
 
 
 def test_registered_values_against_independent_sources():

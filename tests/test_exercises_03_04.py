@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 import pendulum as pd
-from pendulum import equilibrium as eqm
-from pendulum import exercises as ex
-from pendulum.exercise_bank import nb03
+from pendulum.analysis import statics as eqm
+from pendulum.course import exercises as ex
+from pendulum.course.bank import nb03
 
 P = pd.PAPER
 M_TOTAL = P.ma + P.m1 + P.m2

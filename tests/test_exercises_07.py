@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from pendulum import exercises as ex
+from pendulum.course import exercises as ex
 from pendulum.chain import ChainLoads, chain_model, paper_bars, textbook_cart_pole_accelerations
 
 

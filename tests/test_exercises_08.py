@@ -6,8 +6,8 @@ import numpy as np
 from scipy.linalg import expm
 
 import pendulum as pd
-from pendulum import exercises as ex
-from pendulum import swingup
+from pendulum.course import exercises as ex
+from pendulum.analysis import swingup
 
 P = pd.PAPER
 

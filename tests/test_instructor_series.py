@@ -12,7 +12,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from pendulum import course
+from pendulum.course import cli as course
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -1,4 +1,4 @@
-"""The work-precision comparison (pendulum.integrators)."""
+"""The work-precision comparison (pendulum.analysis.integrators)."""
 import math
 
 import numpy as np
@@ -6,7 +6,7 @@ import pytest
 from scipy.integrate import solve_ivp
 
 import pendulum as pd
-from pendulum import integrators as wp
+from pendulum.analysis import integrators as wp
 from pendulum.simulation import DEFAULT_ATOL, DEFAULT_METHOD, DEFAULT_RTOL
 
 SHORT = (0.0, 5.0)

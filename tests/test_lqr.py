@@ -1,4 +1,4 @@
-"""LQR gain, closed-loop helpers and the PBH test (pendulum.lqr).
+"""LQR gain, closed-loop helpers and the PBH test (pendulum.analysis.lqr).
 
 Expected values come from the Riccati equation's structure (|K_x| = sqrt(Q_xx / R)
 because the cart position does not enter the dynamics), from optimality (the gain is
@@ -12,8 +12,8 @@ from hypothesis import strategies as st
 from scipy.linalg import solve_continuous_lyapunov
 
 import pendulum as pd
-from pendulum import lqr
-from pendulum.errata import erratum
+from pendulum.analysis import lqr
+from pendulum.symbolic.errata import erratum
 
 XD = np.array(pd.UPRIGHT)
 

@@ -8,8 +8,8 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 import pendulum as pd
-from pendulum.gibbs_appell import equations_of_motion
-from pendulum.mechanism import cart_chain
+from pendulum.symbolic.gibbs_appell import equations_of_motion
+from pendulum.symbolic.mechanism import cart_chain
 from pendulum.model import NumericalModel, _cache_key
 
 angles = st.floats(-2 * math.pi, 2 * math.pi)
@@ -123,13 +123,13 @@ def test_unwritable_cache_still_works(tmp_path, monkeypatch):
 
 def test_shipped_sources_are_current():
     # The generated code shipped with the package must be what the derivation
-    # gives now; if this fails, run `python -m pendulum.regenerate`.
+    # gives now; if this fails, run `python -m pendulum.symbolic.regenerate`.
     from pendulum.model import SHIPPED, _cache_file, _sources
 
     # Every shipped file must carry the current key (a hash of the derivation's source).
     shipped_names = sorted(p.name for p in SHIPPED.glob("chain*.json"))
     assert shipped_names == sorted(_cache_file(n) for n in (1, 2, 3, 4, 5)), \
-        "stale or missing pendulum/_generated: run `python -m pendulum.regenerate`"
+        "stale or missing pendulum/_generated: run `python -m pendulum.symbolic.regenerate`"
     path = SHIPPED / _cache_file(2)
     import json
 

@@ -6,7 +6,8 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from pendulum import course, exercises
+from pendulum.course import cli as course
+from pendulum.course import exercises
 
 NOTEBOOKS = Path(__file__).resolve().parents[1] / "notebooks"
 
@@ -107,7 +108,7 @@ def test_the_series_check_can_fail(tmp_path):
     # An exercise written outside the convention (no check() call the lint
     # recognises) is still mentioned, so the two id sets differ.
     loose = [nbformat.v4.new_markdown_cell("Q"), nbformat.v4.new_code_cell("answer_03_2 = None"),
-             nbformat.v4.new_code_cell("from pendulum.exercises import check as c\nc('03.2', answer_03_2)")]
+             nbformat.v4.new_code_cell("from pendulum.course.exercises import check as c\nc('03.2', answer_03_2)")]
     _write(tmp_path / "loose", loose)
     with pytest.raises(AssertionError):
         check_series_exercises(tmp_path / "loose", complete=False)

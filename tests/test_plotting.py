@@ -1,4 +1,4 @@
-"""The sketches and state plots of pendulum.plotting: nothing drawn falls outside the axes, every line named."""
+"""The sketches and state plots of pendulum.viz.plotting: nothing drawn falls outside the axes, every line named."""
 import math
 
 import matplotlib
@@ -10,7 +10,7 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
 import pendulum as pd  # noqa: E402
-from pendulum.plotting import draw_mechanism, plot_states  # noqa: E402
+from pendulum.viz.plotting import draw_mechanism, plot_states  # noqa: E402
 
 UPRIGHT_LOADS = {"M1": -15, "M2": 15, "Me": 15, "Fex": 10, "Fey": -30}  # Figure 4b's, notebook 04
 

@@ -2,7 +2,7 @@
 import re
 from pathlib import Path
 
-from pendulum.errata import ERRATA
+from pendulum.symbolic.errata import ERRATA
 
 ROOT = Path(__file__).resolve().parents[1]
 README = (ROOT / "README.md").read_text()
@@ -39,7 +39,7 @@ def test_the_readme_commands_install_from_the_lock():
 
 
 def test_the_binder_badge_and_the_book_name_one_repository():
-    from pendulum import book
+    from pendulum.course import book
 
     badge = re.search(r"\]\(https://mybinder\.org/v2/gh/([^/]+/[^/]+)/([^?)]+)\?labpath=([^)]+)\)", README)
     assert badge, "no Binder badge"

@@ -306,7 +306,7 @@ def test_linearize_off_an_equilibrium_warns_by_how_much():
 
 
 def test_linearize_at_equilibria_is_silent():
-    from pendulum import equilibrium as eqm
+    from pendulum.analysis import statics as eqm
 
     params = pd.PAPER.replace(b1=5, b2=5, k1=40, k2=20)
     loads = pd.Loads(M1=-15, M2=15, Me=15, Fex=10, Fey=-30)

@@ -7,7 +7,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import pendulum as pd
-from pendulum import swingup as su
+from pendulum.analysis import swingup as su
 
 P = pd.PAPER
 

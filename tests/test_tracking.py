@@ -8,8 +8,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import pendulum as pd
-from pendulum import tracking as tr
-from pendulum.trajectory import SIMULATION_1, SIMULATION_2, CircleTrajectory
+from pendulum.analysis import tracking as tr
+from pendulum.analysis.trajectory import SIMULATION_1, SIMULATION_2, CircleTrajectory
 
 P = pd.PAPER
 finite = st.floats(-3, 3)

@@ -7,7 +7,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import pendulum as pd
-from pendulum.trajectory import SIMULATION_1, SIMULATION_2, CircleTrajectory, circle_expressions
+from pendulum.analysis.trajectory import SIMULATION_1, SIMULATION_2, CircleTrajectory, circle_expressions
 
 angles = st.floats(-2 * math.pi, 2 * math.pi)
 speeds = st.floats(0.1, 5.0)

@@ -1,4 +1,4 @@
-"""pendulum.widgets: the static figures show what their explorers start with, and say true things."""
+"""pendulum.viz.widgets: the static figures show what their explorers start with, and say true things."""
 import inspect
 import math
 import re
@@ -11,7 +11,7 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
 import pendulum as pd  # noqa: E402
-from pendulum import widgets  # noqa: E402
+from pendulum.viz import widgets  # noqa: E402
 
 EXPLORERS = [(widgets.free_motion_explorer, widgets.free_motion_figure),
              (widgets.circle_speed_explorer, widgets.circle_speed_figure),
@@ -97,8 +97,8 @@ def test_free_motion_figure_energy():
     fig = widgets.free_motion_figure(t_end=3.0, samples=61)
     E = [float(v) for v in re.findall(r"E = (-?\d+\.\d+) J at t = 0, (-?\d+\.\d+) J", _title(fig))[0]]
     # The fall is the dampers' work, by another route: their power integrated along the
-    # same motion (pendulum.energy_balance), with the default b1 = b2 = 0.7.
-    from pendulum.energy_balance import energy_balance
+    # same motion (pendulum.analysis.energy_balance), with the default b1 = b2 = 0.7.
+    from pendulum.analysis.energy_balance import energy_balance
 
     damped = pd.PAPER.replace(b1=0.7, b2=0.7)
     sol = pd.simulate([0, math.pi / 2, math.pi / 2, 0, 0, 0], (0, 3.0), damped, dense_output=True)
@@ -126,7 +126,7 @@ def test_lqr_figure_verdicts():
     fig = widgets.lqr_figure(q_x=2.0, R=0.5, t_end=20.0)
     assert "recovers" in _title(fig)
     # The poles drawn are those of A - B K with K = R^-1 B' P from the Riccati
-    # equation solved here (scipy), not through pendulum.lqr / control.
+    # equation solved here (scipy), not through pendulum.analysis.lqr / control.
     A, B = pd.linearize(pd.PAPER, pd.UPRIGHT)
     Q = np.diag([2.0, 1, 1, 1, 1, 1])
     P = solve_continuous_are(A, B, Q, np.array([[0.5]]))
@@ -165,7 +165,7 @@ def test_lqr_figure_verdict_turns_where_the_batch_does():
     # Notebook 06 sweeps bar 1's tilt with attraction.basin (one batch, its own tolerances);
     # the explorer's verdict (one start at rtol 1e-8, 20 s) must turn at the same degree,
     # and the explorer's start (10 deg) must be inside.
-    from pendulum import attraction
+    from pendulum.analysis import attraction
 
     K = pd.lqr_gain()
     tilt = np.arange(0.0, 41.0)

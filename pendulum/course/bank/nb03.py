@@ -1,0 +1,101 @@
+"""Exercises of notebook 03 (free and damped motion): registry entries and their solutions.
+
+Each entry computes its expected value at check time from the package or an analytic
+formula; ``solution=`` is the code a student would write in the notebook (the instructor
+copy inserts it between the answer cell and the check). See ``pendulum/exercises.py``.
+"""
+import math
+
+import numpy as np
+
+from pendulum.course.exercises import exercise
+from pendulum.course.bank._common import paper as _paper
+
+# 03 -- free and damped motion (paper: Damped free fall, Figure 4a)
+
+_Y03 = (0.0, math.pi / 2, 0.0, 0.0, 0.0, 0.0)
+
+
+@exercise("03.1", "number", unit="J", rtol=1e-6, atol=1e-9,
+          hint="E = T + V with V = 0 at the rail's height; at rest T = 0; g = 9.98 in Table 1.",
+          mistakes=((lambda: _energy_at_rest() * 9.81 / _paper().g,
+                     "you used g = 9.81: Table 1 prints g = 9.98 (see the errata), use pendulum.PAPER.g"),),
+          explanation=("At rest T = 0. Bar 1 horizontal puts CM1 at the rail's height; CM2 hangs l2/2"
+                       " below B: E = V = -m2 g l2 / 2."),
+          solution="""
+# At rest T = 0. CM1 is at the rail's height (bar 1 horizontal), CM2 l2/2 below B: V = -m2 g l2 / 2.
+answer_03_1 = -p.m2 * p.g * p.l2 / 2
+# Check by running: the package's energy of that state.
+assert np.isclose(answer_03_1, pd.energy(np.array([0.0, np.pi / 2, 0.0, 0.0, 0.0, 0.0]), p))
+""")
+def _energy_at_rest():
+    """Energy of the state at rest with bar 1 horizontal (gamma1 = pi/2) and bar 2 hanging (gamma2 = 0)."""
+    import pendulum as pd
+
+    # The package's energy; tests/test_exercises*.py hold it against the hand value
+    # -m2 g l2 / 2 (T = 0, CM1 at the rail's height, CM2 l2/2 below it).
+    return float(pd.energy(np.array(_Y03), pd.PAPER))
+
+
+_Y03_2 = (0.0, math.pi / 2, math.pi / 2, 0.0, 0.0, 0.0)
+
+
+@exercise("03.2", "number", unit="J", rtol=1e-4,
+          hint="the dampers take everything between the start and where the motion ends; "
+               "the cart's momentum is conserved (no horizontal force) and starts at zero.",
+          explanation=("No horizontal external force and no initial momentum: the motion can only die"
+                       " out hanging at rest (wherever the cart is), so the dampers take E(start) - "
+                       "E(hanging)."),
+          solution="""
+# No horizontal external force: the momentum stays 0, so the motion ends hanging at rest
+# (E = E_rest wherever the cart is); the dampers took all the energy in between.
+y_flat = np.array([0.0, np.pi / 2, np.pi / 2, 0.0, 0.0, 0.0])
+answer_03_2 = float(pd.energy(y_flat, p)) - E_rest
+# Check by running: the dampers' work over 60 s (the energy above rest decays like exp(-0.38 t)).
+p_damped = p.replace(b1=0.7, b2=0.7)
+run_03_2 = pd.simulate(y_flat, (0, 60), p_damped, dense_output=True)
+assert np.isclose(energy_balance(run_03_2, p_damped).dissipated[-1], answer_03_2, rtol=1e-6)
+""")
+def _energy_dissipated():
+    """Energy the dampers (b1 = b2 = 0.7) dissipate, from both bars horizontal at rest until the motion dies out."""
+    import pendulum as pd
+
+    # Conservation law: total horizontal momentum stays zero, so the motion ends
+    # hanging at rest; everything in between went into the dampers.
+    return float(pd.energy(np.array(_Y03_2), pd.PAPER) - pd.energy(np.array(pd.HANGING), pd.PAPER))
+
+
+# 03, continued -- notebook 03's exercises at its end (issue 8)
+
+def _mass_centre_x(y, params, bodies=("A", "CM1", "CM2")):
+    """x of the mass centre of ``bodies`` (cart A, bars' CM1, CM2) from the package's positions."""
+    import pendulum as pd
+
+    pts = pd.positions(np.asarray(y, dtype=float)[:3], params)
+    masses = {"A": params.ma, "CM1": params.m1, "CM2": params.m2}
+    return float(sum(masses[b] * pts[b][0] for b in bodies) / sum(masses[b] for b in bodies))
+
+
+@exercise("03.3", "number", unit="m", rtol=1e-3, atol=1e-6,
+          hint="no horizontal external force acts and the momentum starts at zero: the mass centre x_G "
+               "stays put; where is it relative to the cart once both bars hang at rest?",
+          mistakes=((lambda: _Y03_2[0], "the cart does not come back to where it started: the dampers are "
+                                        "internal, so it is the mass centre x_G that stays put"),
+                    (lambda: _mass_centre_x(_Y03_2, _paper(), ("CM1", "CM2")),
+                     "that is the mass centre of the bars alone: the cart's mass counts too")),
+          explanation=("Horizontal momentum stays zero, so the mass centre x_G does not move; hanging"
+                       " at rest, every centre is under the cart, which therefore ends at x_G(0)."),
+          solution="""
+# Horizontal momentum is conserved (zero at rest): the mass centre stays at x_G(0), and
+# hanging at rest every mass centre is under the cart, so the cart ends at x_G(0).
+y_flat = np.array([0.0, np.pi / 2, np.pi / 2, 0.0, 0.0, 0.0])
+answer_03_3 = float(mass_centre_x(y_flat, p))
+# Check by running: the cart after 60 s of damped motion.
+assert abs(pd.simulate(y_flat, (0, 60), p.replace(b1=0.7, b2=0.7)).y[0, -1] - answer_03_3) < 1e-3
+""")
+def _cart_final_position():
+    """Where the cart comes to rest, x [m], after the damped motion (b1 = b2 = 0.7) from both bars horizontal at rest with the cart at x = 0."""
+    # Conservation of horizontal momentum (zero at rest): x_G(t) = x_G(0). Hanging at
+    # rest, every mass centre is under the cart, so the cart ends at x_G(0).
+    # tests/test_exercises_03_04.py holds it against the hand formula and a simulation.
+    return _mass_centre_x(_Y03_2, _paper())

@@ -1,0 +1,89 @@
+"""Exercises of notebook 06 (LQR): registry entries and their solutions.
+
+Each entry computes its expected value at check time from the package or an analytic
+formula; ``solution=`` is the code a student would write in the notebook (the instructor
+copy inserts it between the answer cell and the check). See ``pendulum/exercises.py``.
+"""
+import math
+
+import numpy as np
+
+from pendulum.course.exercises import exercise
+from pendulum.course.bank._common import paper as _paper
+
+# 06 -- LQR (paper: Linear quadratic regulator, eq. 24)
+
+def _upright_ab():
+    import pendulum as pd
+
+    return pd.linearize(pd.PAPER, pd.UPRIGHT)
+
+
+def _paper_k():
+    """The gain the paper prints (eq. 24), shape (1, 6), used with Fk = -K (y - Xd)."""
+    from pendulum.analysis.lqr import PAPER_K
+
+    return np.asarray(PAPER_K, dtype=float).reshape(1, 6)
+
+
+@exercise("06.1", "integer",
+          hint="count the eigenvalues of A (linearized upright) with a positive real part; "
+               "each bar that can fall adds one.",
+          explanation=("Upright, gravity's stiffness is negative for both bars: each contributes a "
+                       "real pair +-lambda, one of them unstable; the free cart adds a double zero."),
+          solution="""
+# Each bar can fall: one real pair +-lambda per bar; the free cart adds a double zero.
+A_up, _ = pd.linearize(pd.PAPER, pd.UPRIGHT)
+answer_06_1 = int(np.sum(np.linalg.eigvals(A_up).real > 1e-9))
+""")
+def _unstable_upright():
+    """Number of unstable eigenvalues of the upright equilibrium without control."""
+    # tests/test_exercises.py holds it at 2 by the counting argument: one real pair +-lambda per bar
+    # (gravity's stiffness is negative in both angles upright), the free cart a double zero.
+    A, _ = _upright_ab()
+    return int(np.sum(np.linalg.eigvals(A).real > 1e-9))
+
+
+@exercise("06.2", "bool",
+          hint="stable means every eigenvalue of A - B K has a negative real part.",
+          explanation=("The linear closed loop is d(dy)/dt = (A - B K) dy: asymptotically stable "
+                       "exactly when every eigenvalue of A - B K has a negative real part."),
+          solution="""
+# Stable means every eigenvalue of A - B K has a negative real part.
+answer_06_2 = bool(np.all(lqr.closed_loop_poles(lqr.PAPER_K, p).real < 0))
+""")
+def _paper_gain_stabilises():
+    """Does the paper's gain (eq. 24) with Fk = -K (y - Xd) make the upright equilibrium stable?"""
+    # tests/test_exercises.py confirms it on the nonlinear model: a perturbed upright start returns.
+    A, B = _upright_ab()
+    return bool(np.all(np.linalg.eigvals(A - B @ _paper_k()).real < 0))
+
+
+_FD06 = 1.0  # [N], the constant disturbance force on the cart of exercise 06.3
+
+
+@exercise("06.3", "number", unit="m", rtol=1e-6, atol=1e-9,
+          hint="at rest the net horizontal force is zero, so the controller's Fk must cancel the push; "
+               "at rest with the cart not accelerating the bars balance only upright. Which entry of "
+               "y - Xd is left to produce Fk = -K (y - Xd)?",
+          mistakes=((lambda: 0.0, "the controller does not bring the cart back to Xd: at rest the net "
+                                  "horizontal force is zero, so Fk = -Fd, and only x - 1 can produce it"),
+                    (lambda: -_FD06 / float(_paper_k()[0, 0]),
+                     "the size is right, the direction is not: Fk = -K_x (x - 1) must pull back against the push")),
+          explanation="In a steady state nothing accelerates, so the net horizontal force is zero: the "
+                      "controller's Fk = -K (y - Xd) equals -Fd. With the cart at rest the bars balance only "
+                      "upright, so every entry of y - Xd but x - 1 is zero, and K_x (x - 1) = Fd.",
+          solution="""
+# At rest nothing accelerates: Fk + Fd = 0, the bars upright, so -K_x (x - 1) = -Fd.
+answer_06_3 = 1.0 / Kp[0, 0]
+# Check by running: the nonlinear closed loop pushed by Fd = 1 N for 60 s (slowest pole about -0.33 1/s).
+pushed = pd.simulate(Xd, (0, 60), p, pd.Loads(Fk=lambda t, y: 1.0 - (Kp @ (y - Xd))[0]))
+assert np.isclose(pushed.y[0, -1] - Xd[0], answer_06_3, rtol=1e-4)
+""")
+def _cart_offset_under_push():
+    """With the paper's gain, a constant extra force Fd = 1 N pushes the cart: how far from Xd's x = 1 does the cart settle [m]?"""
+    # The linearized closed loop's steady state, (A - B K) dy + B Fd = 0 (exact for the nonlinear
+    # model too: the state found is an equilibrium of it); tests/test_exercises.py holds it against
+    # the analytic Fd / K_x and a nonlinear simulation.
+    A, B = _upright_ab()
+    return float(-np.linalg.solve(A - B @ _paper_k(), B[:, 0] * _FD06)[0])

@@ -1,0 +1,160 @@
+"""Exercises of notebook 07 (n bars): registry entries and their solutions.
+
+Each entry computes its expected value at check time from the package or an analytic
+formula; ``solution=`` is the code a student would write in the notebook (the instructor
+copy inserts it between the answer cell and the check). See ``pendulum/exercises.py``.
+"""
+import math
+
+import numpy as np
+
+from pendulum.course.exercises import exercise
+from pendulum.course.bank._common import paper as _paper
+
+# 07 -- beyond the paper: n bars on a cart (notebook 07-n-bars, pendulum.chain)
+
+def _chain_bars(n):
+    """``n`` bars like the paper's (2 kg, 1 m) on its 1 kg cart, g = 9.98."""
+    from pendulum.chain import paper_bars
+
+    return paper_bars(n)
+
+
+
+@exercise("07.1", "number", unit="rad/s", rtol=1e-4,
+          hint="two coordinates, x and gamma; the cart is free, so horizontal momentum gives x'' in terms of "
+               "gamma''; then the bar's moment about A (inertia m1 l1^2 / 3) with the foot accelerating.",
+          mistakes=((lambda: math.sqrt(3 * _chain_bars(1).g / (2 * _chain_bars(1).l[0])),
+                     "that is the bar on a fixed pivot: the free cart moves back and forth under it, "
+                     "which makes the swing faster"),
+                    (lambda: math.sqrt(_chain_bars(1).g / _chain_bars(1).l[0]),
+                     "that is a point mass on a string of length l1: the bar's mass is spread along it"),
+                    (lambda: math.sqrt(_chain_bars(1).g / _chain_bars(1).l[0] * 3 / 2) / (2 * math.pi),
+                     "that is a frequency in Hz for a fixed pivot: the answer is in rad/s, and the cart is free")),
+          explanation="Momentum: (ma + m1) x'' + m1 (l1/2) gamma'' = 0. Moments about A with the foot "
+                      "accelerating: (m1 l1^2/3) gamma'' + m1 (l1/2) x'' = -m1 g (l1/2) gamma. Eliminating x'' "
+                      "gives omega^2 = (m1 g l1/2) / (m1 l1^2/3 - m1^2 l1^2 / (4 (ma + m1))).",
+          solution="""
+# Momentum (free cart): (ma + m1) x'' = -m1 (l1/2) gamma''. Moments about A: (m1 l1^2/3) gamma''
+# + m1 (l1/2) x'' = -m1 g (l1/2) gamma. Eliminate x'': omega^2 = stiffness / effective inertia.
+bar_07_1 = paper_bars(1)
+ma_1, m_1, l_1 = bar_07_1.ma, bar_07_1.m[0], bar_07_1.l[0]
+inertia_1 = m_1 * l_1**2 / 3 - (m_1 * l_1 / 2) ** 2 / (ma_1 + m_1)
+answer_07_1 = float(np.sqrt(m_1 * bar_07_1.g * l_1 / 2 / inertia_1))
+# Check by running: the eigenvalues of the n = 1 chain linearized hanging are 0, 0, +-i omega.
+one_bar_07_1 = chain_model(1)
+A1, _ = one_bar_07_1.linearize(bar_07_1, one_bar_07_1.hanging())
+assert np.isclose(np.abs(np.linalg.eigvals(A1).imag).max(), answer_07_1)
+""")
+def _one_bar_swing_frequency():
+    """The angular frequency [rad/s] of small swings of the n = 1 chain (paper bar on its free cart) hanging at rest."""
+    from pendulum.chain import chain_model
+
+    # The generated n = 1 model linearized hanging: eigenvalues 0, 0, +-i omega.
+    # tests/test_exercises_07.py holds it against the hand formula (momentum + moments about A).
+    m = chain_model(1)
+    A, _ = m.linearize(_chain_bars(1), m.hanging())
+    return float(np.abs(np.linalg.eigvals(A).imag).max())
+
+
+_F07_PUSH = 1.0  # [N], the push of exercise 07.2
+
+
+@exercise("07.2", "number", unit="m/s^2", rtol=1e-6,
+          hint="at that instant the bar is upright and at rest: gravity has no moment about A and nothing is "
+               "centripetal. With H the horizontal force on the bar's foot: m1 a_G = H, "
+               "(m1 l1^2 / 12) gamma'' = H l1 / 2 about its centre, and the foot moves with the cart.",
+          mistakes=((lambda: _F07_PUSH / (_chain_bars(1).ma + _chain_bars(1).m[0]),
+                     "that carries the bar along rigidly: it is pinned at A and starts to turn, "
+                     "so it resists less than its whole mass"),
+                    (lambda: _F07_PUSH / _chain_bars(1).ma,
+                     "that is the cart alone: the bar's foot rides on the cart and pushes back"),
+                    (lambda: _F07_PUSH / (_chain_bars(1).ma + _chain_bars(1).m[0] / 3),
+                     "m1/3 treats the foot A as a fixed pivot (inertia m l^2/3 about it); A accelerates with the "
+                     "cart, so write Newton for the bar's centre and its turning about the centre")),
+          explanation=("At that instant gravity has no moment and nothing moves: with H the push of "
+                       "the cart on the bar's foot, m1 a_G = H and (m1 l1^2/12) gamma'' = H l1/2, the"
+                       " foot moving with the cart, so Fk = (ma + m1/4) x''."),
+          solution="""
+# Bar upright at rest: H = m1 a_G (H the push of the cart on the bar's foot), (m1 l1^2 / 12) gamma'' = H l1 / 2,
+# a_G = x'' + (l1 / 2) gamma'' (the foot moves with the cart): a_G = x'' / 4, so Fk = (ma + m1 / 4) x''.
+bar = paper_bars(1)
+answer_07_2 = 1.0 / (bar.ma + bar.m[0] / 4)
+# Check by running: the chain model's accelerations at that instant.
+one_bar = chain_model(1)
+assert np.isclose(one_bar.accelerations(0.0, one_bar.upright(), bar, ChainLoads(Fk=1.0))[0], answer_07_2)
+""")
+def _cart_pole_push():
+    """The cart's acceleration x'' of the n = 1 chain (paper bar) upright at rest, the instant Fk = 1 N acts."""
+    from pendulum.chain import ChainLoads, chain_model
+
+    # The package's n = 1 model; tests/test_exercises_07.py holds it against the
+    # textbook cart-pole and the analytic Fk / (ma + m1/4).
+    m = chain_model(1)
+    return float(m.accelerations(0.0, m.upright(), _chain_bars(1), ChainLoads(Fk=_F07_PUSH))[0])
+
+
+_Q07_3 = (0.4, 0.3, 2.0, -1.0, 2.5, 0.7)  # any state: M[1, 1] does not depend on it
+
+
+@exercise("07.3", "number", unit="kg m^2", rtol=1e-6,
+          hint="with absolute angles, turning gamma1 alone turns bar 1 about A and carries the bars beyond "
+               "along without turning them: each is a point mass at bar 1's tip.",
+          mistakes=((lambda: _chain_bars(5).m[0] * _chain_bars(5).l[0] ** 2 / 3,
+                     "that is bar 1 alone: the four bars on its tip move with it, each like a point mass at "
+                     "distance l1 from A"),
+                    (lambda: (_chain_bars(5).m[0] / 3 + sum(_chain_bars(5).m[1:])) * _chain_bars(5).l[0] ** 2
+                     + sum(m * l ** 2 / 12 for m, l in zip(_chain_bars(5).m[1:], _chain_bars(5).l[1:])),
+                     "the bars beyond do not turn when gamma1 alone changes (absolute angles): drop their own "
+                     "m l^2 / 12, it belongs to their own diagonal entries"),
+                    (lambda: sum(_chain_bars(5).m) * sum(_chain_bars(5).l) ** 2 / 3,
+                     "that is the whole chain turning about A as one straight stick (relative angles): "
+                     "with absolute angles gamma1 turns bar 1 only")),
+          explanation=("With absolute angles, turning gamma1 alone turns bar 1 about A and carries "
+                       "the other bars along without turning them: m1 l1^2/3 plus each further mass "
+                       "at distance l1."),
+          solution="""
+# Turning gamma1 alone turns bar 1 about A and carries the four bars beyond along without turning them.
+bars5 = paper_bars(5)
+answer_07_3 = bars5.m[0] * bars5.l[0] ** 2 / 3 + sum(bars5.m[1:]) * bars5.l[0] ** 2
+# Check by running: the generated five-bar model at some state.
+q_any = np.array([0.4, 0.3, 2.0, -1.0, 2.5, 0.7])
+assert np.isclose(chain_model(5).mass_matrix(q_any, bars5)[1, 1], answer_07_3)
+""")
+def _first_bar_inertia_five_bars():
+    """The entry M[1, 1] (the gamma1 diagonal) of the five-bar chain's mass matrix (paper bars), at any state."""
+    from pendulum.chain import chain_model
+
+    # The generated n = 5 model; tests/test_exercises_07.py holds it against
+    # m1 l1^2 / 3 + (m2 + ... + m5) l1^2 at several states.
+    return float(chain_model(5).mass_matrix(np.array(_Q07_3), _chain_bars(5))[1, 1])
+
+
+@exercise("07.4", "integer",
+          hint="M is positive definite and, in absolute angles, the potential's Hessian is diagonal: each "
+               "negative entry (a bar standing upright) gives one real pair +-lambda, one of them unstable.",
+          mistakes=((lambda: 5, "that is the count with every bar upright: here bars 1 and 2 hang"),
+                    (lambda: 2 * 3, "that counts both halves of each pair +-lambda: the -lambda half decays"),
+                    (lambda: 2, "that counts the hanging bars: they oscillate, the upright ones fall")),
+          explanation=("In absolute angles the potential's Hessian is diagonal, +g l_j (m_j/2 + the masses "
+                       "beyond) for a hanging bar and minus that for an upright one. M is positive definite, "
+                       "so (Sylvester's law of inertia) each negative entry gives one real pair +-lambda: "
+                       "three unstable eigenvalues."),
+          solution="""
+# One unstable real pair per upright bar (Sylvester: M > 0, the potential's Hessian diagonal in absolute angles).
+five_bars = chain_model(5)
+y_mixed = np.array([1.0, 0.0, 0.0, np.pi, np.pi, np.pi] + [0.0] * 6)
+A5, _ = five_bars.linearize(paper_bars(5), y_mixed)
+answer_07_4 = int(np.sum(np.linalg.eigvals(A5).real > 1e-9))
+""")
+def _unstable_mixed_five_bars():
+    """Number of eigenvalues with a positive real part of the five-bar chain (paper bars) linearized at rest
+    with bars 1-2 hanging and bars 3-5 upright."""
+    from pendulum.chain import chain_model
+
+    # The generated Jacobians of the n = 5 model; tests/test_exercises_07.py holds the count
+    # against Sylvester's law of inertia applied to the hand-written potential Hessian.
+    m = chain_model(5)
+    A, _ = m.linearize(_chain_bars(5), np.array([1.0, 0.0, 0.0, np.pi, np.pi, np.pi] + [0.0] * 6))
+    eig = np.linalg.eigvals(A)
+    return int(np.sum(eig.real > 1e-9 * np.abs(eig).max()))

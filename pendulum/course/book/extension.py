@@ -1,0 +1,107 @@
+"""What Sphinx, MyST-NB and sphinx-book-theme do not do for the book (see :mod:`pendulum.course.book.conf`).
+
+* :func:`read_notebook`, the notebook reader (``nb_custom_formats``): makes
+  the stored outputs display without a network and collapses the solutions.
+  The file itself is left as it is, so "download" gives the notebook.
+* MathJax 2 is copied into ``_static/mathjax`` from ``jupyter-server-mathjax``
+  (Sphinx only links ``mathjax_path``), and loaded on every page: the sidebar
+  shows notebook titles with math on pages that have none of their own.
+* The browser title (``<title>``) gets plain text for the math in a heading
+  (Sphinx would show its TeX source, ``\\(n\\)``).
+"""
+from __future__ import annotations
+
+import html
+import re
+import shutil
+import unicodedata
+from pathlib import Path
+
+import nbformat
+
+__all__ = ["WIDGET_NOTE", "offline_outputs", "read_notebook", "tex_to_text", "setup"]
+
+WIDGET_MIME = "application/vnd.jupyter.widget-view+json"
+WIDGET_NOTE = (
+    '<div class="pendulum-widget-note">Interactive sliders: they need a running Python kernel. The static '
+    "figure above this cell shows the explorer at its start values; open this notebook in Jupyter, or "
+    "launch it on Binder (the rocket button at the top of the page), to move them.</div>")
+
+# matplotlib's to_jshtml links Font Awesome from a CDN for its buttons' icons;
+# static/pendulum.css draws them with text symbols instead.
+_FONT_AWESOME_LINK = re.compile(r"<link\b[^>]*font-awesome[^>]*>", re.I)
+
+
+def offline_outputs(nb):
+    """Make ``nb``'s outputs display without a network (in place); returns ``nb``.
+
+    A widget's output becomes :data:`WIDGET_NOTE` (a widget cannot work
+    without a kernel, and its renderer would come from a CDN), the saved widget
+    state is dropped, and the animations' icon-font link is removed. Cells
+    tagged ``solution`` are tagged ``hide-input`` too, which MyST-NB renders
+    collapsed.
+    """
+    nb.metadata.pop("widgets", None)
+    for cell in nb.cells:
+        tags = cell.get("metadata", {}).get("tags", [])
+        if "solution" in tags and "hide-input" not in tags:
+            cell.metadata["tags"] = [*tags, "hide-input"]
+        for output in cell.get("outputs", []):
+            data = output.get("data")
+            if not data:
+                continue
+            if WIDGET_MIME in data:
+                output["data"] = {"text/html": WIDGET_NOTE, "text/plain": "interactive widget"}
+            elif "text/html" in data:
+                text = data["text/html"]
+                data["text/html"] = _FONT_AWESOME_LINK.sub("", "".join(text) if isinstance(text, list) else text)
+    return nb
+
+
+def read_notebook(text):
+    """MyST-NB's reader for ``.ipynb`` files: :func:`nbformat.reads`, then :func:`offline_outputs`."""
+    return offline_outputs(nbformat.reads(text, as_version=4))
+
+
+_MATH_SPAN = re.compile(r'<span class="math[^"]*">\\\((.*?)\\\)</span>', re.S)
+
+
+def tex_to_text(tex):
+    r"""Inline TeX as plain text for a browser title: ``\gamma_2`` -> ``γ2``, ``n`` -> ``n``.
+
+    Greek letters become their Unicode characters; other commands, braces and
+    sub/superscript marks are dropped (a title is a label, not a formula).
+    """
+    def greek(match):
+        name = match.group(1)
+        try:
+            return unicodedata.lookup(f"GREEK {'CAPITAL' if name[0].isupper() else 'SMALL'} LETTER {name.upper()}")
+        except KeyError:
+            return ""
+
+    text = re.sub(r"\\([A-Za-z]+)", greek, tex)
+    return " ".join(re.sub(r"[{}_^\\]", "", text).split())
+
+
+def _plain_title(app, pagename, templatename, context, doctree):
+    title = context.get("title")
+    if title and "math" in title:
+        context["title"] = _MATH_SPAN.sub(lambda m: html.escape(tex_to_text(html.unescape(m.group(1)))), title)
+
+
+def _copy_mathjax(app, exception):
+    if exception is not None or app.builder.format != "html":
+        return
+    import jupyter_server_mathjax
+
+    static = Path(jupyter_server_mathjax.__file__).parent / "static"
+    target = Path(app.outdir) / "_static" / "mathjax"
+    if not (target / "MathJax.js").exists():  # 12 MB: copied once into an output folder
+        shutil.copytree(static, target, dirs_exist_ok=True)
+
+
+def setup(app):
+    app.set_html_assets_policy("always")
+    app.connect("html-page-context", _plain_title)
+    app.connect("build-finished", _copy_mathjax)
+    return {"parallel_read_safe": True, "parallel_write_safe": True}
