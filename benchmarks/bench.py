@@ -93,7 +93,7 @@ def main():
     naive_build = (f"import sys; sys.path.insert(0, {here!r}); import numpy as np, bench, pendulum as pd\n"
                    "bench.naive_rhs()(0.0, np.zeros(6), pd.PAPER.as_tuple(), pd.Loads().as_tuple())")
     # Without the shipped source and with an empty cache, the model is derived and generated.
-    no_shipped = ("import pathlib, pendulum.model as m; m.SHIPPED = pathlib.Path('/nonexistent')\n"
+    no_shipped = ("import pathlib, pendulum.generated as m; m.SHIPPED = pathlib.Path('/nonexistent')\n"
                   + first_use)
     with tempfile.TemporaryDirectory() as cache:
         env = dict(os.environ, PENDULUM_CACHE=cache)

@@ -10,7 +10,8 @@ from hypothesis import strategies as st
 import pendulum as pd
 from pendulum.symbolic.gibbs_appell import equations_of_motion
 from pendulum.symbolic.mechanism import cart_chain
-from pendulum.model import NumericalModel, _cache_key
+from pendulum.model import NumericalModel
+from pendulum.generated import _cache_key
 
 angles = st.floats(-2 * math.pi, 2 * math.pi)
 speeds = st.floats(-5, 5)
@@ -104,7 +105,7 @@ def test_power_is_the_time_derivative_of_energy(y, params, loads):
 def test_cached_sources_equal_fresh_derivation(tmp_path, monkeypatch):
     # The disk cache must give the same functions as a derivation from scratch.
     monkeypatch.setenv("PENDULUM_CACHE", str(tmp_path))
-    monkeypatch.setattr("pendulum.model.SHIPPED", tmp_path / "nothing-shipped")
+    monkeypatch.setattr("pendulum.generated.SHIPPED", tmp_path / "nothing-shipped")
     fresh = NumericalModel(2, use_cache=False)
     cached_first = NumericalModel(2)   # writes the cache
     cached_again = NumericalModel(2)   # reads it
@@ -124,7 +125,7 @@ def test_unwritable_cache_still_works(tmp_path, monkeypatch):
 def test_shipped_sources_are_current():
     # The generated code shipped with the package must be what the derivation
     # gives now; if this fails, run `python -m pendulum.symbolic.regenerate`.
-    from pendulum.model import SHIPPED, _cache_file, _sources
+    from pendulum.generated import SHIPPED, _cache_file, _model_sources as _sources
 
     # Every shipped file must carry the current key (a hash of the derivation's source).
     shipped_names = sorted(p.name for p in SHIPPED.glob("chain*.json"))
@@ -137,7 +138,7 @@ def test_shipped_sources_are_current():
     sources, points = _sources(2)
     assert shipped["points"] == points
     # Same functions: compare numerically (the text could differ between SymPy versions).
-    from pendulum.model import compile_source
+    from pendulum.generated import compile_source
 
     rng = np.random.default_rng(7)
     for name, src in sources.items():

@@ -92,3 +92,74 @@ def ldl_solve_source(d, M, f, out):
         acc = " - ".join([f"_z{i}/{D(i)}"] + [f"{L(k, i)}*{out(k)}" for k in range(i + 1, d)])
         lines.append(f"{out(i)} = {acc}")
     return lines
+
+
+def _plain_symbols(mech):
+    """Map the dynamic symbols to plain symbols usable as Python argument names."""
+    import sympy as sm
+
+    base = ["x"] + [f"gamma{i}" for i in range(1, mech.n + 1)]
+    q = [sm.Symbol(b) for b in base]
+    u = [sm.Symbol(b + "dot") for b in base]
+    a = [sm.Symbol(b + "ddot") for b in base]
+    mapping = {}
+    for dyn, plain in zip(mech.qdd, a):
+        mapping[dyn] = plain
+    for dyn, plain in zip(mech.qd, u):
+        mapping[dyn] = plain
+    for dyn, plain in zip(mech.q, q):
+        mapping[dyn] = plain
+    return q, u, a, mapping
+
+
+def model_sources(n):
+    """Generate the source of every numerical function of the ``n``-bar model."""
+    import sympy as sm
+
+    from pendulum.symbolic import codegen
+    from pendulum.symbolic.gibbs_appell import equations_of_motion
+    from pendulum.symbolic.mechanism import cart_chain
+
+    mech = cart_chain(n)
+    M, f = equations_of_motion(n)
+    q, u, a, plain = _plain_symbols(mech)
+    M = M.xreplace(plain)
+    f = f.xreplace(plain)
+    d = n + 1
+    P, L = list(mech.params), list(mech.inputs)
+    src = {}
+
+    lower = [(i, j) for i in range(d) for j in range(i + 1)]
+    index = {ij: k for k, ij in enumerate(lower)}
+    Mname = lambda i, j: f"_o{index[(max(i, j), min(i, j))]}"
+    fname = lambda i: f"_o{len(lower) + i}"
+    solve = ldl_solve_source(d, Mname, fname, lambda i: f"_a{i}")
+    src["accelerations"] = function_source(
+        "accelerations", q + u + L + P, [M[i, j] for i, j in lower] + list(f),
+        extra_lines=solve, returns="(" + "".join(f"_a{i}, " for i in range(d)) + ")")
+    src["mass_matrix"] = function_source("mass_matrix", q + P, list(M))
+    src["forcing"] = function_source("forcing", q + u + L + P, list(f))
+
+    T = mech.kinetic_energy().xreplace(plain)
+    V = mech.potential_energy().xreplace(plain)
+    src["energy"] = function_source("energy", q + u + P, [T + V, T, V])
+    src["power"] = function_source(
+        "power", q + u + L + P,
+        [mech.load_power().xreplace(plain), mech.damper_power().xreplace(plain)])
+
+    O, N = mech.points["O"], mech.N
+    names = ["A"] + [f"P{i}" for i in range(1, n + 1)] + [f"CM{i}" for i in range(1, n + 1)]
+    coords = []
+    for name in names:
+        r = mech.points[name].pos_from(O)
+        coords += [r.dot(N.x).xreplace(plain), r.dot(N.y).xreplace(plain)]
+    src["positions"] = function_source("positions", q + P, coords)
+
+    # Linearisation: d(qdd)/dy = M^-1 (df/dy - d(M a)/dy |_a), B = M^-1 df/dinputs.
+    Ma = M * sm.Matrix(a)
+    y = q + u
+    J = f.jacobian(y) - Ma.jacobian(y)
+    Bf = f.jacobian(L)
+    src["jacobians"] = function_source(
+        "jacobians", q + u + a + L + P, list(M) + list(J) + list(Bf))
+    return src, names

@@ -4,7 +4,7 @@ Run ``python -m pendulum.symbolic.regenerate`` after changing the derivation
 (mechanism, gibbs_appell, codegen or model); ``tests/test_model.py`` fails
 while the shipped copy is stale.
 """
-from pendulum.model import SHIPPED, write_shipped_sources
+from pendulum.generated import SHIPPED, write_shipped_sources
 
 if __name__ == "__main__":
     write_shipped_sources()
