@@ -1,39 +1,99 @@
-"""The numerical model of a cart with ``n`` bars, generated once from the Gibbs-Appell equations.
+"""The one numerical model of a cart with ``n`` bars, and the functions of the package on it.
 
-:func:`numerical_model` derives the equations (:mod:`pendulum.symbolic.gibbs_appell`),
-generates straight-line functions for them (:mod:`pendulum.symbolic.codegen`) and
-caches the result, so every caller shares one model; the module-level
-functions of :mod:`pendulum` are this model for ``n = 2``.
+:class:`Model` holds the functions generated from the Gibbs-Appell equations
+(:mod:`pendulum.generated`, :mod:`pendulum.symbolic`) for one ``n``; every
+function here takes the model from ``params.n``, so the same call works for the
+paper's two bars and for three (``pendulum.rhs(t, y, pendulum.paper_bars(3))``).
+
+Argument convention, everywhere in the package: what the function acts on
+first (``t, y``, ``q``, a state ``y_eq``, a gain ``K``), then ``params``, then
+``loads``; options by keyword. States are ``y = [x, gamma1..gamman, xdot,
+gamma1dot..gammandot]``, absolute angles, ``gamma = 0`` hanging, ``pi`` upright;
+the cart's position is measured from the origin, and :func:`upright` and
+:func:`hanging` put it there unless told otherwise (``upright(2, x=1.0)`` is
+the paper's LQR target).
 """
 from __future__ import annotations
 
-import hashlib
-import json
 import math
-import os
+import warnings
 from functools import lru_cache
-from pathlib import Path
 
 import numpy as np
 
-from pendulum.parameters import (ArgumentTypeError, check_flag, check_integer, check_load, check_state,
-                         check_time, evaluate_loads)
+from pendulum.generated import load
+from pendulum.parameters import (PAPER, ArgumentTypeError, Parameters, check_choice, check_flag,
+                                 check_integer, check_load, check_names, check_number, check_state,
+                                 check_time, evaluate_loads)
 
-__all__ = ["NumericalModel", "numerical_model"]
+__all__ = ["Model", "model_for", "rhs", "forcing", "accelerations", "mass_matrix", "energy", "power",
+           "positions", "linearize", "inverse_dynamics", "upright", "hanging", "state_names", "plant",
+           "NotAnEquilibriumWarning", "equilibrium_residual"]
+
+# A state is taken as an equilibrium when its offset estimate (equilibrium_residual) is
+# under this, in the state's own units (m, rad): far above the rounding of an exact
+# equilibrium (the paper's upright has sin(pi) = 1.2e-16: offset 1e-16 rad) or of
+# one found by a root finder (notebook 04's settled state: 3e-17 rad), and far
+# below any offset that changes A visibly (a spring k1 = 5 at upright: 0.4 rad).
+_EQUILIBRIUM_TOL = 1e-8
+_EQUILIBRIUM_CHOICES = ("warn", "raise", "ignore")
 
 
-from pendulum.generated import _Compiled, _cached_sources
+class NotAnEquilibriumWarning(UserWarning):
+    """:func:`linearize` (or an LQR design) was asked about a state that is not an equilibrium."""
 
 
-class NumericalModel:
-    """Fast numerical functions of the ``n``-bar cart (``d = n + 1`` coordinates).
+def state_names(n=2):
+    """``['x', 'gamma1', ..., 'gamman', 'xdot', 'gamma1dot', ...]``: the names of the state's entries."""
+    n = check_integer("n (number of bars)", n, low=1)
+    q = ["x"] + [f"gamma{i}" for i in range(1, n + 1)]
+    return q + [name + "dot" for name in q]
 
-    Use :func:`numerical_model` to get one; do not build it yourself.
-    The state is ``y = [q, qdot]`` of length ``2 d``; parameters are anything
-    with ``as_tuple()`` in the order of the mechanism's ``params`` (for
-    ``n = 2``, :class:`pendulum.Parameters`); loads anything with
-    ``as_tuple()`` in the order of its ``inputs`` (for ``n = 2``,
-    :class:`pendulum.Loads`), or ``None`` for no loads.
+
+def _rest_state(n, x, angle):
+    n = check_integer("n (number of bars)", n, low=1)
+    y = np.zeros(2 * (n + 1))
+    y[0] = check_number("x", x, unit="m")
+    y[1:n + 1] = angle
+    return y
+
+
+def upright(n=2, x=0.0):
+    """All ``n`` bars straight up (``gamma = pi``), at rest, the cart at ``x`` [m] (default the origin).
+
+    Returns
+    -------
+    ndarray, shape (2(n+1),)
+    """
+    return _rest_state(n, x, math.pi)
+
+
+def hanging(n=2, x=0.0):
+    """All ``n`` bars straight down (``gamma = 0``), at rest, the cart at ``x`` [m] (default the origin).
+
+    Returns
+    -------
+    ndarray, shape (2(n+1),)
+    """
+    return _rest_state(n, x, 0.0)
+
+
+class Model:
+    """The cart with ``n`` bars: fast numerical functions generated from its equations.
+
+    Get one from :func:`model_for` (or let the functions of :mod:`pendulum`
+    take it from ``params.n``); do not build it yourself. The state is
+    ``y = [q, qdot]`` of length ``2 d``, ``d = n + 1``; parameters a
+    :class:`pendulum.Parameters` with ``n`` bars; loads a :class:`pendulum.Loads`,
+    a tuple in the order ``Fk, M1..Mn, Me, Fex, Fey``, or ``None``.
+
+    Attributes
+    ----------
+    n, d : int
+        Number of bars and of coordinates.
+    input_names, state_names : tuple of str
+    point_names : tuple of str
+        The points :meth:`positions` returns.
     """
 
     def __init__(self, n, use_cache=True):
@@ -41,20 +101,39 @@ class NumericalModel:
         self.d = n + 1
         self.n_params = 2 + 4 * n
         self.n_inputs = n + 4
-        self.sources, self.point_names = _cached_sources(n, use_cache)
+        code = load(n, use_cache)
+        self.code = code
+        self.point_names = tuple(code.point_names)
         self.input_names = ("Fk", *[f"M{i}" for i in range(1, n + 1)], "Me", "Fex", "Fey")
-        self._math = _Compiled(self.sources, "math")
-        self._numpy = _Compiled(self.sources, "numpy")
+        self.state_names = tuple(state_names(n))
+        self._math = code.math
+        self._numpy = code.numpy
+
+    def __repr__(self):
+        return f"Model(n={self.n})"
+
+    # -- symbolic (imported and derived on first use) -----------------------
+    @property
+    def mechanism(self):
+        """The :class:`pendulum.symbolic.mechanism.Mechanism` (bodies, loads, symbols)."""
+        from pendulum.symbolic.mechanism import cart_chain
+
+        return cart_chain(self.n)
+
+    @property
+    def equations(self):
+        """``(M, f)`` with ``M(q) qdd = f``, by the Gibbs-Appell method (paper eq. 1)."""
+        from pendulum.symbolic.gibbs_appell import equations_of_motion
+
+        return equations_of_motion(self.n)
 
     # -- argument handling -------------------------------------------------
     def _params(self, params):
-        try:
-            p = params.as_tuple()
-        except AttributeError:
-            raise ArgumentTypeError(f"params must be a Parameters object, got {type(params).__name__}") from None
-        if len(p) != self.n_params:
-            raise ValueError(f"params has {len(p)} values, the {self.n}-bar model needs {self.n_params}")
-        return p
+        if not isinstance(params, Parameters):
+            raise ArgumentTypeError(f"params must be a Parameters object, got {type(params).__name__}")
+        if params.n != self.n:
+            raise ValueError(f"params describe {params.n} bars, this model has n = {self.n}")
+        return params.as_tuple()
 
     def _loads(self, loads):
         if loads is None:
@@ -67,12 +146,13 @@ class NumericalModel:
                           for i, (name, v) in enumerate(zip(self.input_names, L)))
         else:
             try:
-                L = loads.as_tuple()
+                L = loads.as_tuple(self.n)
             except AttributeError:
                 raise ArgumentTypeError(f"loads must be a Loads object, a tuple or None, "
                                         f"got {type(loads).__name__}") from None
         if len(L) != self.n_inputs:
-            raise ValueError(f"loads has {len(L)} entries, the {self.n}-bar model needs {self.n_inputs}")
+            raise ValueError(f"loads has {len(L)} entries, the {self.n}-bar model needs {self.n_inputs} "
+                             f"({', '.join(self.input_names)})")
         return L
 
     def _state(self, y, name="y", size=None):
@@ -92,6 +172,15 @@ class NumericalModel:
             return np.array(self._math[name](*y.tolist(), *rest), dtype=float)
         out = self._numpy[name](*y, *rest)
         return np.stack(np.broadcast_arrays(*out, np.empty(y.shape[1:])))[:-1]
+
+    # -- states ------------------------------------------------------------
+    def upright(self, x=0.0):
+        """:func:`pendulum.upright` for this ``n``."""
+        return upright(self.n, x)
+
+    def hanging(self, x=0.0):
+        """:func:`pendulum.hanging` for this ``n``."""
+        return hanging(self.n, x)
 
     # -- public functions --------------------------------------------------
     def mass_matrix(self, q, params):
@@ -146,8 +235,9 @@ class NumericalModel:
         xy = self._call("positions", q, *self._params(params))
         return {name: xy[2 * k: 2 * k + 2] for k, name in enumerate(self.point_names)}
 
-    def linearize(self, params, y_eq, loads=None, t=0.0):
-        """Jacobians ``A = d rhs/d y`` and ``B = d rhs/d inputs`` at ``y_eq``.
+    def jacobians(self, y_eq, params, loads=None, t=0.0):
+        """Jacobians ``A = d rhs/d y`` and ``B = d rhs/d inputs`` at ``y_eq`` (every input; no checks
+        that ``y_eq`` is an equilibrium: :meth:`linearize` does those).
 
         From the symbolic Jacobians of ``f`` and ``M qddot`` (generated code), not
         finite differences. ``B`` has one column per input, in the order of the
@@ -173,14 +263,14 @@ class NumericalModel:
         return A, B
 
     def scalar_function(self, name):
-        """The generated function ``name`` (a key of :attr:`sources`) on Python floats.
+        """The generated function ``name`` (one of ``code.names``) on Python floats.
 
         Positional arguments as in its source (``q..., [qdot...,] [inputs...,] params...``);
         for callers that evaluate one state at a time in a hot loop and check
         their arguments once themselves.
         """
-        if name not in self.sources:
-            raise ValueError(f"name must be one of {sorted(self.sources)}, got {name!r}")
+        if name not in self.code.names:
+            raise ValueError(f"name must be one of {sorted(self.code.names)}, got {name!r}")
         return self._math[name]
 
     def actuator_matrix(self, params):
@@ -245,31 +335,293 @@ class NumericalModel:
 
         return f
 
+    def linearize(self, y_eq, params, loads=None, *, inputs=("Fk",), equilibrium="warn"):
+        """:func:`pendulum.linearize` on this model."""
+        check_choice("equilibrium", equilibrium, _EQUILIBRIUM_CHOICES)
+        cols = check_names("inputs", inputs, self.input_names)
+        A, B = self.jacobians(y_eq, params, loads)
+        if not (np.all(np.isfinite(A)) and np.all(np.isfinite(B))):
+            raise ValueError(f"the linearisation at y_eq is not finite: the model cannot be evaluated there "
+                             f"(largest |y_eq| = {np.abs(np.asarray(y_eq, dtype=float)).max():.3g}); "
+                             "check y_eq, the parameters and the loads")
+        if equilibrium != "ignore":
+            offset, name, rate = equilibrium_residual(y_eq, params, loads, A=A)
+            if offset > _EQUILIBRIUM_TOL:
+                message = (f"y_eq is not an equilibrium of these parameters and loads: the bars are not "
+                           f"at rest there ({name} = {rate:.3g}), as if the state were off by about "
+                           f"{offset:.3g} (m, rad or their rates); A and B describe motion near a moving "
+                           "state. Pass equilibrium='ignore' if that is meant")
+                if equilibrium == "raise":
+                    raise ValueError(message)
+                warnings.warn(message, NotAnEquilibriumWarning, stacklevel=_caller_level())
+        return A, B[:, cols]
 
-def check_model(model):
-    """``model`` if it is a :class:`NumericalModel`, else a ``TypeError`` naming the argument."""
-    if not isinstance(model, NumericalModel):
-        raise ArgumentTypeError(f"model must be a NumericalModel (pendulum.numerical_model(n)), "
-                                f"got {type(model).__name__}")
-    return model
+    def inverse_dynamics(self, q, qd, qdd, params):
+        """:func:`pendulum.inverse_dynamics` on this model."""
+        d = self.d
+        q = self._state(q, "q", d)
+        qd = self._state(qd, "qd", d)
+        qdd = self._state(qdd, "qdd", d)
+        if not (q.shape == qd.shape == qdd.shape):
+            raise ValueError(f"q, qd and qdd must have the same shape, got {q.shape}, {qd.shape}, {qdd.shape}")
+        y = np.concatenate([q, qd])
+        f0 = self.forcing(0.0, y, params, (0.0,) * self.n_inputs)
+        Mqdd = np.einsum("ij...,j...->i...", self.mass_matrix(q, params), qdd)
+        return np.linalg.solve(self.actuator_matrix(params), Mqdd - f0)
 
 
-@lru_cache(maxsize=None)
-def _cached_model(n):
-    return NumericalModel(n)
-
-
-def numerical_model(n: int = 2) -> NumericalModel:
-    """The numerical model of a cart with ``n`` bars (built once, then cached).
+# typed: 3.0 and True must not hit the entries of 3 and 1 and skip the check.
+@lru_cache(maxsize=None, typed=True)
+def model_for(n=2):
+    """The model of a cart with ``n`` bars (built once, then shared).
 
     Parameters
     ----------
     n : int, optional
-        Number of bars, ``>= 1``, of any integer type (``numpy.int64`` too);
-        2 is the paper's double pendulum.
+        Number of bars, ``>= 1``, of any integer type; 2 is the paper's double pendulum.
+
+    Returns
+    -------
+    Model
     """
-    # Checked before the cache, which would take 3.0 or True for the cached 3 or 1;
-    # a plain int >= 1 skips the check (every public function calls this).
-    if type(n) is not int or n < 1:
-        n = check_integer("n (number of bars)", n, low=1)
-    return _cached_model(n)
+    checked = check_integer("n (number of bars)", n, low=1)
+    if type(n) is not int:  # numpy.int64(3): the very model of 3, shared
+        return model_for(checked)
+    return Model(n)
+
+
+def _model(params):
+    """The model for ``params`` (its ``n``), or a ``TypeError`` naming ``params``."""
+    if not isinstance(params, Parameters):
+        raise ArgumentTypeError(f"params must be a Parameters object, got {type(params).__name__}")
+    return model_for(params.n)
+
+
+def mass_matrix(q, params=PAPER):
+    """Mass matrix ``M(q)`` of ``M(q) qddot = f``.
+
+    Parameters
+    ----------
+    q : array_like, shape (d,) or (d, N)
+        Coordinates ``[x, gamma1, ..., gamman]``, ``d = n + 1``; or ``N`` of them.
+    params : Parameters, optional
+        Default: the paper's Table 1.
+
+    Returns
+    -------
+    ndarray, shape (d, d) or (d, d, N)
+    """
+    return _model(params).mass_matrix(q, params)
+
+
+def forcing(t, y, params=PAPER, loads=None):
+    """Forcing ``f`` of ``M(q) qddot = f(q, qdot, t)``.
+
+    Parameters
+    ----------
+    t : float
+    y : array_like, shape (2d,) or (2d, N)
+    params : Parameters, optional
+    loads : Loads, tuple or None, optional
+
+    Returns
+    -------
+    ndarray, shape (d,) or (d, N)
+    """
+    return _model(params).forcing(t, y, params, loads)
+
+
+def accelerations(t, y, params=PAPER, loads=None):
+    """``qddot = M^-1 f``: shape ``(d,)`` or ``(d, N)`` (arguments as :func:`forcing`)."""
+    return _model(params).accelerations(t, y, params, loads)
+
+
+def rhs(t, y, params=PAPER, loads=None):
+    """``dy/dt = [qdot, qddot]`` of the state.
+
+    Parameters
+    ----------
+    t : float
+    y : array_like, shape (2d,) or (2d, N)
+    params : Parameters, optional
+    loads : Loads, tuple or None, optional
+
+    Returns
+    -------
+    ndarray, shape (2d,) or (2d, N)
+    """
+    return _model(params).rhs(t, y, params, loads)
+
+
+def energy(y, params=PAPER, parts=False):
+    """Kinetic + gravitational (zero at the rail's height) + spring energy [J].
+
+    Parameters
+    ----------
+    y : array_like, shape (2d,) or (2d, N)
+    params : Parameters, optional
+    parts : bool, optional
+        Return ``(E, T, V)`` instead of ``E``.
+
+    Returns
+    -------
+    float or ndarray of shape (N,)
+    """
+    return _model(params).energy(y, params, parts=parts)
+
+
+def power(t, y, params=PAPER, loads=None):
+    """``(P_loads, P_dampers)`` [W], so that ``dE/dt = P_loads - P_dampers``.
+
+    ``P_loads`` is the power of the applied loads; ``P_dampers`` the
+    (non-negative) power the joint dampers dissipate.
+    """
+    return _model(params).power(t, y, params, loads)
+
+
+def positions(q, params=PAPER):
+    """Coordinates of the cart ``A``, the bar tips ``P1..Pn`` (``Pn`` is the end
+    effector E) and the mass centres ``CM1..CMn``: a dict of arrays ``(2,)`` or ``(2, N)``."""
+    return _model(params).positions(q, params)
+
+
+def equilibrium_residual(y, params=PAPER, loads=None, *, A=None):
+    """How far ``y`` is from an equilibrium: ``(offset, name, rate)``.
+
+    ``rate`` is the largest entry of ``dy/dt`` at ``y`` that must vanish and
+    ``name`` its component (``"gamma1ddot"``, ``"gamma2dot"``, ...); ``offset``
+    estimates the state change that would cancel them, the least-squares
+    ``|A^+ dy/dt|`` (so it is in the state's units and does not depend on the
+    size of the masses or of gravity). ``A`` is the Jacobian at ``y`` if known.
+
+    The cart's ``xdot`` and ``xddot`` are left out: ``x`` and ``xdot`` appear
+    nowhere in the equations (a shift or a steady drift of the whole system
+    changes nothing), so bars at rest relative to a cart that moves or
+    accelerates uniformly (notebook 04's settled state under ``Fex``) have the
+    same ``A`` all along and are an equilibrium for linearisation.
+    """
+    model = _model(params)
+    r = np.array(model.rhs(0.0, y, params, loads), dtype=float)
+    r[0] = r[model.d] = 0.0
+    if A is None:
+        A, _ = model.jacobians(y, params, loads)
+    offset = float(np.abs(np.linalg.lstsq(A, r, rcond=None)[0]).max())
+    k = int(np.argmax(np.abs(r)))
+    names = [v + "dot" for v in model.state_names[:model.d]] + [v + "ddot" for v in model.state_names[:model.d]]
+    return offset, names[k], float(r[k])
+
+
+def linearize(y_eq=None, params=PAPER, loads=None, *, inputs=("Fk",), equilibrium="warn"):
+    """``(A, B)`` of ``d(dy)/dt = A dy + B du`` about ``y_eq``.
+
+    ``A`` and ``B`` come from the symbolic Jacobians of ``f`` and ``M qddot``
+    (``qddot`` held at its value at ``y_eq``), evaluated by generated code.
+
+    Parameters
+    ----------
+    y_eq : array_like, shape (2d,), optional
+        State to linearise about; default :func:`upright` (``x`` does not
+        enter the equations, so the cart's position does not matter).
+    params : Parameters, optional
+    loads : Loads, optional
+        Loads held during linearisation (default none).
+    inputs : sequence of str, optional
+        Which loads are inputs (columns of ``B``): names among
+        ``"Fk", "M1", ..., "Mn", "Me", "Fex", "Fey"`` (a sequence: one name
+        is ``("Fk",)``, not ``"Fk"``).
+    equilibrium : {"warn", "raise", "ignore"}, optional
+        What to do if ``y_eq`` is not an equilibrium of ``params`` and
+        ``loads`` (the bars accelerate or turn there: a spring ``k1 > 0`` at
+        upright, a state along a trajectory): issue a
+        :class:`NotAnEquilibriumWarning` (default), raise ``ValueError``, or
+        accept it (the Jacobian along a trajectory). The message says by how
+        much. A cart moving or accelerating uniformly under bars at rest
+        relative to it counts as an equilibrium (see :func:`equilibrium_residual`).
+
+    Returns
+    -------
+    A : ndarray, shape (2d, 2d)
+    B : ndarray, shape (2d, len(inputs))
+    """
+    model = _model(params)
+    return model.linearize(model.upright() if y_eq is None else y_eq, params, loads,
+                           inputs=inputs, equilibrium=equilibrium)
+
+
+def inverse_dynamics(q, qd, qdd, params=PAPER):
+    """Actuator loads ``(Fk, M1, ..., Mn)`` that give the accelerations ``qdd``.
+
+    Solves ``M(q) qdd = f(q, qd, loads)`` for the actuated loads, with the
+    other loads (``Me, Fex, Fey``) zero and springs and dampers from
+    ``params``. The loads enter ``f`` linearly, so the actuator map is found
+    exactly from ``f`` at unit loads (:meth:`Model.actuator_matrix`), not typed by hand.
+
+    Parameters
+    ----------
+    q, qd, qdd : array_like, shape (d,) or (d, N)
+        Coordinates, speeds and accelerations (``d = n + 1``); a batch of
+        ``N`` instants at once.
+    params : Parameters, optional
+
+    Returns
+    -------
+    ndarray, shape (d,) or (d, N)
+        ``[Fk, M1, ..., Mn]``.
+    """
+    return _model(params).inverse_dynamics(q, qd, qdd, params)
+
+
+def plant(params=PAPER, inputs=("Fk",), loads=None, *, name="cart"):
+    """The nonlinear plant as a python-control system, states and inputs named.
+
+    A student can then use ``control.linearize``, ``control.feedback`` or
+    ``control.input_output_response`` on it.
+
+    Parameters
+    ----------
+    params : Parameters, optional
+    inputs : sequence of str, optional
+        The loads that are the system's inputs, names among ``Fk, M1..Mn,
+        Me, Fex, Fey`` (default the cart force alone, as in the paper).
+    loads : Loads, optional
+        The other loads, held as given (numbers or callables ``(t, y)``);
+        an input named in ``inputs`` replaces its entry here.
+    name : str, optional
+        The system's name.
+
+    Returns
+    -------
+    control.NonlinearIOSystem
+        States ``x, gamma1, ..., gamma1dot, ...``; inputs as ``inputs``;
+        outputs the full state (the same names).
+    """
+    import control
+
+    model = _model(params)
+    cols = check_names("inputs", inputs, model.input_names)
+    p = model._params(params)
+    base = list(model._loads(loads))
+    acc = model._math["accelerations"]
+    d = model.d
+    names = model.input_names
+
+    def update(t, x, u, _params):
+        L = list(evaluate_loads(base, t, np.asarray(x, dtype=float), names))
+        for j, c in enumerate(cols):
+            L[c] = float(u[j])
+        s = np.asarray(x, dtype=float).tolist()
+        return np.array(s[d:] + list(acc(*s, *L, *p)))
+
+    return control.nlsys(update, None, states=list(model.state_names), inputs=[names[c] for c in cols],
+                         outputs=list(model.state_names), name=name)
+
+
+def _caller_level():
+    """``stacklevel`` pointing at the first frame outside the package, so the
+    warning shows the user's line (linearize is also reached via lqr_gain)."""
+    import sys
+
+    frame, level = sys._getframe(2), 2
+    while frame is not None and frame.f_globals.get("__name__", "").startswith("pendulum."):
+        frame, level = frame.f_back, level + 1
+    return level

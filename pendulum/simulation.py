@@ -15,7 +15,7 @@ import time
 
 import numpy as np
 
-from pendulum.model import check_model, numerical_model
+from pendulum.model import _model
 from pendulum.parameters import (PAPER, LoadValueError, check_choice, check_flag, check_number, check_state,
                          check_time_span, check_times, check_tolerance)
 
@@ -86,14 +86,14 @@ def _check_start(fun, t0, start, shape):
 
 def simulate(y0, t_span, params=PAPER, loads=None, *, method=DEFAULT_METHOD,
              rtol=DEFAULT_RTOL, atol=DEFAULT_ATOL, t_eval=None, dense_output=False,
-             max_step=math.inf, model=None, time_limit=DEFAULT_TIME_LIMIT):
+             max_step=math.inf, time_limit=DEFAULT_TIME_LIMIT):
     """Integrate the model from ``y0`` over ``t_span``.
 
     Parameters
     ----------
     y0 : array_like, shape (2d,) or (2d, N)
-        Initial state ``[x, gamma1, gamma2, xdot, gamma1dot, gamma2dot]`` for the
-        paper's system, or ``N`` initial states integrated together as one
+        Initial state ``[x, gamma1, ..., gamman, xdot, gamma1dot, ...]``
+        (``d = n + 1``, ``n = params.n``), or ``N`` initial states integrated together as one
         system (the right-hand side is evaluated on all of them at once; the
         error control is then over the whole batch).
     t_span : (float, float)
@@ -115,9 +115,6 @@ def simulate(y0, t_span, params=PAPER, loads=None, *, method=DEFAULT_METHOD,
         Keep a continuous solution ``sol(t)``.
     max_step : float, optional
         Largest step the solver may take [s], ``> 0`` (default ``inf``).
-    model : NumericalModel, optional
-        Another model (for example :func:`pendulum.numerical_model` with
-        ``n = 3``); default the paper's double pendulum.
     time_limit : float or None, optional
         Wall-clock budget [s], ``> 0``; past it the integration stops with
         :class:`IntegrationError` instead of running on (a kernel that stops
@@ -144,7 +141,7 @@ def simulate(y0, t_span, params=PAPER, loads=None, *, method=DEFAULT_METHOD,
         non-finite or the time limit is reached.
     """
     start_clock = time.perf_counter()
-    model = numerical_model(2) if model is None else check_model(model)
+    model = _model(params)  # n bars: from the parameters
     y0 = model._state(y0, "y0")
     if y0.ndim == 2 and y0.shape[1] == 0:
         raise ValueError(f"y0 must hold at least one state: shape ({y0.shape[0]},) or "

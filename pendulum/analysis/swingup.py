@@ -36,7 +36,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from pendulum.model import numerical_model
+from pendulum.model import model_for
 from pendulum.parameters import PAPER, Parameters, check_finite_number, check_params as _check_params
 from pendulum.simulation import IntegrationError
 
@@ -81,7 +81,7 @@ def _upright(x):
 
 def _bar_rows(y, a, params):
     """``M``, ``f`` at ``y`` (batch ``(6, N)``) and the bar accelerations for cart acceleration ``a``."""
-    model = numerical_model(2)
+    model = model_for(2)
     M = model.mass_matrix(y[:3], params)                      # (3, 3, N)
     f = model.forcing(0.0, y, params, (0.0,) * model.n_inputs)  # (3, N)
     r1 = f[1] - M[1, 0] * a
@@ -122,14 +122,14 @@ def cart_force(y, a, params=PAPER):
 
     The cart row of ``M qddot = f + G [Fk, 0, 0]`` with the bar accelerations
     of :func:`internal_accelerations`; ``G[0, 0] = 1``
-    (:meth:`~pendulum.model.NumericalModel.actuator_matrix`).
+    (:meth:`~pendulum.model.Model.actuator_matrix`).
     """
     y = np.asarray(y, dtype=float)
     yb = y.reshape(6, -1)
     a = np.broadcast_to(np.asarray(a, dtype=float), yb.shape[1:])
     params = _check_params(params)
     M, f, g1dd, g2dd = _bar_rows(yb, a, params)
-    G00 = numerical_model(2).actuator_matrix(params)[0, 0]
+    G00 = model_for(2).actuator_matrix(params)[0, 0]
     F = (M[0, 0] * a + M[0, 1] * g1dd + M[0, 2] * g2dd - f[0]) / G00
     return float(F[0]) if y.ndim == 1 else F
 
@@ -144,7 +144,7 @@ class _NodeJacobians:
     """
 
     def __init__(self, params):
-        model = numerical_model(2)
+        model = model_for(2)
         self.p = _check_params(params).as_tuple()
         self.mass = model.scalar_function("mass_matrix")
         self.forcing = model.scalar_function("forcing")

@@ -163,3 +163,37 @@ def model_sources(n):
     src["jacobians"] = function_source(
         "jacobians", q + u + a + L + P, list(M) + list(J) + list(Bf))
     return src, names
+
+
+# -- how big the generated code's input is ----------------------------------
+
+def _lower_and_forcing(n):
+    """The expressions the generated ``accelerations`` function computes before its solve."""
+    from pendulum.symbolic.gibbs_appell import equations_of_motion
+
+    M, f = equations_of_motion(n)
+    d = n + 1
+    return [M[i, j] for i in range(d) for j in range(i + 1)] + list(f)
+
+
+def expression_size(n):
+    """Operation counts of the ``n``-bar equations, before and after common subexpressions.
+
+    Counts ``sympy.count_ops`` over the lower triangle of ``M`` and the entries
+    of ``f`` (what the generated code evaluates before its ``LDL^T`` solve),
+    first as trees, then after ``sympy.cse`` as the code generator calls it
+    (the shared subexpressions counted once each). Deterministic.
+
+    Returns
+    -------
+    before, after : int
+    """
+    import sympy as sm
+
+    from pendulum.parameters import check_integer
+
+    exprs = _lower_and_forcing(check_integer("n (number of bars)", n, low=1))
+    before = sum(sm.count_ops(e) for e in exprs)
+    replacements, reduced = sm.cse(exprs, symbols=sm.numbered_symbols("_c"), order="none")
+    after = sum(sm.count_ops(e) for _, e in replacements) + sum(sm.count_ops(e) for e in reduced)
+    return before, after

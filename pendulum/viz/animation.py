@@ -8,7 +8,7 @@ from pendulum.parameters import PAPER
 __all__ = ["animate", "animation_html"]
 
 
-def animate(sol, params=PAPER, *, model=None, fps=20, duration=None, trace=True, others=(),
+def animate(sol, params=PAPER, *, fps=20, duration=None, trace=True, others=(),
             labels=None, xlim=None, ylim=None, dpi=60, figsize=(6, 3.6), title=None):
     """Animate the cart and bars along a simulation result.
 
@@ -18,8 +18,7 @@ def animate(sol, params=PAPER, *, model=None, fps=20, duration=None, trace=True,
         From :func:`pendulum.simulate` with ``dense_output=True`` (or with
         ``t`` and ``y`` at the frame times).
     params : Parameters
-    model : NumericalModel, optional
-        Default the paper's double pendulum.
+        The system simulated (its ``n`` bars are drawn).
     fps : int, optional
         Frames per second of the animation (and of the sampling of ``sol``).
     duration : float, optional
@@ -46,9 +45,9 @@ def animate(sol, params=PAPER, *, model=None, fps=20, duration=None, trace=True,
     from matplotlib.animation import FuncAnimation
     from matplotlib.patches import Rectangle
 
-    from pendulum.model import numerical_model
+    from pendulum.model import _model
 
-    model = numerical_model(2) if model is None else model
+    model = _model(params)
     runs = [sol, *others]
     t0 = sol.t[0]
     t1 = sol.t[-1] if duration is None else min(sol.t[-1], t0 + duration)

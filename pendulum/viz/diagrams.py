@@ -29,7 +29,7 @@ _SPEED_COLOURS = ("C2", "C9", "C4", "C5", "C8", "C7")   # not C1: draw_mechanism
 _POINT_COLOURS = ("C0", "C3", "C6", "C9", "C7", "C5")
 
 
-def mass_centre_velocities(y, params=PAPER, model=None, h=1e-6):
+def mass_centre_velocities(y, params=PAPER, h=1e-6):
     """Position, velocity and partial velocities of the cart centre and each bar's mass centre.
 
     With the generalized speeds ``u = qdot`` (the paper's choice), the partial
@@ -42,8 +42,6 @@ def mass_centre_velocities(y, params=PAPER, model=None, h=1e-6):
     y : array_like, shape (2d,)
         State ``[q, qdot]``.
     params : Parameters, optional
-    model : NumericalModel, optional
-        Default the paper's two bars.
     h : float, optional
         Step of the central difference [m or rad].
 
@@ -54,9 +52,9 @@ def mass_centre_velocities(y, params=PAPER, model=None, h=1e-6):
         ``"CM1"`` ... ``"CMn"``; ``partial[k]`` is ``v^k`` in m per unit of
         ``u_k`` (m/m for the cart, m/rad for the angles).
     """
-    from pendulum.model import numerical_model
+    from pendulum.model import _model
 
-    model = numerical_model(2) if model is None else model
+    model = _model(params)
     y = np.asarray(y, dtype=float)
     d = model.d
     q, qd = y[:d], y[d:]
@@ -99,7 +97,7 @@ def _point_tex(name):
     return name if name == "A" else f"{name[:2]}{{{name[2:]}}}"
 
 
-def velocity_figure(y, params=PAPER, model=None, *, time_scale=0.3, partial_scale=0.5):
+def velocity_figure(y, params=PAPER, *, time_scale=0.3, partial_scale=0.5):
     """The mechanism at state ``y`` with velocity and partial-velocity arrows.
 
     Left panel: the velocity ``v`` of ``A`` and of each mass centre, drawn as
@@ -111,7 +109,6 @@ def velocity_figure(y, params=PAPER, model=None, *, time_scale=0.3, partial_scal
     ----------
     y : array_like, shape (2d,)
     params : Parameters, optional
-    model : NumericalModel, optional
     time_scale : float, optional
         Seconds of motion an arrow of the left panel shows [s].
     partial_scale : float, optional
@@ -124,13 +121,13 @@ def velocity_figure(y, params=PAPER, model=None, *, time_scale=0.3, partial_scal
     """
     import matplotlib.pyplot as plt
 
-    data = mass_centre_velocities(y, params, model)
+    data = mass_centre_velocities(y, params)
     d = len(data)
     speeds = _speed_names(d)
     fig, (ax_v, ax_p) = plt.subplots(1, 2, figsize=(10, 4.6), sharex=True, sharey=True)
     tips = []
     for ax in (ax_v, ax_p):
-        draw_mechanism(y, params, ax=ax, model=model, color="0.55")
+        draw_mechanism(y, params, ax=ax, color="0.55")
     handles_v, handles_p = [], []
     for j, (name, item) in enumerate(data.items()):
         r, v = item["r"], item["v"]
@@ -320,10 +317,10 @@ def free_body_figure(q=(0.0, 2.4, 1.9), params=PAPER, mech=None, *, length=0.45)
     import matplotlib.pyplot as plt
     from matplotlib.patches import Rectangle
 
-    from pendulum.model import numerical_model
+    from pendulum.model import _model
 
     loads = free_body_loads(mech)
-    model = numerical_model(2)
+    model = _model(params)
     q = np.asarray(q, dtype=float)
     pts = {k: np.asarray(v, dtype=float) for k, v in model.positions(q, params).items()}
     pts["E"] = pts["P2"]

@@ -93,10 +93,10 @@ def plot_energy(t, curves, *, ax=None, title=None, ylabel="energy [J]"):
     return fig
 
 
-def _chain_xy(q, params, model):
-    from pendulum.model import numerical_model
+def _chain_xy(q, params):
+    from pendulum.model import _model
 
-    model = numerical_model(2) if model is None else model
+    model = _model(params)
     pts = model.positions(q, params)
     n = model.n
     joints = np.array([pts["A"]] + [pts[f"P{i}"] for i in range(1, n + 1)])
@@ -104,7 +104,7 @@ def _chain_xy(q, params, model):
     return joints, cms
 
 
-def draw_mechanism(y, params=PAPER, *, ax=None, model=None, cart_width=0.4, cart_height=0.2,
+def draw_mechanism(y, params=PAPER, *, ax=None, cart_width=0.4, cart_height=0.2,
                    annotate=True, loads=None, color="C0", label=None, min_aspect=0.6):
     """Draw the cart and bars at state ``y`` (or coordinates ``q``).
 
@@ -132,12 +132,12 @@ def draw_mechanism(y, params=PAPER, *, ax=None, model=None, cart_width=0.4, cart
     from matplotlib.patches import FancyArrowPatch, Rectangle
 
     y = np.asarray(y, dtype=float)
-    from pendulum.model import numerical_model
+    from pendulum.model import _model
 
-    model = numerical_model(2) if model is None else model
+    model = _model(params)
     d = model.d
     q = y[:d]
-    joints, cms = _chain_xy(q, params, model)
+    joints, cms = _chain_xy(q, params)
     if ax is None:
         _, ax = plt.subplots(figsize=(6, 5))
     ax.axhline(0, color="0.6", lw=1, zorder=0)
