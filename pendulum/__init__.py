@@ -21,7 +21,7 @@ Every function takes the number of bars from its ``params`` (a
 :class:`Parameters`), so the same calls work for the paper's two bars and for
 three; see :mod:`pendulum.model` for the argument convention.
 """
-from pendulum.model import (Model, NotAnEquilibriumWarning, energy, forcing, hanging, inverse_dynamics,
+from pendulum.model import (Model, NotAnEquilibriumWarning, accelerations, energy, forcing, hanging, inverse_dynamics,
                             linearize, mass_matrix, model_for, plant, positions, power, rhs, state_names,
                             upright)
 from pendulum.parameters import PAPER, Loads, Parameters, paper_bars
@@ -44,7 +44,7 @@ def __getattr__(name):
 
 __all__ = [
     "Parameters", "PAPER", "paper_bars", "Loads",
-    "mass_matrix", "forcing", "rhs", "energy", "power", "positions",
+    "mass_matrix", "forcing", "accelerations", "rhs", "energy", "power", "positions",
     "simulate", "IntegrationError", "inverse_dynamics", "linearize", "plant",
     "upright", "hanging", "state_names", "NotAnEquilibriumWarning", "model_for", "Model", "lqr_gain",
     "swing_up", "SwingUp",

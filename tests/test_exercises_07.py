@@ -6,7 +6,9 @@ import numpy as np
 import pytest
 
 from pendulum.course import exercises as ex
-from pendulum.chain import ChainLoads, chain_model, paper_bars, textbook_cart_pole_accelerations
+import pendulum as pd
+from oracles import textbook_cart_pole_accelerations
+from pendulum import paper_bars
 
 
 def _check(capsys, id_, answer):
@@ -23,11 +25,10 @@ def test_07_1_swing_frequency_on_a_free_cart(capsys):
     assert ex.expected("07.1") == pytest.approx(omega, rel=1e-9)
     # A third source: a small swing simulated with the chain model, its period from the
     # upward zero crossings of gamma (amplitude 0.01 rad: the nonlinear shift is ~1e-5).
-    model = chain_model(1)
-    y0 = model.hanging()
+    y0 = pd.hanging(1)
     y0[1] = 0.01
     t = np.linspace(0.0, 10.0, 20001)
-    sol = model.simulate(y0, (0.0, 10.0), p, t_eval=t, rtol=1e-10, atol=1e-12)
+    sol = pd.simulate(y0, (0.0, 10.0), p, t_eval=t, rtol=1e-10, atol=1e-12)
     gam = sol.y[1]
     up = np.nonzero((gam[:-1] < 0) & (gam[1:] >= 0))[0]
     # linear interpolation of each crossing between samples
@@ -55,9 +56,8 @@ def test_07_2_push_on_the_upright_cart_pole(capsys):
 
 def test_07_2_gravity_does_not_enter_at_the_instant_of_the_push():
     # Upright and at rest, gravity has no moment about A: x'' is the same for any g.
-    m = chain_model(1)
     for g in (0.0, 1.0, 30.0):
-        acc = m.accelerations(0.0, m.upright(), paper_bars(1).replace(g=g), ChainLoads(Fk=1.0))
+        acc = pd.accelerations(0.0, pd.upright(1), paper_bars(1).replace(g=g), pd.Loads(Fk=1.0))
         assert acc[0] == pytest.approx(ex.expected("07.2"), rel=1e-12)
 
 
@@ -67,25 +67,24 @@ def test_07_3_first_diagonal_entry_is_state_independent(capsys):
     hand = p.m[0] * p.l[0] ** 2 / 3 + sum(p.m[1:]) * p.l[0] ** 2
     assert ex.expected("07.3") == pytest.approx(hand, rel=1e-12)
     rng = np.random.default_rng(3)
-    m = chain_model(5)
     for _ in range(5):
         q = np.concatenate([rng.uniform(-2, 2, 1), rng.uniform(-7, 7, 5)])
-        assert m.mass_matrix(q, p)[1, 1] == pytest.approx(hand, rel=1e-12)
+        assert pd.mass_matrix(q, p)[1, 1] == pytest.approx(hand, rel=1e-12)
     for wrong, word in ((p.m[0] * p.l[0] ** 2 / 3, "bar 1 alone"), (sum(p.m) * sum(p.l) ** 2 / 3, "straight stick")):
         ok, out = _check(capsys, "07.3", wrong)
         assert not ok and word in out
 
 
 def test_07_4_one_unstable_mode_per_upright_bar(capsys):
-    p, m = paper_bars(5), chain_model(5)
+    p = paper_bars(5)
     y = np.array([1.0, 0.0, 0.0, np.pi, np.pi, np.pi] + [0.0] * 6)   # bars 1-2 hanging, 3-5 upright
     # By hand: the potential's Hessian in absolute angles is diagonal, +g l_j (m_j/2 + masses beyond)
     # for a hanging bar, minus that for an upright one (V = -g l_j (m_j/2 + beyond) cos gamma_j).
     ms, l = np.array(p.m), np.array(p.l)
     beyond = np.array([ms[j + 1:].sum() for j in range(p.n)])
     K = np.diag([0.0, *(p.g * l * (ms / 2 + beyond) * np.array([1, 1, -1, -1, -1]))])
-    M = np.asarray(m.mass_matrix(y[:6], p), dtype=float)
-    A, _ = m.linearize(p, y)
+    M = np.asarray(pd.mass_matrix(y[:6], p), dtype=float)
+    A, _ = pd.linearize(y, p)
     assert np.allclose(M @ A[6:, :6], -K, atol=1e-9)          # the generated Jacobian is that stiffness
     # Sylvester: M > 0, so lambda^2 (the eigenvalues of -M^-1 K) has as many positive values as K has
     # negative entries, each a real pair +-lambda.

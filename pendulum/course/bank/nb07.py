@@ -11,11 +11,11 @@ import numpy as np
 from pendulum.course.exercises import exercise
 from pendulum.course.bank._common import paper as _paper
 
-# 07 -- beyond the paper: n bars on a cart (notebook 07-n-bars, pendulum.chain)
+# 07 -- beyond the paper: n bars on a cart (notebook 07-n-bars)
 
 def _chain_bars(n):
     """``n`` bars like the paper's (2 kg, 1 m) on its 1 kg cart, g = 9.98."""
-    from pendulum.chain import paper_bars
+    from pendulum.parameters import paper_bars
 
     return paper_bars(n)
 
@@ -37,23 +37,21 @@ def _chain_bars(n):
           solution="""
 # Momentum (free cart): (ma + m1) x'' = -m1 (l1/2) gamma''. Moments about A: (m1 l1^2/3) gamma''
 # + m1 (l1/2) x'' = -m1 g (l1/2) gamma. Eliminate x'': omega^2 = stiffness / effective inertia.
-bar_07_1 = paper_bars(1)
+bar_07_1 = pd.paper_bars(1)
 ma_1, m_1, l_1 = bar_07_1.ma, bar_07_1.m[0], bar_07_1.l[0]
 inertia_1 = m_1 * l_1**2 / 3 - (m_1 * l_1 / 2) ** 2 / (ma_1 + m_1)
 answer_07_1 = float(np.sqrt(m_1 * bar_07_1.g * l_1 / 2 / inertia_1))
 # Check by running: the eigenvalues of the n = 1 chain linearized hanging are 0, 0, +-i omega.
-one_bar_07_1 = chain_model(1)
-A1, _ = one_bar_07_1.linearize(bar_07_1, one_bar_07_1.hanging())
+A1, _ = pd.linearize(pd.hanging(1), bar_07_1)
 assert np.isclose(np.abs(np.linalg.eigvals(A1).imag).max(), answer_07_1)
 """)
 def _one_bar_swing_frequency():
     """The angular frequency [rad/s] of small swings of the n = 1 chain (paper bar on its free cart) hanging at rest."""
-    from pendulum.chain import chain_model
+    from pendulum.model import hanging, linearize
 
     # The generated n = 1 model linearized hanging: eigenvalues 0, 0, +-i omega.
     # tests/test_exercises_07.py holds it against the hand formula (momentum + moments about A).
-    m = chain_model(1)
-    A, _ = m.linearize(_chain_bars(1), m.hanging())
+    A, _ = linearize(hanging(1), _chain_bars(1))
     return float(np.abs(np.linalg.eigvals(A).imag).max())
 
 
@@ -78,20 +76,19 @@ _F07_PUSH = 1.0  # [N], the push of exercise 07.2
           solution="""
 # Bar upright at rest: H = m1 a_G (H the push of the cart on the bar's foot), (m1 l1^2 / 12) gamma'' = H l1 / 2,
 # a_G = x'' + (l1 / 2) gamma'' (the foot moves with the cart): a_G = x'' / 4, so Fk = (ma + m1 / 4) x''.
-bar = paper_bars(1)
+bar = pd.paper_bars(1)
 answer_07_2 = 1.0 / (bar.ma + bar.m[0] / 4)
 # Check by running: the chain model's accelerations at that instant.
-one_bar = chain_model(1)
-assert np.isclose(one_bar.accelerations(0.0, one_bar.upright(), bar, ChainLoads(Fk=1.0))[0], answer_07_2)
+assert np.isclose(pd.accelerations(0.0, pd.upright(1), bar, pd.Loads(Fk=1.0))[0], answer_07_2)
 """)
 def _cart_pole_push():
     """The cart's acceleration x'' of the n = 1 chain (paper bar) upright at rest, the instant Fk = 1 N acts."""
-    from pendulum.chain import ChainLoads, chain_model
+    from pendulum.model import accelerations, upright
+    from pendulum.parameters import Loads
 
     # The package's n = 1 model; tests/test_exercises_07.py holds it against the
     # textbook cart-pole and the analytic Fk / (ma + m1/4).
-    m = chain_model(1)
-    return float(m.accelerations(0.0, m.upright(), _chain_bars(1), ChainLoads(Fk=_F07_PUSH))[0])
+    return float(accelerations(0.0, upright(1), _chain_bars(1), Loads(Fk=_F07_PUSH))[0])
 
 
 _Q07_3 = (0.4, 0.3, 2.0, -1.0, 2.5, 0.7)  # any state: M[1, 1] does not depend on it
@@ -115,19 +112,19 @@ _Q07_3 = (0.4, 0.3, 2.0, -1.0, 2.5, 0.7)  # any state: M[1, 1] does not depend o
                        "at distance l1."),
           solution="""
 # Turning gamma1 alone turns bar 1 about A and carries the four bars beyond along without turning them.
-bars5 = paper_bars(5)
+bars5 = pd.paper_bars(5)
 answer_07_3 = bars5.m[0] * bars5.l[0] ** 2 / 3 + sum(bars5.m[1:]) * bars5.l[0] ** 2
 # Check by running: the generated five-bar model at some state.
 q_any = np.array([0.4, 0.3, 2.0, -1.0, 2.5, 0.7])
-assert np.isclose(chain_model(5).mass_matrix(q_any, bars5)[1, 1], answer_07_3)
+assert np.isclose(pd.mass_matrix(q_any, bars5)[1, 1], answer_07_3)
 """)
 def _first_bar_inertia_five_bars():
     """The entry M[1, 1] (the gamma1 diagonal) of the five-bar chain's mass matrix (paper bars), at any state."""
-    from pendulum.chain import chain_model
+    from pendulum.model import mass_matrix
 
     # The generated n = 5 model; tests/test_exercises_07.py holds it against
     # m1 l1^2 / 3 + (m2 + ... + m5) l1^2 at several states.
-    return float(chain_model(5).mass_matrix(np.array(_Q07_3), _chain_bars(5))[1, 1])
+    return float(mass_matrix(np.array(_Q07_3), _chain_bars(5))[1, 1])
 
 
 @exercise("07.4", "integer",
@@ -142,19 +139,17 @@ def _first_bar_inertia_five_bars():
                        "three unstable eigenvalues."),
           solution="""
 # One unstable real pair per upright bar (Sylvester: M > 0, the potential's Hessian diagonal in absolute angles).
-five_bars = chain_model(5)
 y_mixed = np.array([1.0, 0.0, 0.0, np.pi, np.pi, np.pi] + [0.0] * 6)
-A5, _ = five_bars.linearize(paper_bars(5), y_mixed)
+A5, _ = pd.linearize(y_mixed, pd.paper_bars(5))
 answer_07_4 = int(np.sum(np.linalg.eigvals(A5).real > 1e-9))
 """)
 def _unstable_mixed_five_bars():
     """Number of eigenvalues with a positive real part of the five-bar chain (paper bars) linearized at rest
     with bars 1-2 hanging and bars 3-5 upright."""
-    from pendulum.chain import chain_model
+    from pendulum.model import linearize
 
     # The generated Jacobians of the n = 5 model; tests/test_exercises_07.py holds the count
     # against Sylvester's law of inertia applied to the hand-written potential Hessian.
-    m = chain_model(5)
-    A, _ = m.linearize(_chain_bars(5), np.array([1.0, 0.0, 0.0, np.pi, np.pi, np.pi] + [0.0] * 6))
+    A, _ = linearize(np.array([1.0, 0.0, 0.0, np.pi, np.pi, np.pi] + [0.0] * 6), _chain_bars(5))
     eig = np.linalg.eigvals(A)
     return int(np.sum(eig.real > 1e-9 * np.abs(eig).max()))
