@@ -21,18 +21,23 @@ package's linearisation with ``u = -K dy``.
 """
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
-from pendulum.linearization import UPRIGHT, linearize
-from pendulum.parameters import PAPER, Loads, check_choice, check_finite_number, check_state, real_array
+from pendulum.model import linearize, upright
+from pendulum.parameters import (PAPER, Loads, check_choice, check_finite_number, check_params, check_state,
+                                 real_array)
 
-__all__ = ["PAPER_K", "PAPER_K_SOURCE", "Q_READINGS", "weight_matrix", "lqr_gain",
+__all__ = ["PAPER_K", "PAPER_K_SOURCE", "PAPER_XD", "Q_READINGS", "LQRResult", "weight_matrix", "lqr_gain", "lqr_design", "check_weights",
            "closed_loop_matrix", "closed_loop_poles", "feedback_force", "feedback_loads",
            "pbh_margins"]
 
 #: The gain printed in the paper, eq. (24), for the state
 #: ``[x, gamma1, gamma2, xdot, gamma1dot, gamma2dot]``.
 PAPER_K = np.array([[1.0, 320.59, -347.43, 4.05, 6.75, -54.07]])
+#: The paper's target ``Xd = [1, pi, pi, 0, 0, 0]``: both bars up, the cart at x = 1.
+PAPER_XD = upright(2, x=1.0)
 PAPER_K_SOURCE = ("Ekman, Martins, Hess, Spinola: Modeling of a double pendulum on a cart using "
                   "the Gibbs-Appell method and implementing LQR control, eq. (24)")
 
@@ -46,15 +51,29 @@ Q_READINGS = {
 }
 
 
-def _y_eq(y_eq):
-    return check_state("y_eq", UPRIGHT if y_eq is None else y_eq, 6, batch=False)
+class LQRResult(NamedTuple):
+    """What :func:`lqr_gain` returns; unpacks like ``control.lqr``: ``K, S, E = lqr_gain(...)``."""
+
+    #: Gain, shape ``(m, 2d)``: the inputs are ``u = -K (y - y_eq)``.
+    K: np.ndarray
+    #: Solution of the algebraic Riccati equation, shape ``(2d, 2d)``.
+    S: np.ndarray
+    #: Closed-loop eigenvalues, the eigenvalues of ``A - B K``.
+    E: np.ndarray
+
+
+def _y_eq(y_eq, params):
+    """The state to linearise about: ``y_eq``, checked, or the upright state of ``params``'s bars."""
+    n = check_params(params).n
+    return check_state("y_eq", upright(n) if y_eq is None else y_eq, 2 * (n + 1), batch=False)
 
 
 def _q_from_reading(reading, A, B):
+    size = A.shape[0]
     if reading == "output":
-        return np.eye(6)
+        return np.eye(size)
     if reading == "positions":
-        C = np.hstack([np.eye(3), np.zeros((3, 3))])
+        C = np.hstack([np.eye(size // 2), np.zeros((size // 2, size // 2))])
         return C.T @ C
     import control
 
@@ -70,28 +89,26 @@ def weight_matrix(reading="output", params=PAPER, y_eq=None, equilibrium="warn")
     reading : str, optional
         A key of :data:`Q_READINGS`; default ``"output"`` (``Q = I``).
     params : Parameters, optional
-        Plant used for the controllability matrix; default the paper's.
-    y_eq : array_like, shape (6,), optional
-        Linearisation state; default :data:`pendulum.UPRIGHT`.
+        Plant used for the controllability matrix (and its size); default the paper's.
+    y_eq : array_like, shape (2d,), optional
+        Linearisation state; default :func:`pendulum.upright`.
     equilibrium : {"warn", "raise", "ignore"}, optional
         If ``y_eq`` is not an equilibrium of ``params`` (see :func:`pendulum.linearize`).
 
     Returns
     -------
-    ndarray, shape (6, 6)
+    ndarray, shape (2d, 2d)
         Symmetric positive semi-definite ``Q``.
     """
     check_choice("reading", reading, tuple(sorted(Q_READINGS)))
-    if reading in ("output", "positions"):
-        return _q_from_reading(reading, None, None)
-    A, B = linearize(params, _y_eq(y_eq), equilibrium=equilibrium)
+    A, B = linearize(_y_eq(y_eq, params), params, equilibrium=equilibrium)
     return _q_from_reading(reading, A, B)
 
 
-def _check_Q(Q):
-    Q = real_array("Q", Q, "real numbers (a (6, 6) matrix)")
-    if Q.shape != (6, 6) or not np.all(np.isfinite(Q)):
-        raise ValueError(f"Q must be a finite (6, 6) matrix, got shape {Q.shape}")
+def _check_Q(Q, size):
+    Q = real_array("Q", Q, f"real numbers (a ({size}, {size}) matrix)")
+    if Q.shape != (size, size) or not np.all(np.isfinite(Q)):
+        raise ValueError(f"Q must be a finite ({size}, {size}) matrix, got shape {Q.shape}")
     if not np.allclose(Q, Q.T, rtol=1e-12, atol=1e-12 * max(1.0, np.abs(Q).max())):
         raise ValueError("Q must be symmetric")
     if np.linalg.eigvalsh(Q).min() < -1e-12 * max(1.0, np.abs(Q).max()):
@@ -99,34 +116,59 @@ def _check_Q(Q):
     return Q
 
 
-def _check_R(R):
+def _check_R(R, m=1):
     if not isinstance(R, (np.ndarray, list, tuple)):  # one value: a number, or a TypeError naming R
-        return np.array([[check_finite_number("R", R, low=0, strict=True)]])
-    R = real_array("R", R, "a real number > 0 (or a (1, 1) array)")
-    if R.shape != (1, 1) or not np.isfinite(R[0, 0]) or not R[0, 0] > 0:
-        raise ValueError(f"R must be a number > 0 or a (1, 1) array holding one, got {R!r}")
+        return check_finite_number("R", R, low=0, strict=True) * np.eye(m)
+    R = real_array("R", R, f"a real number > 0 or an ({m}, {m}) array")
+    if R.shape != (m, m) or not np.all(np.isfinite(R)):
+        raise ValueError(f"R must be a number > 0 or a finite ({m}, {m}) array (one row per input), got {R!r}")
+    if not np.allclose(R, R.T) or np.linalg.eigvalsh((R + R.T) / 2).min() <= 0:
+        raise ValueError("R must be symmetric positive definite")
     return R
 
 
-def lqr_gain(params=PAPER, Q=None, R=1.0, y_eq=None, equilibrium="warn"):
-    """LQR gain ``K`` for ``Fk = -K (Y - y_eq)``, from the linearisation at ``y_eq``.
+def check_weights(Q, R, size, inputs=1):
+    """``(Q, R)`` checked: ``Q`` a symmetric positive semi-definite ``(size, size)`` matrix,
+    ``R`` a number ``> 0`` or a symmetric positive definite ``(inputs, inputs)`` matrix
+    (returned as a matrix); each error names the argument."""
+    return _check_Q(Q, size), _check_R(R, inputs)
 
-    Minimises ``int (dy' Q dy + R Fk^2) dt`` for the linearised plant
-    ``d(dy)/dt = A dy + B Fk`` (:func:`pendulum.linearize`, input ``Fk`` only),
-    with ``control.lqr(..., method="scipy")`` (no slycot needed).
+
+def lqr_design(A, B, Q, R):
+    """``control.lqr(A, B, Q, R)`` (SciPy's Riccati solver, no slycot) as an :class:`LQRResult`,
+    with a ``ValueError`` if the problem has no stabilising solution."""
+    import control
+
+    try:
+        K, S, E = control.lqr(A, B, Q, R, method="scipy")
+    except (ValueError, np.linalg.LinAlgError) as exc:
+        raise ValueError(f"no stabilising LQR solution for this Q, R and plant: {exc}") from None
+    return LQRResult(np.asarray(K, dtype=float), np.asarray(S, dtype=float), np.asarray(E))
+
+
+def lqr_gain(y_eq=None, params=PAPER, *, Q=None, R=1.0, inputs=("Fk",), equilibrium="warn"):
+    """LQR design about ``y_eq``: ``K, S, E`` as ``control.lqr`` returns them.
+
+    Minimises ``int (dy' Q dy + du' R du) dt`` for the linearised plant
+    ``d(dy)/dt = A dy + B du`` (:func:`pendulum.linearize` with these
+    ``inputs``), with ``control.lqr(..., method="scipy")`` (no slycot needed).
+    The feedback is ``u = -K (y - y_eq)``.
 
     Parameters
     ----------
+    y_eq : array_like, shape (2d,), optional
+        Equilibrium to stabilise; default :func:`pendulum.upright` for
+        ``params.n`` bars (the cart's position does not enter ``A`` or ``B``).
     params : Parameters, optional
         The design model; default the paper's Table 1.
-    Q : None, str or array_like (6, 6), optional
+    Q : None, str or array_like (2d, 2d), optional
         State weight. ``None``: the reading notebook 06 concludes the paper
         used (``"output"``, ``Q = I``); a string: a key of :data:`Q_READINGS`;
         or a symmetric positive semi-definite matrix.
-    R : float, optional
-        Weight of the force, ``> 0``; default 1 (the paper's).
-    y_eq : array_like, shape (6,), optional
-        Equilibrium to stabilise; default :data:`pendulum.UPRIGHT`.
+    R : float or array_like (m, m), optional
+        Weight of the inputs, ``> 0``; default 1 (the paper's).
+    inputs : sequence of str, optional
+        The actuated loads (default the cart force alone, as in the paper).
     equilibrium : {"warn", "raise", "ignore"}, optional
         If ``y_eq`` is not an equilibrium of ``params`` (a spring ``k1 > 0``
         at upright): warn (default), raise ``ValueError`` or accept it; the
@@ -134,7 +176,9 @@ def lqr_gain(params=PAPER, Q=None, R=1.0, y_eq=None, equilibrium="warn"):
 
     Returns
     -------
-    ndarray, shape (1, 6)
+    LQRResult
+        ``(K, S, E)``: the gain ``K`` (shape ``(m, 2d)``), the Riccati
+        solution ``S`` and the closed-loop eigenvalues ``E``.
 
     Raises
     ------
@@ -142,48 +186,50 @@ def lqr_gain(params=PAPER, Q=None, R=1.0, y_eq=None, equilibrium="warn"):
         On a bad ``Q``, ``R`` or ``y_eq``, or if the LQR has no stabilising
         solution.
     """
-    import control
-
-    y = _y_eq(y_eq)
-    R = _check_R(R)
-    A, B = linearize(params, y, equilibrium=equilibrium)
+    y = _y_eq(y_eq, params)
+    A, B = linearize(y, params, inputs=inputs, equilibrium=equilibrium)
+    R = _check_R(R, B.shape[1])
     if Q is None or isinstance(Q, str):
         reading = "output" if Q is None else Q
         check_choice("Q", reading, tuple(sorted(Q_READINGS)))
         Q = _q_from_reading(reading, A, B)
-    Q = _check_Q(Q)
-    try:
-        K, _, _ = control.lqr(A, B, Q, R, method="scipy")
-    except (ValueError, np.linalg.LinAlgError) as exc:
-        raise ValueError(f"no stabilising LQR solution for this Q, R and plant: {exc}") from None
-    return np.asarray(K, dtype=float).reshape(1, 6)
+    return lqr_design(A, B, _check_Q(Q, A.shape[0]), R)
 
 
-def _check_K(K):
-    K = real_array("K", K, "6 real gains (shape (1, 6) or (6,))")
-    if K.size != 6 or not np.all(np.isfinite(K)):
-        raise ValueError(f"K must hold 6 finite gains (shape (1, 6) or (6,)), got shape {K.shape}")
-    return K.reshape(1, 6)
+def _check_K(K, size=None):
+    """``K`` as a ``(1, 2d)`` array; ``size`` (``2d``) if known, else taken from ``K``."""
+    K = real_array("K", K, "real gains (shape (1, 2d) or (2d,))")
+    want = K.size if size is None else size
+    if K.size != want or want % 2 or want < 4 or not np.all(np.isfinite(K)):
+        raise ValueError(f"K must hold {want if size else '2(n+1)'} finite gains (shape (1, 2d) or (2d,)), "
+                         f"got shape {K.shape}")
+    return K.reshape(1, want)
+
+
+def _target(y_eq, size):
+    """``y_eq`` checked, or the upright state for a gain of ``size`` entries."""
+    return check_state("y_eq", upright(size // 2 - 1) if y_eq is None else y_eq, size, batch=False)
 
 
 def closed_loop_matrix(K, params=PAPER, y_eq=None, equilibrium="warn"):
-    """``A - B K`` of the linearised closed loop.
+    """``A - B K`` of the linearised closed loop (input ``Fk``).
 
     Parameters
     ----------
-    K : array_like, shape (1, 6) or (6,)
+    K : array_like, shape (1, 2d) or (2d,)
     params : Parameters, optional
         The plant (which may differ from the model ``K`` was designed for).
-    y_eq : array_like, shape (6,), optional
+    y_eq : array_like, shape (2d,), optional
+        Default :func:`pendulum.upright`.
     equilibrium : {"warn", "raise", "ignore"}, optional
         If ``y_eq`` is not an equilibrium of ``params`` (see :func:`pendulum.linearize`).
 
     Returns
     -------
-    ndarray, shape (6, 6)
+    ndarray, shape (2d, 2d)
     """
-    A, B = linearize(params, _y_eq(y_eq), equilibrium=equilibrium)
-    return A - B @ _check_K(K)
+    A, B = linearize(_y_eq(y_eq, params), params, equilibrium=equilibrium)
+    return A - B @ _check_K(K, A.shape[0])
 
 
 def closed_loop_poles(K, params=PAPER, y_eq=None, equilibrium="warn"):
@@ -191,15 +237,15 @@ def closed_loop_poles(K, params=PAPER, y_eq=None, equilibrium="warn"):
 
     Parameters
     ----------
-    K : array_like, shape (1, 6) or (6,)
+    K : array_like, shape (1, 2d) or (2d,)
     params : Parameters, optional
-    y_eq : array_like, shape (6,), optional
+    y_eq : array_like, shape (2d,), optional
     equilibrium : {"warn", "raise", "ignore"}, optional
         As for :func:`closed_loop_matrix`.
 
     Returns
     -------
-    ndarray of complex, shape (6,)
+    ndarray of complex, shape (2d,)
     """
     p = np.linalg.eigvals(closed_loop_matrix(K, params, y_eq, equilibrium))
     return p[np.lexsort((p.imag, p.real))]
@@ -210,13 +256,14 @@ def feedback_force(K, y, y_eq=None, limit=None):
 
     Parameters
     ----------
-    K : array_like, shape (1, 6) or (6,)
-    y : array_like, shape (6,) or (6, ...)
-        One state, a batch ``(6, N)``, a trajectory ``(6, T)`` or a batch of
-        trajectories ``(6, N, T)``.
-    y_eq : array_like, shape (6,), optional
-        Default :data:`pendulum.UPRIGHT`. Angles are not wrapped: as in the
-        paper, ``gamma = 3 pi`` is two turns away from ``pi``, not upright.
+    K : array_like, shape (1, 2d) or (2d,)
+    y : array_like, shape (2d,) or (2d, ...)
+        One state, a batch ``(2d, N)``, a trajectory ``(2d, T)`` or a batch of
+        trajectories ``(2d, N, T)``.
+    y_eq : array_like, shape (2d,), optional
+        Default :func:`pendulum.upright` (the cart at the origin; the paper's
+        target is ``pendulum.upright(2, x=1.0)``). Angles are not wrapped: as
+        in the paper, ``gamma = 3 pi`` is two turns away from ``pi``, not upright.
     limit : float, optional
         Actuator saturation [N], ``> 0``; default none.
 
@@ -225,11 +272,12 @@ def feedback_force(K, y, y_eq=None, limit=None):
     float or ndarray of shape ``y.shape[1:]``
     """
     k = _check_K(K)[0]
-    yq = _y_eq(y_eq)
+    size = k.size
+    yq = _target(y_eq, size)
     y = np.asarray(y, dtype=float)
-    if y.shape[:1] != (6,):
-        raise ValueError(f"y must have shape (6,) or (6, ...), got {y.shape}")
-    e = y - yq.reshape((6,) + (1,) * (y.ndim - 1))
+    if y.shape[:1] != (size,):
+        raise ValueError(f"y must have shape ({size},) or ({size}, ...), got {y.shape}")
+    e = y - yq.reshape((size,) + (1,) * (y.ndim - 1))
     u = -np.tensordot(k, e, axes=(0, 0))
     if limit is not None:
         limit = check_finite_number("limit", limit, low=0, strict=True)
@@ -240,14 +288,15 @@ def feedback_force(K, y, y_eq=None, limit=None):
 def feedback_loads(K, y_eq=None, limit=None):
     """:class:`~pendulum.Loads` with ``Fk = -K (Y - y_eq)`` (clipped at ``limit``).
 
-    Works for one state and for a batch ``(6, N)`` (:func:`pendulum.simulate`
+    Works for one state and for a batch ``(2d, N)`` (:func:`pendulum.simulate`
     with a batch ``y0``).
 
     Parameters
     ----------
-    K : array_like, shape (1, 6) or (6,)
-    y_eq : array_like, shape (6,), optional
-        Default :data:`pendulum.UPRIGHT` (the paper's ``Xd``).
+    K : array_like, shape (1, 2d) or (2d,)
+    y_eq : array_like, shape (2d,), optional
+        Default :func:`pendulum.upright` (the cart at the origin; the paper's
+        ``Xd`` is ``pendulum.upright(2, x=1.0)``).
     limit : float, optional
         Actuator saturation [N], ``> 0``; default none.
 
@@ -256,7 +305,7 @@ def feedback_loads(K, y_eq=None, limit=None):
     Loads
     """
     k = _check_K(K)[0].copy()
-    yq = _y_eq(y_eq).copy()
+    yq = _target(y_eq, k.size).copy()
     if limit is not None:
         limit = check_finite_number("limit", limit, low=0, strict=True)
     col = yq[:, None]

@@ -678,21 +678,17 @@ class SwingUp:
         return self._design(Q, R)[:2]
 
     def _design(self, Q, R):
-        import control
         from scipy.integrate import solve_ivp
 
-        from pendulum.linearization import linearize
-        from pendulum.analysis.lqr import _check_Q, _check_R
+        from pendulum.analysis.lqr import check_weights, lqr_gain
 
-        Q = _check_Q(TRACKING_Q if Q is None else Q)
-        R = _check_R(R)
+        Q, R = check_weights(TRACKING_Q if Q is None else Q, R, 6)
         key = (Q.tobytes(), R.tobytes())
         if key in self._controllers:
             return self._controllers[key]
         # The terminal condition: the upright LQR about y_final, designed as in
-        # notebook 06 (control.lqr of the upright linearisation) with the same weights.
-        A_up, B_up = linearize(self.params, self.y_final)
-        K_up, S_up, _ = control.lqr(A_up, B_up, Q, R, method="scipy")
+        # notebook 06 (pendulum.lqr_gain) with the same weights.
+        K_up, S_up, _ = lqr_gain(self.y_final, self.params, Q=Q, R=R)
         Rinv = 1.0 / R[0, 0]
         T = self.duration
         node = _NodeJacobians(self.params)
