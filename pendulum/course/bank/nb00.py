@@ -31,7 +31,7 @@ _M1_00 = 5.0  # [N m], the motor torque of exercise 00.1
 # Bar 1 receives -M1 (eq. 20) and swings clockwise, towards -x; horizontal momentum stays zero
 # (no horizontal external force), so the cart goes the other way. By running: the accelerations
 # at the first instant, hanging at rest with M1 = 5 N m.
-xdd, g1dd, g2dd = pd.rhs(0.0, np.array(pd.HANGING), pd.PAPER, pd.Loads(M1=5.0))[3:]
+xdd, g1dd, g2dd = pd.rhs(0.0, pd.hanging(), pd.PAPER, pd.Loads(M1=5.0))[3:]
 assert g1dd < 0  # bar 1 starts clockwise
 answer_00_1 = "+x" if xdd > 0 else "-x"
 """)
@@ -41,7 +41,7 @@ def _cart_under_motor_one():
 
     # The package's equations of motion at the first instant; tests/test_exercises.py holds the
     # direction against the hand mass matrix and the momentum balance sum m_i a_x,i = 0.
-    xdd = pd.rhs(0.0, np.array(pd.HANGING, dtype=float), pd.PAPER, pd.Loads(M1=_M1_00))[3]
+    xdd = pd.rhs(0.0, pd.hanging(), pd.PAPER, pd.Loads(M1=_M1_00))[3]
     return "stays" if abs(xdd) < 1e-12 else ("+x" if xdd > 0 else "-x")
 
 

@@ -62,7 +62,7 @@ def _energy_dissipated():
 
     # Conservation law: total horizontal momentum stays zero, so the motion ends
     # hanging at rest; everything in between went into the dampers.
-    return float(pd.energy(np.array(_Y03_2), pd.PAPER) - pd.energy(np.array(pd.HANGING), pd.PAPER))
+    return float(pd.energy(np.array(_Y03_2), pd.PAPER) - pd.energy(pd.hanging(), pd.PAPER))
 
 
 # 03, continued -- notebook 03's exercises at its end (issue 8)

@@ -16,7 +16,7 @@ from pendulum.course.bank._common import paper as _paper
 def _upright_ab():
     import pendulum as pd
 
-    return pd.linearize(pd.PAPER, pd.UPRIGHT)
+    return pd.linearize(pd.upright(), pd.PAPER)
 
 
 def _paper_k():
@@ -33,7 +33,7 @@ def _paper_k():
                        "real pair +-lambda, one of them unstable; the free cart adds a double zero."),
           solution="""
 # Each bar can fall: one real pair +-lambda per bar; the free cart adds a double zero.
-A_up, _ = pd.linearize(pd.PAPER, pd.UPRIGHT)
+A_up, _ = pd.linearize(pd.upright(), pd.PAPER)
 answer_06_1 = int(np.sum(np.linalg.eigvals(A_up).real > 1e-9))
 """)
 def _unstable_upright():

@@ -26,7 +26,7 @@ from pendulum.course.bank._common import paper as _paper
           solution="""
 # Work = change of potential energy (no dampers, at rest at both ends).
 answer_08_1 = p.m1 * p.g * p.l1 + p.m2 * p.g * (2 * p.l1 + p.l2)
-assert np.isclose(answer_08_1, pd.energy(plan.y_final, p) - pd.energy(np.array(pd.HANGING), p))
+assert np.isclose(answer_08_1, pd.energy(plan.y_final, p) - pd.energy(pd.hanging(), p))
 """)
 def _swing_up_work():
     """The work Fk does from hanging at rest to upright at rest [J]."""
@@ -38,7 +38,7 @@ def _swing_up_work():
 def _fastest_upright_rate():
     import pendulum as pd
 
-    A, _ = pd.linearize(pd.PAPER, pd.UPRIGHT)
+    A, _ = pd.linearize(pd.upright(), pd.PAPER)
     return float(np.linalg.eigvals(A).real.max())
 
 
@@ -51,7 +51,7 @@ def _fastest_upright_rate():
                       "t = ln(1e8) / lambda, about 2.1 s.",
           solution="""
 # exp(lambda t) = 0.1 / 1e-9 with lambda the largest eigenvalue of the upright linearisation.
-A_up, _ = pd.linearize(p, plan.y_final)
+A_up, _ = pd.linearize(plan.y_final, p)
 answer_08_2 = np.log(0.1 / 1e-9) / np.linalg.eigvals(A_up).real.max()
 """)
 def _time_to_grow():
