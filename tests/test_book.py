@@ -8,7 +8,9 @@ import nbformat
 import pytest
 
 from pendulum.course import book
-from pendulum.course import cli as course
+from pendulum.course.copies import insert_solutions
+from pendulum.course.lint import new_exercise
+from pendulum.course.series import series
 from pendulum.course.book import extension
 from pendulum.symbolic.errata import ERRATA
 
@@ -44,10 +46,10 @@ def _series(folder):
     """Three notebooks with stored outputs: an exercise, an animation and a slider, math in a heading."""
     folder.mkdir(parents=True)
     cells = [v4.new_markdown_cell("# The system: Table 1 and Figure 1\n\nThree bodies, three coordinates.")]
-    cells += course.new_exercise("00.1", "**Exercise 00.1.** Which way does the cart start to move?")
+    cells += new_exercise("00.1", "**Exercise 00.1.** Which way does the cart start to move?")
     cells[-1].outputs = [v4.new_output("stream", name="stdout", text="[00.1] no answer yet: ...\n")]
     # An instructor copy: the book must fold its solution cell.
-    nb0, _ = course.insert_solutions(_notebook(cells), "00-the-system.ipynb")
+    nb0, _ = insert_solutions(_notebook(cells), "00-the-system.ipynb")
     widget = {"application/vnd.jupyter.widget-view+json": {"model_id": "0", "version_major": 2,
                                                            "version_minor": 0}, "text/plain": "VBox()"}
     nb1 = _notebook([
@@ -193,7 +195,7 @@ def test_summary_keeps_whole_sentences_that_end():
 
 
 def test_summaries_of_the_series_are_whole_sentences_of_the_notebook():
-    for path in course.series(ROOT / "notebooks"):
+    for path in series(ROOT / "notebooks"):
         nb = nbformat.read(str(path), as_version=4)
         text = book.summary(nb)
         assert text and re.search(r"[.!?][\"')\u201d]*$", text), (path.name, text)
@@ -205,7 +207,7 @@ def test_summaries_of_the_series_are_whole_sentences_of_the_notebook():
 def test_every_slider_has_its_static_figure_above_it():
     # The note on the book's pages says so.
     sliders = 0
-    for path in course.series(ROOT / "notebooks"):
+    for path in series(ROOT / "notebooks"):
         nb = nbformat.read(str(path), as_version=4)
         for k, cell in enumerate(nb.cells):
             outputs = cell.get("outputs", [])

@@ -4,7 +4,10 @@ lint finds broken exercise cells (the book: test_book.py)."""
 import nbformat
 import pytest
 
-from pendulum.course import cli as course
+from pendulum.course.cli import main
+from pendulum.course.copies import insert_solutions, make_instructor, make_student, strip_solutions
+from pendulum.course.lint import exercise_cells, lint, new_exercise
+from pendulum.course.series import CourseError
 from pendulum.course import exercises
 
 v4 = nbformat.v4
@@ -23,7 +26,7 @@ def _exercise_notebook(check_output=None):
     """Notebook 00 with exercise 00.1 (a real registered id) in the student convention."""
     cells = [v4.new_markdown_cell("# The system: Table 1 and Figure 1\n\nThree bodies, three coordinates."),
              v4.new_code_cell("import numpy as np\n\nimport pendulum as pd")]
-    cells += course.new_exercise("00.1", "**Exercise 00.1.** Which way does the cart start to move?")
+    cells += new_exercise("00.1", "**Exercise 00.1.** Which way does the cart start to move?")
     if check_output is not None:
         cells[-1].outputs = [v4.new_output("stream", name="stdout", text=check_output)]
         cells[-1].execution_count = 1
@@ -34,7 +37,7 @@ def _exercise_notebook(check_output=None):
 
 def test_insert_and_strip_solutions():
     nb = _exercise_notebook(NO_ANSWER)
-    copy, inserted = course.insert_solutions(nb, "00-the-system.ipynb")
+    copy, inserted = insert_solutions(nb, "00-the-system.ipynb")
     assert inserted == 1 and len(copy.cells) == len(nb.cells) + 1 and len(nb.cells) == 5, "the original is left alone"
     answer, solution, check = copy.cells[3:6]
     assert "answer" in answer.metadata.tags and solution.metadata.tags == ["solution"]
@@ -45,13 +48,13 @@ def test_insert_and_strip_solutions():
     assert solution.metadata.nbgrader["solution"] is True and solution.metadata.nbgrader["grade"] is False
     assert solution.outputs == []
     assert [o.text for o in check.outputs] == ["[00.1] correct.\n"]
-    stripped, removed = course.strip_solutions(copy)
+    stripped, removed = strip_solutions(copy)
     assert removed == 1 and [c.source for c in stripped.cells] == [c.source for c in nb.cells]
     # A notebook outside the convention is refused, with the lint's reasons.
     broken = _exercise_notebook(NO_ANSWER)
     del broken.cells[3]  # the answer cell
-    with pytest.raises(course.CourseError, match="no cell tagged 'answer'"):
-        course.insert_solutions(broken, "00-the-system.ipynb")
+    with pytest.raises(CourseError, match="no cell tagged 'answer'"):
+        insert_solutions(broken, "00-the-system.ipynb")
 
 
 def test_student_and_instructor_copies_execute(tmp_path):
@@ -59,8 +62,8 @@ def test_student_and_instructor_copies_execute(tmp_path):
     src.mkdir()
     nbformat.write(_exercise_notebook(), str(src / "00-the-system.ipynb"))
     (src / "sanitize.cfg").write_text("[x]\nregex: a\nreplace: b\n")
-    student = course.make_student(src, tmp_path / "student", execute=True, timeout=120, log=None)
-    instructor = course.make_instructor(src, tmp_path / "instructor", execute=True, timeout=120, log=None)
+    student = make_student(src, tmp_path / "student", execute=True, timeout=120, log=None)
+    instructor = make_instructor(src, tmp_path / "instructor", execute=True, timeout=120, log=None)
     assert student == [tmp_path / "student" / "00-the-system.ipynb"]
     assert (tmp_path / "instructor" / "sanitize.cfg").exists(), "support files travel with the notebooks"
     for path, instructor_copy, start in ((student[0], False, "[00.1] no answer yet"),
@@ -69,10 +72,10 @@ def test_student_and_instructor_copies_execute(tmp_path):
         text = "".join(o.get("text", "") for o in nb.cells[-1].outputs)
         assert text.startswith(start) and text.count("\n") == 1, text  # the verdict, once
         assert [o.output_type for o in nb.cells[-1].outputs] == ["stream"], "no Out[...]"
-        report = course.lint([path], instructor=instructor_copy, complete=False)
+        report = lint([path], instructor=instructor_copy, complete=False)
         assert report.ids == ["00.1"] and report.problems == []
     # The old command name writes the student copy.
-    assert course.main(["handout", "--source", str(src), "--out", str(tmp_path / "handout")]) == 0
+    assert main(["handout", "--source", str(src), "--out", str(tmp_path / "handout")]) == 0
     assert (tmp_path / "handout" / "00-the-system.ipynb").exists()
 
 
@@ -82,32 +85,32 @@ def test_a_copy_that_does_not_run_is_reported(tmp_path):
     nb = _exercise_notebook()
     nb.cells.append(v4.new_code_cell("assert answer_00_1 is not None"))  # breaks the convention
     nbformat.write(nb, str(src / "00-the-system.ipynb"))
-    with pytest.raises(course.CourseError, match="the student copy does not run"):
-        course.make_student(src, tmp_path / "out", execute=True, timeout=120, log=None)
+    with pytest.raises(CourseError, match="the student copy does not run"):
+        make_student(src, tmp_path / "out", execute=True, timeout=120, log=None)
 
 
 def test_command_line(tmp_path, capsys):
     (tmp_path / "notebooks").mkdir()
-    instructor, _ = course.insert_solutions(_exercise_notebook(NO_ANSWER), "00-the-system.ipynb")
+    instructor, _ = insert_solutions(_exercise_notebook(NO_ANSWER), "00-the-system.ipynb")
     nbformat.write(instructor, str(tmp_path / "notebooks" / "00-the-system.ipynb"))
     # The book itself is tested in test_book.py; here only that the command builds it.
-    status = course.main(["site", "--source", str(tmp_path / "notebooks"), "--out", str(tmp_path / "s")])
+    status = main(["site", "--source", str(tmp_path / "notebooks"), "--out", str(tmp_path / "s")])
     assert status == 0 and (tmp_path / "s" / "index.html").exists()
-    assert course.main(["handout", "--source", str(tmp_path / "missing")]) == 1
+    assert main(["handout", "--source", str(tmp_path / "missing")]) == 1
     assert "error: source must be a folder" in capsys.readouterr().err
-    assert course.main(["lint", "--instructor", str(tmp_path / "notebooks" / "00-the-system.ipynb")]) == 0
+    assert main(["lint", "--instructor", str(tmp_path / "notebooks" / "00-the-system.ipynb")]) == 0
     assert "1 exercise(s) in 1 notebook(s), 0 problem(s)" in capsys.readouterr().out
 
 
 # --------------------------------------------------------------------------- lint
 
 def test_lint_accepts_the_convention():
-    report = course.exercise_cells(_exercise_notebook(NO_ANSWER), "00-the-system.ipynb")
+    report = exercise_cells(_exercise_notebook(NO_ANSWER), "00-the-system.ipynb")
     assert report.ids == ["00.1"] and report.problems == []
 
 
 def _problems(nb, name="00-the-system.ipynb", **kw):
-    return " | ".join(course.exercise_cells(nb, name, **kw).problems)
+    return " | ".join(exercise_cells(nb, name, **kw).problems)
 
 
 def test_lint_finds_broken_exercises():
@@ -149,7 +152,7 @@ def test_lint_finds_broken_exercises():
     assert "must follow its markdown question" in _problems(order)
 
     # The instructor copy: the solution must be the registry's, between answer and check.
-    instructor, _ = course.insert_solutions(nb, "00-the-system.ipynb")
+    instructor, _ = insert_solutions(nb, "00-the-system.ipynb")
     assert _problems(instructor, instructor=True, require_outputs=False) == ""
     instructor.cells[4].source = 'answer_00_1 = "+x"'
     assert "is not the registry's solution" in _problems(instructor, instructor=True, require_outputs=False)
@@ -158,13 +161,13 @@ def test_lint_finds_broken_exercises():
 def test_lint_finds_an_id_checked_in_two_notebooks(tmp_path):
     for name in ("00-a.ipynb", "00-b.ipynb"):
         nbformat.write(_exercise_notebook(NO_ANSWER), str(tmp_path / name))
-    report = course.lint(sorted(tmp_path.glob("*.ipynb")), complete=False)
+    report = lint(sorted(tmp_path.glob("*.ipynb")), complete=False)
     assert any("also checked in 00-a.ipynb" in p for p in report.problems)
 
 
 def test_new_exercise_validates():
     with pytest.raises(ValueError, match="registered"):
-        course.new_exercise("42.1", "**Exercise 42.1.** ?")
+        new_exercise("42.1", "**Exercise 42.1.** ?")
     with pytest.raises(ValueError, match="must name the exercise"):
-        course.new_exercise("00.1", "What?")
+        new_exercise("00.1", "What?")
 

@@ -2,7 +2,6 @@
 the registered expected values agree with independent sources."""
 import math
 import re
-from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -90,9 +89,8 @@ def test_registered_values_against_independent_sources():
     assert abs(p.ma * xdd + p.m1 * (xdd + p.l1 / 2 * g1dd) + p.m2 * (xdd + p.l1 * g1dd + p.l2 / 2 * g2dd)) < 1e-12
     assert g1dd < 0 < xdd and ex.expected("00.1") == "+x"
     # 00.2: the one-bar model's mass matrix entry of gamma1 is the bar's inertia about its end.
-    one = pd.numerical_model(1)
-    one_bar = SimpleNamespace(as_tuple=lambda: (p.g, p.ma, p.m1, p.l1, 0.0, 0.0))  # mechanism.params order
-    M1 = one.mass_matrix(np.array([0.0, 0.3]), one_bar)
+    one_bar = pd.Parameters(p.g, p.ma, m=(p.m1,), l=(p.l1,))
+    M1 = pd.mass_matrix(np.array([0.0, 0.3]), one_bar)
     assert ex.expected("00.2") == pytest.approx(M1[1, 1], rel=1e-12)
     # 01.1: E = A + l1 (sin g1, -cos g1) + l2 (sin g2, -cos g2) (mechanism.py's conventions).
     x, g1, g2 = nb01._Q01
@@ -154,7 +152,7 @@ def test_energy_dissipated_by_simulation():
 def test_paper_gain_by_simulation():
     # 06.2 by the nonlinear model: the paper's Fk = -K (y - Xd) brings a
     # perturbed upright state back (the slowest pole, about -0.33 1/s, sets 40 s).
-    Xd = np.array(pd.UPRIGHT)
+    Xd = pd.upright(2, x=1.0)     # the paper's target
     # eq. (24) as printed: K = [1 320.59 -347.43 4.05 6.75 -54.07].
     K = np.array([1.0, 320.59, -347.43, 4.05, 6.75, -54.07])
     loads = pd.Loads(Fk=lambda t, y: -K @ (y - Xd))
@@ -168,7 +166,7 @@ def test_cart_offset_under_a_push():
     # -K_x (x - 1) = -Fd: x - 1 = Fd / K_x with eq. (24)'s K_x = 1 (the paper's print).
     assert ex.expected("06.3") == pytest.approx(1.0 / 1.0, rel=1e-9)
     # The nonlinear closed loop pushed by Fd = 1 N settles there (slowest pole about -0.33 1/s: 60 s).
-    Xd = np.array(pd.UPRIGHT)
+    Xd = pd.upright(2, x=1.0)     # the paper's target
     K = np.array([1.0, 320.59, -347.43, 4.05, 6.75, -54.07])  # eq. (24) as printed
     sol = pd.simulate(Xd, (0, 60), pd.PAPER, pd.Loads(Fk=lambda t, y: 1.0 - K @ (y - Xd)))
     assert sol.y[0, -1] - Xd[0] == pytest.approx(ex.expected("06.3"), rel=1e-5)
@@ -231,7 +229,7 @@ def test_array_reports_the_worst_entry(capsys):
 
 def test_unordered_array_accepts_any_order(capsys):
     # The closed-loop poles with eq. (24)'s gain: their order does not matter.
-    A, B = pd.linearize(pd.PAPER, pd.UPRIGHT)
+    A, B = pd.linearize(pd.upright(), pd.PAPER)
     K = np.array([[1.0, 320.59, -347.43, 4.05, 6.75, -54.07]])
     poles = np.linalg.eigvals(A - B @ K)
     try:

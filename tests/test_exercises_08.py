@@ -24,7 +24,7 @@ def test_08_1_work_is_the_energy_gained():
 def test_08_2_growth_time_against_the_linearised_model():
     # Simulate the upright linearisation itself (matrix exponential) from a 1e-9 rad error along the
     # fastest mode: the error reaches 0.1 rad at the expected time.
-    A, _ = pd.linearize(P, pd.UPRIGHT)
+    A, _ = pd.linearize(pd.upright(), P)
     lam, V = np.linalg.eig(A)
     k = np.argmax(lam.real)
     v = np.real(V[:, k])

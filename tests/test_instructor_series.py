@@ -12,16 +12,18 @@ import subprocess
 import sys
 from pathlib import Path
 
-from pendulum.course import cli as course
+from pendulum.course.copies import make_instructor, make_student
+from pendulum.course.lint import lint
+from pendulum.course.series import series
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
 def test_instructor_copy_of_the_series_passes_strict_nbval(tmp_path):
     out = tmp_path / "instructor"
-    written = course.make_instructor(ROOT / "notebooks", out, log=None)
-    assert [p.name for p in written] == [p.name for p in course.series(ROOT / "notebooks")]
-    report = course.lint(written, instructor=True)
+    written = make_instructor(ROOT / "notebooks", out, log=None)
+    assert [p.name for p in written] == [p.name for p in series(ROOT / "notebooks")]
+    report = lint(written, instructor=True)
     assert report.problems == [] and len(report.exercises) >= 2 * len(written)
     # Strict: no --nbval-lax, the same sanitizers as the series.
     result = subprocess.run(
@@ -35,7 +37,7 @@ def test_instructor_copy_of_the_series_passes_strict_nbval(tmp_path):
 def test_student_copy_of_the_series_is_the_committed_notebooks(tmp_path):
     # `python -m pendulum.course student` without --execute: the committed notebooks, which the
     # suite's nbval run over notebooks/ checks (their checks say "no answer yet").
-    written = course.make_student(ROOT / "notebooks", tmp_path / "student", log=None)
-    assert [p.read_bytes() for p in written] == [p.read_bytes() for p in course.series(ROOT / "notebooks")]
-    report = course.lint(written)
+    written = make_student(ROOT / "notebooks", tmp_path / "student", log=None)
+    assert [p.read_bytes() for p in written] == [p.read_bytes() for p in series(ROOT / "notebooks")]
+    report = lint(written)
     assert report.problems == [] and all(e.output.startswith(f"[{e.id}] no answer yet") for e in report.exercises)

@@ -6,21 +6,23 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from pendulum.course import cli as course
+from pendulum.course.copies import insert_solutions, strip_solutions
+from pendulum.course.lint import BEGIN_SOLUTION, exercise_cells, lint, new_exercise, referenced_ids
+from pendulum.course.series import series
 from pendulum.course import exercises
 
 NOTEBOOKS = Path(__file__).resolve().parents[1] / "notebooks"
 
 
 def _series(folder):
-    return course.series(folder) if Path(folder).is_dir() else []
+    return series(folder) if Path(folder).is_dir() else []
 
 
 def check_series_exercises(folder, complete=True):
     """Assert that the exercises of the student series in ``folder`` are sound
     (``complete``: every registered exercise of each notebook is in it)."""
     paths = _series(folder)
-    report = course.lint(paths, complete=complete)
+    report = lint(paths, complete=complete)
     assert report.problems == [], "\n".join(report.problems)
     # A plain-text scan, independent of the lint's cell parsing: every id a
     # notebook mentions (check("NN.K"...) or answer_NN_K) must be an exercise
@@ -29,11 +31,11 @@ def check_series_exercises(folder, complete=True):
     mentioned = set()
     for path in paths:
         nb = nbformat.read(str(path), as_version=4)
-        mentioned |= course.referenced_ids(nb)
+        mentioned |= referenced_ids(nb)
         # Nothing committed holds or prints a solution.
         for cell in nb.cells:
             assert "solution" not in cell.metadata.get("tags", []), (path.name, cell.source[:80])
-            assert course.BEGIN_SOLUTION not in cell.source, (path.name, cell.source[:80])
+            assert BEGIN_SOLUTION not in cell.source, (path.name, cell.source[:80])
     assert sorted(report.ids) == sorted(mentioned)
     assert set(report.ids) <= set(exercises.REGISTRY)
     for found in report.exercises:
@@ -53,14 +55,14 @@ def test_instructor_copy_of_the_series_follows_its_convention():
     # Built in memory from the committed notebooks, as `python -m pendulum.course instructor` does.
     for path in _series(NOTEBOOKS):
         nb = nbformat.read(str(path), as_version=4)
-        copy, inserted = course.insert_solutions(nb, path.name)
-        report = course.exercise_cells(copy, path.name, instructor=True, complete=True)
+        copy, inserted = insert_solutions(nb, path.name)
+        report = exercise_cells(copy, path.name, instructor=True, complete=True)
         assert report.problems == [], "\n".join(report.problems)
         assert inserted == len(report.exercises) == len(copy.cells) - len(nb.cells)
         for found in report.exercises:
             assert found.answer + 1 == found.solution == found.check - 1
             assert found.output == exercises.verdict_text(found.id, "correct") + "\n"
-        stripped, removed = course.strip_solutions(copy)
+        stripped, removed = strip_solutions(copy)
         assert removed == inserted and [c.source for c in stripped.cells] == [c.source for c in nb.cells]
 
 
@@ -70,7 +72,7 @@ GIVEAWAYS = {
     "04.1": ("04-all-parameters.ipynb", "## 1. The cart runs away"),
     "05.2": ("05-inverse-dynamics.ipynb", "ff = {g2: tr.FeedForward(traj[g2], P)"),    # plots Fk(t)
     "05.4": ("05-inverse-dynamics.ipynb", "### Which point runs on the circle?"),       # bar 2 above B
-    "06.1": ("06-lqr.ipynb", "p = pd.PAPER\nXd = np.array(pd.UPRIGHT)"),               # prints the eigenvalues
+    "06.1": ("06-lqr.ipynb", "p = pd.PAPER\nXd = lqr.PAPER_XD"),                      # prints the eigenvalues
     "06.2": ("06-lqr.ipynb", "flip_angles = np.diag("),                                # prints the poles
 }
 
@@ -79,7 +81,7 @@ GIVEAWAYS = {
 def test_questions_come_before_what_answers_them(id_):
     name, start = GIVEAWAYS[id_]
     nb = nbformat.read(str(NOTEBOOKS / name), as_version=4)
-    report = course.exercise_cells(nb, name)
+    report = exercise_cells(nb, name)
     (found,) = [e for e in report.exercises if e.id == id_]
     giveaway = [i for i, c in enumerate(nb.cells) if c.source.startswith(start)]
     assert len(giveaway) == 1, (name, start)
@@ -102,7 +104,7 @@ def _write(folder, cells):
 
 def test_the_series_check_can_fail(tmp_path):
     empty = "[03.1] no answer yet: set answer_03_1 to a number [J] ...\n"
-    _write(tmp_path / "ok", _stored(course.new_exercise("03.1", "**Exercise 03.1.** Energy?"), empty))
+    _write(tmp_path / "ok", _stored(new_exercise("03.1", "**Exercise 03.1.** Energy?"), empty))
     assert check_series_exercises(tmp_path / "ok", complete=False).ids == ["03.1"]
 
     # An exercise written outside the convention (no check() call the lint
@@ -114,13 +116,13 @@ def test_the_series_check_can_fail(tmp_path):
         check_series_exercises(tmp_path / "loose", complete=False)
 
     # A stored "correct" in a student notebook gives the answer away.
-    _write(tmp_path / "answered", _stored(course.new_exercise("03.1", "**Exercise 03.1.** Energy?"),
+    _write(tmp_path / "answered", _stored(new_exercise("03.1", "**Exercise 03.1.** Energy?"),
                                           "[03.1] correct.\n"))
     with pytest.raises(AssertionError, match="must be its verdict"):
         check_series_exercises(tmp_path / "answered", complete=False)
 
     # The old convention: a hidden solution cell between the answer and the check.
-    cells = _stored(course.new_exercise("03.1", "**Exercise 03.1.** Energy?"), empty)
+    cells = _stored(new_exercise("03.1", "**Exercise 03.1.** Energy?"), empty)
     cells.insert(2, nbformat.v4.new_code_cell("answer_03_1 = -9.98", metadata={"tags": ["solution"]}))
     _write(tmp_path / "solved", cells)
     with pytest.raises(AssertionError, match="holds a solution cell"):

@@ -1,0 +1,223 @@
+"""The student and instructor copies of the notebook series.
+
+*Student copy.* The committed notebooks, copied (``--execute`` runs them again
+in a fresh kernel): each exercise is a question, an ``answer`` cell
+(``answer_NN_K = None``) and, right after it, the check cell, whose stored
+output says "no answer yet". No solution is in them.
+
+*Instructor copy.* The same notebooks with, between each answer cell and its
+check, a cell tagged ``solution`` holding the exercise's solution from
+:mod:`pendulum.course.bank` inside nbgrader's ``### BEGIN SOLUTION`` /
+``### END SOLUTION`` markers (and nbgrader's cell metadata), so a lecturer's
+nbgrader can strip it again. It is built from the stored outputs: the solution
+cells print nothing and have no outputs, and each check cell's stored output is
+the "correct" verdict; strict nbval on that copy (``tests/test_instructor_series.py``)
+proves in one pass that every solution passes its check and changes nothing else.
+``--execute`` runs the copy instead, so that its outputs are the kernel's own.
+"""
+from __future__ import annotations
+
+import copy
+import shutil
+import time
+from pathlib import Path
+
+from pendulum.course.lint import BEGIN_SOLUTION, END_SOLUTION, exercise_cells
+from pendulum.course.series import DEFAULT_SOURCE, SERIES_GLOB, CourseError, execute_notebook, series
+from pendulum.course.series import cell_tags as _tags
+from pendulum.course.series import read_notebook as _read
+
+__all__ = ["strip_solutions", "insert_solutions", "solution_cell", "make_student", "make_instructor",
+           "make_handout", "DEFAULT_STUDENT", "DEFAULT_INSTRUCTOR", "BEGIN_SOLUTION", "END_SOLUTION"]
+
+DEFAULT_STUDENT = Path("build/student")
+DEFAULT_INSTRUCTOR = Path("build/instructor")
+DEFAULT_HANDOUT = DEFAULT_STUDENT  # the student copy's old name
+
+
+
+def strip_solutions(nb):
+    """A copy of ``nb`` without its cells tagged ``solution``.
+
+    Returns
+    -------
+    (NotebookNode, int)
+        The copy and how many cells were removed.
+    """
+    out = copy.deepcopy(nb)
+    kept = [cell for cell in out.cells if "solution" not in _tags(cell)]
+    removed = len(out.cells) - len(kept)
+    out.cells = kept
+    return out, removed
+
+
+def solution_cell(id):
+    """The instructor copy's solution cell of exercise ``id``: its code from the registry
+    between nbgrader's markers, tagged ``solution``, with nbgrader's cell metadata and no outputs.
+
+    Raises
+    ------
+    ValueError
+        If ``id`` is not registered or has no solution.
+    """
+    import nbformat
+
+    from pendulum.course import exercises as ex_mod
+
+    item = ex_mod._get(id)
+    if not item.solution:
+        raise ValueError(f"exercise {id} has no solution= in pendulum/course/bank/nb{item.notebook}.py")
+    grade_id = "solution_" + id.replace(".", "_")
+    metadata = {"tags": ["solution"],
+                "nbgrader": {"grade": False, "grade_id": grade_id, "locked": False, "schema_version": 3,
+                             "solution": True, "task": False}}
+    return nbformat.v4.new_code_cell(f"{BEGIN_SOLUTION}\n{item.solution}\n{END_SOLUTION}", metadata=metadata)
+
+
+def _verdict_output(id, status):
+    import nbformat
+
+    from pendulum.course.exercises import verdict_text
+
+    return nbformat.v4.new_output("stream", name="stdout", text=verdict_text(id, status) + "\n")
+
+
+def insert_solutions(nb, name):
+    """The instructor copy of one student notebook: a solution cell after each answer cell,
+    each check cell's stored output the "correct" verdict.
+
+    Parameters
+    ----------
+    nb : NotebookNode
+        A student notebook that passes the lint (its stored outputs are kept).
+    name : str
+        Its file name (for the lint and the messages).
+
+    Returns
+    -------
+    (NotebookNode, int)
+        The copy and how many solution cells were inserted.
+
+    Raises
+    ------
+    CourseError
+        If ``nb`` does not follow the student convention.
+    """
+    report = exercise_cells(nb, name, require_outputs=False)
+    if report.problems:
+        raise CourseError(f"{name}: not a student notebook of the convention:\n" + "\n".join(report.problems))
+    out = copy.deepcopy(nb)
+    for found in sorted(report.exercises, key=lambda e: e.answer, reverse=True):
+        out.cells[found.check].outputs = [_verdict_output(found.id, "correct")]
+        out.cells.insert(found.answer + 1, solution_cell(found.id))
+    return out, len(report.exercises)
+
+
+def _copy_support_files(source, out):
+    """Copy what the notebooks may read next to themselves (data, images,
+    sanitize.cfg), leaving out notebooks and hidden or cache folders."""
+    for item in Path(source).iterdir():
+        if item.name.startswith(".") or item.name == "__pycache__" or item.suffix == ".ipynb":
+            continue
+        target = Path(out) / item.name
+        if item.is_dir():
+            shutil.copytree(item, target, dirs_exist_ok=True,
+                            ignore=shutil.ignore_patterns(".*", "__pycache__"))
+        else:
+            shutil.copy2(item, target)
+
+
+def _build_copy(source, out, transform, *, what, change, execute, timeout, kernel_name, log):
+    """Write ``transform(notebook, name) -> (notebook, count)`` of every notebook of the series
+    to ``out``, then (``execute``) run each there in a fresh kernel; ``count`` solution cells
+    were ``change`` (for the log)."""
+    import nbformat
+
+    paths = series(source)
+    if not paths:
+        raise ValueError(f"no {SERIES_GLOB} notebooks in {str(source)!r}")
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    _copy_support_files(source, out)
+    # Write every notebook before executing any: a notebook may look at its
+    # siblings (02 checks that the notebooks its errata rows name exist).
+    copies = []
+    for path in paths:
+        nb, count = transform(_read(path), path.name)
+        target = out / path.name
+        nbformat.write(nb, str(target))
+        copies.append((target, nb, count))
+    for target, nb, count in copies:
+        start = time.perf_counter()
+        if execute:
+            try:
+                execute_notebook(nb, out, timeout=timeout, kernel_name=kernel_name)
+            except CourseError as exc:
+                raise CourseError(f"{target.name}: the {what} copy does not run:\n{exc}") from None
+            nbformat.write(nb, str(target))
+        if log:
+            log(f"{target}: {what} copy, {count} solution cell(s) {change}"
+                + (f", executed in {time.perf_counter() - start:.1f} s" if execute else ""))
+    return [target for target, _, _ in copies]
+
+
+def make_student(source=DEFAULT_SOURCE, out=DEFAULT_STUDENT, *, execute=False, timeout=600, kernel_name=None,
+                 log=print):
+    """Write the student copy of the series: the committed notebooks (any ``solution`` cell removed).
+
+    Parameters
+    ----------
+    source : path-like
+        Folder of the series.
+    out : path-like
+        Folder to write; created if needed. Files of the same name are replaced.
+    execute : bool
+        Execute each notebook (in ``out``) in a fresh kernel; otherwise the stored outputs are kept.
+    timeout : float
+        Seconds one cell may take.
+    kernel_name : str, optional
+    log : callable
+        Receives one progress line per notebook (``None`` for silence).
+
+    Returns
+    -------
+    list of Path
+        The notebooks written.
+
+    Raises
+    ------
+    ValueError
+        If ``source`` holds no notebook of the series.
+    CourseError
+        If a notebook fails to execute.
+    """
+    return _build_copy(source, out, lambda nb, name: strip_solutions(nb), what="student", change="removed",
+                       execute=execute, timeout=timeout, kernel_name=kernel_name, log=log)
+
+
+def make_instructor(source=DEFAULT_SOURCE, out=DEFAULT_INSTRUCTOR, *, execute=False, timeout=600,
+                    kernel_name=None, log=print):
+    """Write the instructor copy of the series (:func:`insert_solutions` on every notebook).
+
+    Parameters and returns as :func:`make_student`; without ``execute`` the copy keeps the
+    student notebooks' stored outputs, with the check cells' set to "correct".
+
+    Raises
+    ------
+    ValueError
+        If ``source`` holds no notebook of the series.
+    CourseError
+        If a notebook does not follow the convention or fails to execute.
+    """
+    return _build_copy(source, out, insert_solutions, what="instructor", change="inserted", execute=execute,
+                       timeout=timeout,
+                       kernel_name=kernel_name, log=log)
+
+
+def make_handout(source=DEFAULT_SOURCE, out=DEFAULT_HANDOUT, **options):
+    """The student copy under its old name (:func:`make_student`)."""
+    return make_student(source, out, **options)
+
+
+# --------------------------------------------------------------------------- exercise lint
+
