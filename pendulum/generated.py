@@ -1,121 +1,236 @@
 """The generated numerical code of the ``n``-bar model: shipped, cached on disk, or generated now.
 
-:func:`pendulum.symbolic.codegen.model_sources` writes the source (SymPy); this
-module finds it without SymPy when it can, and compiles it.
+:func:`pendulum.symbolic.codegen.model_module` writes the code (SymPy) as a
+module ``chain<n>.py`` of plain ``def`` s; this module finds a current one
+without SymPy when it can and imports it:
+
+1. the module shipped in :mod:`pendulum._generated` (``n = 1 .. 5``);
+2. else ``chain<n>-<key>.py`` in :func:`cache_dir`;
+3. else it generates the module (SymPy, seconds), writes it to the cache
+   directory (atomically) and imports it from there.
+
+A module is imported only when the ``KEY = "..."`` line in its text is the
+current :func:`key`; nothing else in the cache directory is ever executed, and
+no code is run from a string. An unwritable cache directory only costs speed.
 """
 from __future__ import annotations
 
+import ast
+import builtins
+import functools
 import hashlib
-import json
-import math
+import importlib
+import importlib.machinery
+import importlib.util
 import os
+import re
+import types
 from pathlib import Path
 
 import numpy as np
 
-_DERIVATION_FILES = ("symbolic/mechanism.py", "symbolic/gibbs_appell.py", "symbolic/codegen.py", "generated.py")
+#: Generated modules shipped with the package (``python -m pendulum.symbolic.regenerate``
+#: rewrites them), so that a fresh install does not need SymPy to start.
+SHIPPED = Path(__file__).parent / "_generated"
+SHIPPED_NS = (1, 2, 3, 4, 5)
 
+#: What the generated code is made from (below ``_ROOT``). The key hashes these modules' code.
+_ROOT = Path(__file__).parent
+_DERIVATION = ("symbolic/mechanism.py", "symbolic/gibbs_appell.py", "symbolic/codegen.py")
 
-def _cache_key(n):
-    """Hash of everything the generated code depends on: the derivation's own
-    source files and ``n``. A change to any of them makes a new key, so a stale
-    entry is never used. (The SymPy version is left out on purpose: code that
-    one version generated is correct whichever version runs it.)"""
-    h = hashlib.sha256(f"n={n}".encode())
-    here = Path(__file__).parent
-    for name in _DERIVATION_FILES:
-        h.update((here / name).read_bytes())
-    return h.hexdigest()[:20]
+#: The layout of a generated module (the constants this loader reads); part of the key.
+#: (1 was the JSON files of sources that were passed to exec.)
+_FORMAT = 2
+
+#: The globals of the NumPy functions: the names in ``pendulum.symbolic.codegen.GLOBALS``.
+_NUMPY_GLOBALS = {"__builtins__": builtins, "cos": np.cos, "sin": np.sin, "tan": np.tan}
 
 
 def cache_dir():
-    """Where generated sources are kept: ``$PENDULUM_CACHE`` or ``~/.cache/pendulum``."""
+    """Where generated modules are kept: ``$PENDULUM_CACHE`` or ``~/.cache/pendulum``."""
     return Path(os.environ.get("PENDULUM_CACHE", Path.home() / ".cache" / "pendulum"))
 
 
-#: Generated sources shipped with the package (``python -m pendulum.symbolic.regenerate``
-#: rewrites them), so that a fresh install does not need SymPy to start.
-SHIPPED = Path(__file__).parent / "_generated"
+# -- the key ---------------------------------------------------------------
+# The key is a hash of what the generated code depends on: the derivation's code
+# (its syntax tree with docstrings removed), n and _FORMAT. Comments, docstrings,
+# blank lines and line ends (a CRLF checkout) leave it unchanged, so they do not
+# make the shipped modules stale; any change to the code does. Hashing the
+# generated expressions instead would need SymPy to compute the key, which the
+# loader must check without. The tree is serialised by _canonical, not ast.dump,
+# whose output changes between Python versions (3.13 omits empty fields, 3.12
+# added type_params): the shipped key must hold on every supported Python. The
+# SymPy version is left out on purpose: code that one version generated is
+# correct whichever version runs it.
+#
+# Parsing the derivation takes about 10 ms, ten times a start from shipped code;
+# so each module also records EXACT_KEY, the same hash over the files' bytes.
+# When that still matches (the usual case) the module is current without parsing.
+
+def _canonical(node):
+    """A text of ``node`` that is the same on every Python version that parses it alike."""
+    if isinstance(node, list):
+        return "[" + ",".join(_canonical(x) for x in node) + "]"
+    if not isinstance(node, ast.AST):
+        return repr(node)
+    fields = ",".join(f"{name}={_canonical(value)}" for name, value in ast.iter_fields(node)
+                      if value is not None and value != [])
+    return f"{type(node).__name__}({fields})"
 
 
-def _cache_file(n):
-    return f"chain{n}-{_cache_key(n)}.json"
+@functools.lru_cache(maxsize=16)
+def _code_of(source):
+    """``source`` (bytes) parsed, without docstrings and other bare strings (they do nothing)."""
+    tree = ast.parse(source)
+    for node in ast.walk(tree):
+        body = getattr(node, "body", None)
+        if isinstance(body, list):
+            node.body = [s for s in body if not (isinstance(s, ast.Expr) and isinstance(s.value, ast.Constant)
+                                                 and isinstance(s.value.value, str))]
+    return _canonical(tree)
 
 
-def _cached_sources(n, use_cache=True):
-    """Generated sources for ``n`` bars: shipped, else from the disk cache, else derived.
+def _hash(n, parts):
+    h = hashlib.sha256(f"format={_FORMAT}\0n={n}\0".encode())
+    for name, part in zip(_DERIVATION, parts):
+        h.update(f"\0{name}\0".encode())
+        h.update(part)
+    return h.hexdigest()[:20]
 
-    Deriving and generating takes about a second for ``n = 2`` (SymPy); reading
-    a cached copy a millisecond. An unwritable cache directory only costs speed.
+
+def _derivation_bytes():
+    return [(_ROOT / name).read_bytes() for name in _DERIVATION]
+
+
+def key(n):
+    """The key of the ``n``-bar model's generated code: a hash of the derivation's code and ``n``."""
+    return _hash(n, [_code_of(b).encode() for b in _derivation_bytes()])
+
+
+def exact_key(n):
+    """Like :func:`key`, over the derivation files' exact bytes: cheap, but a comment changes it."""
+    return _hash(n, _derivation_bytes())
+
+
+def _constant(text, name):
+    m = re.search(rf'^{name} = "([0-9a-f]+)"$', text, re.MULTILINE)
+    return m and m.group(1)
+
+
+def _is_current(text, n):
+    """Whether module ``text`` holds the current code for ``n``: its EXACT_KEY or else its KEY matches."""
+    if _constant(text, "EXACT_KEY") == exact_key(n):
+        return True
+    return _constant(text, "KEY") == key(n)
+
+
+# -- loading -----------------------------------------------------------------
+class _CheckedLoader(importlib.machinery.SourceFileLoader):
+    """Imports the bytes that were checked, not whatever is at ``path`` by then; no bytecode cache."""
+
+    def __init__(self, name, path, data):
+        super().__init__(name, str(path))
+        self._data = data
+
+    def get_data(self, path):
+        return self._data
+
+    def path_stats(self, path):
+        raise OSError("no bytecode cache for a checked module")
+
+
+def _import_file(path, n):
+    """The module at ``path`` if its text is current code for ``n``, else ``None``."""
+    try:
+        data = Path(path).read_bytes()
+        text = data.decode("utf-8")
+    except (OSError, UnicodeDecodeError):
+        return None
+    if not _is_current(text, n):
+        return None
+    name = f"pendulum._generated.cached_chain{n}"
+    loader = _CheckedLoader(name, path, data)
+    module = importlib.util.module_from_spec(importlib.util.spec_from_file_location(name, path, loader=loader))
+    loader.exec_module(module)
+    return module
+
+
+def _shipped(n):
+    """The shipped module for ``n`` if there is one and it is current, else ``None``."""
+    path = SHIPPED / f"chain{n}.py"
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        return None
+    if not _is_current(text, n):
+        return None
+    if SHIPPED == Path(__file__).parent / "_generated":
+        module = importlib.import_module(f"pendulum._generated.chain{n}")  # with its bytecode cache
+        if getattr(module, "KEY", None) == _constant(text, "KEY"):  # not an older one imported before
+            return module
+    return _import_file(path, n)
+
+
+def _write(path, text):
+    """Write ``text`` to ``path`` atomically (a reader sees all of it or nothing)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    try:
+        tmp.write_text(text, encoding="utf-8", newline="\n")
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
+def module_text(n):
+    """Generate the text of the module ``chain<n>.py`` now (SymPy; seconds)."""
+    from pendulum.symbolic.codegen import model_module
+
+    return model_module(n, {"KEY": key(n), "EXACT_KEY": exact_key(n)})
+
+
+def write_shipped(ns=SHIPPED_NS, directory=None):
+    """Regenerate the modules shipped in ``pendulum/_generated`` (or write them to ``directory``).
+
+    Run ``python -m pendulum.symbolic.regenerate`` after changing the derivation's
+    code; ``tests/test_generated.py`` fails while the shipped modules are stale.
+    Returns the paths written.
     """
-    path = cache_dir() / _cache_file(n)
-    if use_cache:
-        for candidate in (SHIPPED / _cache_file(n), path):
-            try:
-                data = json.loads(candidate.read_text())
-                return data["sources"], data["points"]
-            except (OSError, ValueError, KeyError):
-                pass
-    sources, points = _model_sources(n)
-    if use_cache:
-        try:
-            path.parent.mkdir(parents=True, exist_ok=True)
-            tmp = path.with_suffix(f".{os.getpid()}.tmp")
-            tmp.write_text(json.dumps({"sources": sources, "points": points}))
-            os.replace(tmp, path)
-        except OSError:
-            pass
-    return sources, points
-
-
-_NAMESPACES = {
-    "math": {"sin": math.sin, "cos": math.cos, "tan": math.tan, "pi": math.pi},
-    "numpy": {"sin": np.sin, "cos": np.cos, "tan": np.tan, "pi": np.pi},
-}
-
-
-def compile_source(source, name, backend="math"):
-    """Compile generated ``source`` and return the function ``name``.
-
-    ``backend="math"``: Python floats (fastest for one state); ``"numpy"``:
-    arrays (a batch of states).
-    """
-    namespace = dict(_NAMESPACES[backend])
-    exec(compile(source, f"<pendulum generated {name}>", "exec"), namespace)
-    return namespace[name]
-
-
-class _Compiled(dict):
-    """Generated functions, each compiled on first use (most sessions need few)."""
-
-    def __init__(self, sources, backend):
-        super().__init__()
-        self.sources, self.backend = sources, backend
-
-    def __missing__(self, name):
-        fn = self[name] = compile_source(self.sources[name], name, self.backend)
-        return fn
-
-
-
-
-def _model_sources(n):
-    from pendulum.symbolic.codegen import model_sources
-
-    return model_sources(n)
-
-
-def write_shipped_sources(ns=(1, 2, 3, 4, 5)):
-    """Regenerate the sources shipped in ``pendulum/_generated`` (run
-    ``python -m pendulum.symbolic.regenerate`` after changing the derivation; a test
-    fails while they are stale)."""
-    SHIPPED.mkdir(exist_ok=True)
-    for old in SHIPPED.glob("chain*.json"):
-        old.unlink()
+    directory = Path(SHIPPED if directory is None else directory)
+    paths = []
     for n in ns:
-        sources, points = _model_sources(n)
-        (SHIPPED / _cache_file(n)).write_text(json.dumps({"sources": sources, "points": points}, indent=1) + "\n")
+        path = directory / f"chain{n}.py"
+        _write(path, module_text(n))
+        paths.append(path)
+    return paths
 
+
+def _generate(n, use_cache):
+    """Generate the module for ``n``, write it (cache directory, else a temporary one) and import it."""
+    import tempfile
+
+    text = module_text(n)
+    path = cache_dir() / f"chain{n}-{key(n)}.py" if use_cache else None
+    if path is not None:
+        try:
+            _write(path, text)
+        except OSError:
+            path = None
+    tmp = None
+    if path is None:
+        tmp = tempfile.TemporaryDirectory(prefix="pendulum-")  # kept while the code is: tracebacks show its lines
+        path = Path(tmp.name) / f"chain{n}.py"
+        _write(path, text)
+    module = _import_file(path, n)
+    if module is None:
+        raise RuntimeError(f"generated {path} but could not read it back as current code")
+    return module, tmp
+
+
+def _numpy_functions(functions):
+    """The same functions with NumPy's ``sin``, ``cos`` as their globals: they work on arrays."""
+    return {name: types.FunctionType(f.__code__, _NUMPY_GLOBALS, f.__name__, f.__defaults__)
+            for name, f in functions.items()}
 
 
 class GeneratedCode:
@@ -133,23 +248,53 @@ class GeneratedCode:
         ``energy``, ``power``, ``positions``, ``jacobians``).
     point_names : tuple of str
         The points ``positions`` returns, in order.
+    key : str
+        The key the code was checked against (:func:`key`).
+    path : pathlib.Path
+        The module file the code came from.
     """
 
-    def __init__(self, n, sources, point_names):
+    def __init__(self, n, module, tmp=None):
         self.n = n
-        self.sources = sources
-        self.names = tuple(sources)
-        self.point_names = tuple(point_names)
-        self.math = _Compiled(sources, "math")
-        self.numpy = _Compiled(sources, "numpy")
+        self.names = tuple(module.NAMES)
+        self.point_names = tuple(module.POINTS)
+        self.key = module.KEY
+        self.path = Path(module.__file__)
+        self.math = {name: getattr(module, name) for name in self.names}
+        self.numpy = _numpy_functions(self.math)
+        self._tmp = tmp
+
+    def __repr__(self):
+        return f"<GeneratedCode n={self.n} key={self.key} from {self.path}>"
 
 
 def load(n, use_cache=True):
     """The generated code of the ``n``-bar model: shipped, else cached on disk, else generated (SymPy).
 
+    With ``use_cache=False`` the code is generated now and neither the shipped
+    modules nor the cache directory are read or written.
+
     Returns
     -------
     GeneratedCode
     """
-    sources, points = _cached_sources(n, use_cache)
-    return GeneratedCode(n, sources, points)
+    module = tmp = None
+    if use_cache:
+        module = _shipped(n) if n in SHIPPED_NS else None
+        if module is None:
+            module = _import_file(cache_dir() / f"chain{n}-{key(n)}.py", n)
+    if module is None:
+        module, tmp = _generate(n, use_cache)
+    return GeneratedCode(n, module, tmp)
+
+
+# -- for pendulum.model until it calls load() ------------------------------------
+def _cached_sources(n, use_cache=True):
+    """``(functions on floats, point names)``: ``load(n, use_cache)``'s ``.math`` and ``.point_names``."""
+    code = load(n, use_cache)
+    return code.math, code.point_names
+
+
+def _Compiled(functions, backend):
+    """``functions`` (from :func:`_cached_sources`) for ``backend`` ``"math"`` or ``"numpy"``."""
+    return dict(functions) if backend == "math" else _numpy_functions(functions)

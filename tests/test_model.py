@@ -10,8 +10,6 @@ from hypothesis import strategies as st
 import pendulum as pd
 from pendulum.symbolic.gibbs_appell import equations_of_motion
 from pendulum.symbolic.mechanism import cart_chain
-from pendulum.model import NumericalModel
-from pendulum.generated import _cache_key
 
 angles = st.floats(-2 * math.pi, 2 * math.pi)
 speeds = st.floats(-5, 5)
@@ -100,55 +98,6 @@ def test_power_is_the_time_derivative_of_energy(y, params, loads):
     P_loads, P_damp = pd.power(0.0, y, params, loads)
     assert P_damp >= 0
     assert dE == pytest.approx(P_loads - P_damp, rel=1e-5, abs=1e-4)
-
-
-def test_cached_sources_equal_fresh_derivation(tmp_path, monkeypatch):
-    # The disk cache must give the same functions as a derivation from scratch.
-    monkeypatch.setenv("PENDULUM_CACHE", str(tmp_path))
-    monkeypatch.setattr("pendulum.generated.SHIPPED", tmp_path / "nothing-shipped")
-    fresh = NumericalModel(2, use_cache=False)
-    cached_first = NumericalModel(2)   # writes the cache
-    cached_again = NumericalModel(2)   # reads it
-    assert list(tmp_path.iterdir())
-    assert cached_first.sources == fresh.sources == cached_again.sources
-    assert _cache_key(2) != _cache_key(3)
-
-
-def test_unwritable_cache_still_works(tmp_path, monkeypatch):
-    blocker = tmp_path / "file"
-    blocker.write_text("not a directory")
-    monkeypatch.setenv("PENDULUM_CACHE", str(blocker / "sub"))
-    m = NumericalModel(2)
-    assert m.rhs(0.0, np.zeros(6), pd.PAPER).shape == (6,)
-
-
-def test_shipped_sources_are_current():
-    # The generated code shipped with the package must be what the derivation
-    # gives now; if this fails, run `python -m pendulum.symbolic.regenerate`.
-    from pendulum.generated import SHIPPED, _cache_file, _model_sources as _sources
-
-    # Every shipped file must carry the current key (a hash of the derivation's source).
-    shipped_names = sorted(p.name for p in SHIPPED.glob("chain*.json"))
-    assert shipped_names == sorted(_cache_file(n) for n in (1, 2, 3, 4, 5)), \
-        "stale or missing pendulum/_generated: run `python -m pendulum.symbolic.regenerate`"
-    path = SHIPPED / _cache_file(2)
-    import json
-
-    shipped = json.loads(path.read_text())
-    sources, points = _sources(2)
-    assert shipped["points"] == points
-    # Same functions: compare numerically (the text could differ between SymPy versions).
-    from pendulum.generated import compile_source
-
-    rng = np.random.default_rng(7)
-    for name, src in sources.items():
-        fresh = compile_source(src, name)
-        old = compile_source(shipped["sources"][name], name)
-        nargs = fresh.__code__.co_argcount
-        assert old.__code__.co_varnames[:nargs] == fresh.__code__.co_varnames[:nargs]
-        for _ in range(3):
-            args = rng.uniform(0.2, 2.0, nargs)
-            np.testing.assert_allclose(old(*args), fresh(*args), rtol=1e-12, atol=1e-12)
 
 
 @given(states, params_st)

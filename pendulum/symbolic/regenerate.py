@@ -1,11 +1,10 @@
-"""Regenerate the equations' generated source shipped in ``pendulum/_generated``.
+"""Regenerate the numerical code shipped in ``pendulum/_generated/chain1.py`` ... ``chain5.py``.
 
-Run ``python -m pendulum.symbolic.regenerate`` after changing the derivation
-(mechanism, gibbs_appell, codegen or model); ``tests/test_model.py`` fails
-while the shipped copy is stale.
+Run ``python -m pendulum.symbolic.regenerate`` after changing the derivation's code
+(mechanism, gibbs_appell or codegen; comments and docstrings do not count);
+``tests/test_generated.py`` fails while the shipped modules are stale.
 """
-from pendulum.generated import SHIPPED, write_shipped_sources
+from pendulum.generated import write_shipped
 
 if __name__ == "__main__":
-    write_shipped_sources()
-    print(f"wrote {sorted(p.name for p in SHIPPED.glob('chain*.json'))}")
+    print(f"wrote {', '.join(p.name for p in write_shipped())}")
