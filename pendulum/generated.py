@@ -286,15 +286,3 @@ def load(n, use_cache=True):
     if module is None:
         module, tmp = _generate(n, use_cache)
     return GeneratedCode(n, module, tmp)
-
-
-# -- for pendulum.model until it calls load() ------------------------------------
-def _cached_sources(n, use_cache=True):
-    """``(functions on floats, point names)``: ``load(n, use_cache)``'s ``.math`` and ``.point_names``."""
-    code = load(n, use_cache)
-    return code.math, code.point_names
-
-
-def _Compiled(functions, backend):
-    """``functions`` (from :func:`_cached_sources`) for ``backend`` ``"math"`` or ``"numpy"``."""
-    return dict(functions) if backend == "math" else _numpy_functions(functions)

@@ -203,10 +203,3 @@ def test_numpy_and_math_backends_agree(n, rng):
         batch = np.broadcast_arrays(*code.numpy[name](*args), np.empty(5))[:-1]
         single = np.array([code.math[name](*[a[k] for a in args]) for k in range(5)]).T
         np.testing.assert_allclose(batch, single, rtol=1e-13, atol=1e-13, err_msg=name)
-
-
-def test_compat_names_for_model():
-    functions, points = gen._cached_sources(2)
-    assert points == load(2).point_names and set(functions) == set(load(2).names)
-    assert gen._Compiled(functions, "math")["energy"] is functions["energy"]
-    assert gen._Compiled(functions, "numpy")["energy"].__globals__["sin"] is np.sin

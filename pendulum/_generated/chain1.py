@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "279a84d234324dd9cd52"
-EXACT_KEY = "ee1e485df612bf674f90"
+KEY = "6d5985ed7126e7f78af3"
+EXACT_KEY = "31475d95782987f220ca"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'CM1')
 

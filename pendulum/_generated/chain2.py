@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "9b792c5cb0fed71ae303"
-EXACT_KEY = "d5f1fed3642f0a4f8c28"
+KEY = "9b24b3f9b5e25575cf92"
+EXACT_KEY = "c0540a19507f77142497"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'CM1', 'CM2')
 

@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "f640a5c33f60fb193388"
-EXACT_KEY = "892770fd1844dbaee282"
+KEY = "def3764c01638d6636b6"
+EXACT_KEY = "6364af5755d287c7aec6"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'P3', 'CM1', 'CM2', 'CM3')
 

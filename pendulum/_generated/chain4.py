@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "7c6754c3431ed7983680"
-EXACT_KEY = "e01d8514cd71732879ea"
+KEY = "962118d9de377a1d8367"
+EXACT_KEY = "69e162aec84fa156796c"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'P3', 'P4', 'CM1', 'CM2', 'CM3', 'CM4')
 
