@@ -4,7 +4,7 @@ Energy drift (a conservation law, no reference solution needed) against
 right-hand-side evaluations and wall time, for SciPy's RK45 at its defaults
 (= MATLAB ode45's, which the paper used), RK45 tightened, DOP853, LSODA, Radau
 and BDF. Notebook 03 shows a shorter list of the same comparison
-(:data:`pendulum.analysis.integrators.DEFAULT_SETTINGS`, one repetition); this script
+(:data:`pendulum.analysis.energy.DEFAULT_SETTINGS`, one repetition); this script
 adds tighter implicit settings and takes the best of several repetitions.
 :mod:`pendulum.simulation`'s default (DOP853, ``rtol = atol = 1e-10``) was
 chosen from it.
@@ -22,7 +22,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from pendulum.analysis import integrators as wp
+from pendulum.analysis import energy as wp
 
 EXTRA = (
     wp.Setting("RK23", 1e-6, 1e-9),
@@ -38,7 +38,7 @@ def main(argv=None):
     parser.add_argument("--repeats", type=int, default=3, help="integrations per setting (best time kept)")
     parser.add_argument("--t-end", type=float, default=20.0, help="length of the motion [s]")
     parser.add_argument("--y0", type=float, nargs=6, default=list(wp.FREE_STATE),
-                        help="initial state x g1 g2 xdot g1dot g2dot (default: pendulum.analysis.integrators.FREE_STATE)")
+                        help="initial state x g1 g2 xdot g1dot g2dot (default: pendulum.analysis.energy.FREE_STATE)")
     parser.add_argument("--plot", help="save the work-precision figure to this file")
     args = parser.parse_args(argv)
 

@@ -195,3 +195,184 @@ def simulate(y0, t_span, params=PAPER, loads=None, *, method=DEFAULT_METHOD,
     if batch:
         sol.y = sol.y.reshape(y0.shape + (-1,))
     return sol
+
+
+# -------------------------------------------------------------- piece by piece, until a test holds
+
+class PiecewiseRun:
+    """What :func:`integrate_until` returns.
+
+    Attributes
+    ----------
+    t : ndarray, shape (T,)
+        The sample times reached: ``times[0]`` up to the end of the last piece integrated.
+    y : ndarray, shape (2d, T), or None
+        One initial state: the states at ``t``. A batch: ``None`` (its samples are
+        seen by ``stop`` only; keeping them all could take much memory).
+    final : ndarray, shape (2d,) or (2d, N)
+        Each run's state at the end of its last piece.
+    stopped : bool or ndarray of bool, shape (N,)
+        Whether ``stop`` ended the run (``False``: it reached ``times[-1]``, or failed).
+    nfev : int
+        Right-hand-side evaluations, over all pieces.
+    failure : str or None
+        With ``on_error="stop"``, the message of the :class:`IntegrationError` that
+        ended the integration; else ``None``.
+    """
+
+    def __init__(self, t, y, final, stopped, nfev, failure):
+        self.t, self.y, self.final, self.stopped, self.nfev, self.failure = t, y, final, stopped, nfev, failure
+
+
+def _stop_verdict(value, n):
+    """The answer of ``stop``: a bool (``n is None``) or a bool array of shape ``(n,)``."""
+    from pendulum.parameters import ArgumentTypeError
+
+    shape = () if n is None else (n,)
+    verdict = np.asarray(value)
+    if verdict.dtype != bool:
+        raise ArgumentTypeError(f"stop must return {'True or False' if n is None else 'booleans'}, "
+                                f"got {value!r} ({type(value).__name__})")
+    if verdict.shape != shape:
+        raise ValueError(f"stop must return one boolean per running state, shape {shape}, "
+                         f"got shape {verdict.shape}")
+    return verdict
+
+
+def integrate_until(y0, times, params=PAPER, loads=None, *, stop, pieces, on_error="raise",
+                    method=DEFAULT_METHOD, rtol=DEFAULT_RTOL, atol=DEFAULT_ATOL, model=None,
+                    time_limit=DEFAULT_TIME_LIMIT):
+    """Integrate piece by piece over the sample times ``times`` until ``stop`` says a run is over.
+
+    Each piece is one :func:`simulate` call from one sample time to a later one,
+    sampled at every time of ``times`` in between (both ends included), started
+    from the state sampled at the end of the piece before. After each piece
+    ``stop`` sees its samples; a run it ends (a state that left a region, a bar
+    that fell) is integrated no further, so a runaway costs one piece, not the
+    rest of the span, and in a batch it no longer forces small steps on the others.
+    Every piece advances by at least one sample, so there are at most
+    ``len(times) - 1`` of them, and ``time_limit`` bounds the whole call.
+
+    Parameters
+    ----------
+    y0 : array_like, shape (2d,) or (2d, N)
+        The state at ``times[0]``, or ``N`` of them integrated together as one
+        batch (see :func:`simulate`).
+    times : array_like, shape (T,)
+        Strictly increasing sample times [s], ``T >= 2``: the runs start at
+        ``times[0]`` and end at ``times[-1]`` at the latest.
+    params : Parameters, optional
+        As for :func:`simulate`.
+    loads : Loads, optional
+        As for :func:`simulate`.
+    stop : callable
+        One state: ``stop(t, y) -> bool``, with the piece's sample times ``t``,
+        shape ``(S,)``, and states ``y``, shape ``(2d, S)``; ``True`` ends the run
+        after this piece. A batch: ``stop(t, y, index) -> ndarray of bool, shape
+        (n,)``, with the ``n`` runs still going, ``y`` of shape ``(2d, n, S)``,
+        and their columns ``index`` in ``y0``; the runs marked ``True`` end.
+    pieces : sequence of int
+        How many sampling intervals of ``times`` each piece spans, ``>= 1``, in
+        turn; the last is repeated, and the final piece ends at ``times[-1]``
+        (shorter if need be). After a piece in which a run of a batch ended,
+        the sequence starts again from its first entry.
+    on_error : {"raise", "stop"}, optional
+        On an :class:`IntegrationError` in a piece: raise it (default), or end
+        the integration there and return the samples before that piece, with
+        the message in ``failure``.
+    method, rtol, atol, model
+        As for :func:`simulate`, for every piece.
+    time_limit : float or None, optional
+        Wall-clock budget of the whole call [s], ``> 0``: each piece gets what
+        is left of it. Default :data:`DEFAULT_TIME_LIMIT`; ``None`` (or ``inf``):
+        no limit.
+
+    Returns
+    -------
+    PiecewiseRun
+
+    Raises
+    ------
+    TypeError
+        If ``stop`` is not callable or returns something other than booleans,
+        or ``pieces`` holds something other than integers (naming it).
+    ValueError
+        On a bad ``times``, ``pieces``, ``on_error`` or ``time_limit``, a
+        ``stop`` answer of the wrong shape, or any argument :func:`simulate`
+        rejects (naming it).
+    IntegrationError
+        (a ``ValueError``) With ``on_error="raise"``, as for :func:`simulate`,
+        and when the time limit is reached.
+    """
+    from pendulum.parameters import ArgumentTypeError, check_integer, real_array
+
+    start_clock = time.perf_counter()
+    times = check_times("times", times, -math.inf, math.inf)
+    if times.size < 2:
+        raise ValueError(f"times must hold at least two times (the start and the end), got {times.size}")
+    if not callable(stop):
+        raise ArgumentTypeError(f"stop must be a callable stop(t, y) (stop(t, y, index) for a batch), "
+                                f"got {stop!r} ({type(stop).__name__})")
+    if isinstance(pieces, (str, bytes)) or not hasattr(pieces, "__len__"):
+        raise ArgumentTypeError(f"pieces must be a sequence of integers >= 1, got {pieces!r}")
+    pieces = [check_integer(f"pieces[{k}]", p, low=1) for k, p in enumerate(pieces)]
+    if not pieces:
+        raise ValueError("pieces must hold at least one number of sampling intervals")
+    on_error = check_choice("on_error", on_error, ("raise", "stop"))
+    if time_limit is not None:
+        time_limit = check_number("time_limit", time_limit, low=0, strict=True, unit="s", finite=False)
+    deadline = None if time_limit in (None, math.inf) else start_clock + time_limit
+    options = {"method": method, "rtol": rtol, "atol": atol}
+    if model is not None:
+        options["model"] = model
+    final = real_array("y0", y0, "a state (finite real numbers)").copy()
+    if final.ndim not in (1, 2):
+        raise ValueError(f"y0 must have shape (2d,) or (2d, N), got {final.shape}")
+    batch = final.ndim == 2
+    running = np.arange(final.shape[1]) if batch else None
+    stopped = np.zeros(final.shape[1], dtype=bool) if batch else False
+    samples = None if batch else [final[:, None]]
+    i, k, last, nfev, failure = 0, 0, times.size - 1, 0, None
+
+    def out_of_time():
+        return IntegrationError(f"stopped at the time limit ({time_limit:g} s of wall clock) after "
+                                f"t = {times[i]:g} s and {nfev} right-hand-side evaluations; pass a larger "
+                                "time_limit (or None) if so long a run is meant")
+
+    while i < last:  # each piece ends at a later sample: at most last pieces
+        j = min(i + pieces[min(k, len(pieces) - 1)], last)
+        left = None if deadline is None else deadline - time.perf_counter()
+        try:
+            if left is not None and left <= 0:
+                raise out_of_time()
+            sol = simulate(final[:, running] if batch else final, (times[i], times[j]), params, loads,
+                           t_eval=times[i: j + 1], time_limit=left, **options)
+        except IntegrationError as exc:
+            if deadline is not None and time.perf_counter() >= deadline:
+                exc = out_of_time()  # simulate's message would name what was left, not the budget
+            if on_error == "raise":
+                raise exc from None
+            failure = str(exc)
+            break
+        nfev += sol.nfev
+        i = j
+        if batch:
+            done = _stop_verdict(stop(sol.t, sol.y, running.copy()), running.size)
+            final[:, running] = sol.y[:, :, -1]
+            stopped[running[done]] = True
+            running = running[~done]
+            k = 0 if done.any() else k + 1
+            if running.size == 0:
+                break
+        else:
+            stopped = bool(_stop_verdict(stop(sol.t, sol.y), None))
+            final = sol.y[:, -1]
+            samples.append(sol.y[:, 1:])
+            k += 1
+            if stopped:
+                break
+    y = None if batch else np.concatenate(samples, axis=1)
+    return PiecewiseRun(times[: i + 1], y, final, stopped, nfev, failure)
+
+
+__all__ += ["integrate_until", "PiecewiseRun"]

@@ -10,7 +10,7 @@ import pytest
 from pendulum.course import book
 from pendulum.course import cli as course
 from pendulum.course.book import extension
-from pendulum.symbolic.errata import ERRATA
+from pendulum.symbolic.paper import ERRATA
 
 v4 = nbformat.v4
 ROOT = Path(__file__).resolve().parents[1]

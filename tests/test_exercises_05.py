@@ -9,7 +9,7 @@ from scipy.optimize import brentq
 import pendulum as pd
 from pendulum.course import exercises as ex
 from pendulum.analysis.tracking import FeedForward, floquet_multipliers
-from pendulum.analysis.trajectory import SIMULATION_1, SIMULATION_2, CircleTrajectory
+from pendulum.analysis.tracking import SIMULATION_1, SIMULATION_2, CircleTrajectory
 
 P = pd.PAPER
 

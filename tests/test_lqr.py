@@ -1,21 +1,28 @@
-"""LQR gain, closed-loop helpers and the PBH test (pendulum.analysis.lqr).
+"""LQR gain, closed-loop helpers, the PBH test and regions of attraction (pendulum.analysis.lqr).
 
 Expected values come from the Riccati equation's structure (|K_x| = sqrt(Q_xx / R)
 because the cart position does not enter the dynamics), from optimality (the gain is
 a fixed point of Kleinman's Lyapunov iteration), from the paper (eq. 24 stabilises
-its model) and from hand algebra, never from the code's own output.
+its model) and from hand algebra; for the regions of attraction, from symmetry (mirroring
+about x = 1), linear theory near the target, exact logic (a start that never reaches the
+force limit is not affected by it) and single runs at the package's default tolerance;
+never from the code's own output.
 """
+import math
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from scipy.linalg import solve_continuous_lyapunov
+from scipy.linalg import expm, solve_continuous_lyapunov
 
 import pendulum as pd
 from pendulum.analysis import lqr
-from pendulum.symbolic.errata import erratum
+from pendulum.symbolic.paper import erratum
 
 XD = np.array(pd.UPRIGHT)
+K = lqr.lqr_gain()
+MIRROR = np.diag([-1.0, -1, -1, -1, -1, -1])
 
 
 def test_exported_and_shaped():
@@ -243,3 +250,168 @@ def test_helpers_reject_bad_input():
         lqr.pbh_margins(np.eye(2), np.ones((2, 1)), modes="some")
     with pytest.raises(ValueError, match="reading must be one of"):
         lqr.weight_matrix("identity")
+
+
+# -- Regions of attraction ---------------------------------------------------
+
+def _starts(tilts):
+    y0 = np.repeat(XD[:, None], len(tilts), axis=1)
+    y0[1:3] += np.asarray(tilts, dtype=float).T
+    return y0
+
+
+def test_target_and_small_starts_converge_large_ones_fall():
+    # At Xd nothing moves (an equilibrium, zero force); 0.05 rad is the linear
+    # regime of a stable closed loop; both bars horizontal (pi/2) is beyond
+    # the pi/2 fall threshold from the start.
+    b = lqr.basin(_starts([(0, 0), (0.05, 0.05), (-0.05, 0.02), (1.6, 1.6)]), K, t_end=20.0)
+    assert b.converged.tolist() == [True, True, True, False]
+    assert b.fell.tolist() == [False, False, False, True]
+    assert b.t_fell[3] == 0.0 and np.isnan(b.t_fell[:3]).all()
+    # (sin(pi) = 1.2e-16 in floating point: a round-off push, damped by the loop)
+    assert b.peak_force[0] < 1e-9 and np.isnan(b.peak_force[3])
+    assert b.final_error[0] < 1e-9 and np.isnan(b.final_error[3])
+    assert not b.undecided.any()
+
+
+def test_mirror_symmetry(rng):
+    # Mirroring about x = 1 flips every deviation from Xd and maps solutions to
+    # solutions (the model is odd about Xd and so is the linear feedback): a
+    # start and its mirror image share their fate and their peak force.
+    dev = np.zeros((6, 12))
+    dev[1:3] = rng.uniform(-0.7, 0.7, size=(2, 12))
+    dev[0] = rng.uniform(-5, 5, size=12)
+    y0 = np.hstack([XD[:, None] + dev, XD[:, None] + MIRROR @ dev])
+    b = lqr.basin(y0, K, t_end=30.0)
+    assert b.converged[:12].any() and b.fell[:12].any()   # the sample straddles the edge
+    assert np.array_equal(b.converged[:12], b.converged[12:])
+    assert np.array_equal(b.fell[:12], b.fell[12:])
+    ok = b.converged[:12]
+    assert np.allclose(b.peak_force[:12][ok], b.peak_force[12:][ok], rtol=1e-6)
+
+
+def test_batch_verdicts_match_tight_single_runs():
+    # The batch's error control is the RMS over all 6 N components; starts near
+    # the edge of the region, re-run one by one at 1e-10, must get the same verdict.
+    offsets = np.linspace(-0.75, 0.75, 12)
+    m = lqr.attraction_map(K, offsets, offsets, t_end=30.0)
+    conv = m.grid("converged")
+    edge = np.zeros_like(conv)
+    edge[1:] |= conv[1:] != conv[:-1]
+    edge[:-1] |= conv[1:] != conv[:-1]
+    idx = np.flatnonzero(edge.ravel())[::3][:5]
+    assert 0 < m.basin.converged[idx].sum() < idx.size
+    for i in idx:
+        one = lqr.basin(m.basin.y0[:, [i]], K, t_end=30.0, method="DOP853", rtol=1e-10, atol=1e-10)
+        assert one.converged[0] == m.basin.converged[i]
+        if one.converged[0]:
+            assert one.peak_force[0] == pytest.approx(m.basin.peak_force[i], rel=1e-4)
+
+
+def test_fall_threshold_does_not_decide_the_verdict():
+    # A start counted as fallen at pi/2 would not have recovered had it been
+    # followed until a bar passed the hanging position (pi).
+    offsets = np.linspace(-0.75, 0.75, 9)
+    a = lqr.attraction_map(K, offsets, offsets, t_end=30.0)
+    b = lqr.attraction_map(K, offsets, offsets, t_end=30.0, fall_angle=math.pi)
+    assert a.basin.fell.sum() > 10
+    assert np.array_equal(a.basin.converged, b.basin.converged)
+
+
+def test_saturation_leaves_unsaturated_trajectories_alone():
+    # A start whose unlimited trajectory never needs more than the limit follows
+    # the same trajectory with the limit: same verdict, same peak force.
+    offsets = np.linspace(-0.6, 0.6, 10)
+    limit = 40.0
+    free = lqr.attraction_map(K, offsets, offsets, t_end=30.0).basin
+    lim = lqr.attraction_map(K, offsets, offsets, t_end=30.0, limit=limit).basin
+    never = free.converged & (free.peak_force < 0.95 * limit)   # margin: peaks between samples
+    assert never.sum() >= 5
+    assert lim.converged[never].all()
+    assert np.allclose(lim.peak_force[never], free.peak_force[never], rtol=1e-5)
+    assert np.nanmax(lim.peak_force) <= limit
+    assert (free.converged & ~lim.converged).any()   # the limit does cost some starts
+
+
+def test_small_start_peak_force_matches_linear_theory():
+    # 1e-3 from Xd the closed loop is linear: F(t) = -K exp((A - BK) t) dy0,
+    # whose largest |F| on the same 20 ms samples is the basin's peak force.
+    dy0 = np.array([0.0, 1e-3, -2e-3, 0.0, 0.0, 0.0])
+    b = lqr.basin((XD + dy0)[:, None], K, t_end=10.0)
+    w, V = np.linalg.eig(lqr.closed_loop_matrix(K))
+    ts = np.arange(501) * 0.02
+    Y = np.real(V @ (np.exp(np.outer(w, ts)) * np.linalg.solve(V, dy0)[:, None]))
+    F = -(K @ Y)[0]
+    assert b.peak_force[0] == pytest.approx(np.abs(F).max(), rel=1e-4)
+    assert b.max_tilt[0] == pytest.approx(np.abs(Y[1:3]).max(), rel=1e-4)
+
+
+def test_attraction_map_layout():
+    rows, cols = np.array([-0.1, 0.0, 0.1]), np.array([0.0, 0.2])
+    m = lqr.attraction_map(K, rows, cols, ("x", "gamma2"), t_end=1.0)
+    assert m.grid("converged").shape == (3, 2)
+    # Row-major: start (i, j) has x offset rows[i] and gamma2 offset cols[j].
+    y0 = m.basin.y0.reshape(6, 3, 2)
+    assert np.allclose(y0[0] - XD[0], rows[:, None] + 0 * cols)
+    assert np.allclose(y0[2] - XD[2], cols[None, :] + 0 * rows[:, None])
+    assert np.allclose(y0[[1, 3, 4, 5]], XD[[1, 3, 4, 5], None, None])
+    # The verdicts against another method, linear theory: max |expm((A - BK) t_end) dy0|
+    # per start. Every prediction is 0 (Xd itself) or at least 10 times tol = 1e-2, so
+    # no verdict is borderline, and the fraction is checked against an independent count.
+    pred = np.abs(expm(lqr.closed_loop_matrix(K) * 1.0) @ (m.basin.y0 - XD[:, None])).max(axis=0)
+    assert np.all((pred == 0) | (pred > 10 * 1e-2))
+    assert np.array_equal(m.basin.converged, pred < 1e-2)
+    assert m.converged_fraction == pytest.approx(np.mean(pred < 1e-2))
+    # A pure cart offset stays in the linear regime: same final error to the batch's tolerance.
+    x_only = np.flatnonzero((m.basin.y0[2] == XD[2]) & (m.basin.y0[0] != XD[0]))
+    assert x_only.size == 2
+    assert m.basin.final_error[x_only] == pytest.approx(pred[x_only], rel=1e-5)
+
+
+@settings(max_examples=20)
+@given(error=st.floats(-0.9, 2.0))
+def test_with_mass_error_scales_masses_only(error):
+    p = lqr.with_mass_error(pd.PAPER, error)
+    for name in ("ma", "m1", "m2"):
+        assert getattr(p, name) == pytest.approx(getattr(pd.PAPER, name) * (1 + error))
+    for name in ("g", "l1", "l2", "k1", "k2", "b1", "b2"):
+        assert getattr(p, name) == getattr(pd.PAPER, name)
+
+
+def test_mass_error_design_still_stabilises():
+    # 10 % heavier or lighter design model: the LQR's gain margin keeps the true
+    # plant's linearised closed loop stable.
+    for error in (-0.1, 0.1):
+        Kd = lqr.lqr_gain(lqr.with_mass_error(pd.PAPER, error))
+        assert np.all(lqr.closed_loop_poles(Kd, pd.PAPER).real < 0)
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    (dict(t_end=0.0), "t_end must be > 0"),
+    (dict(tol=-1.0), "tol must be > 0"),
+    (dict(fall_angle=4.0), r"fall_angle must be in \(0, pi\]"),
+    (dict(fall_angle=0.0), "fall_angle must be > 0"),
+    (dict(chunk=0.1), "chunk must be a pair"),
+    (dict(chunk=(1.0, 0.5)), r"chunk must have chunk\[1\] >= chunk\[0\]"),
+    (dict(chunk=(0.0, 1.0)), r"chunk\[0\] must be > 0"),
+    (dict(force_dt=0.0), "force_dt must be > 0"),
+    (dict(limit=0.0), "limit must be > 0"),
+])
+def test_basin_rejects_bad_input(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        lqr.basin(_starts([(0.0, 0.0)]), K, **kwargs)
+
+
+def test_bad_grids_and_states():
+    with pytest.raises(ValueError, match=r"y0 must have shape \(6, N\)"):
+        lqr.basin(XD, K)
+    with pytest.raises(ValueError, match="y0 must be finite"):
+        lqr.basin(np.full((6, 1), np.nan), K)
+    with pytest.raises(ValueError, match="names must be two different names"):
+        lqr.attraction_map(K, [0.0], [0.0], ("gamma1", "gamma1"))
+    with pytest.raises(ValueError, match="names must be two different names"):
+        lqr.attraction_map(K, [0.0], [0.0], ("gamma1", "theta"))
+    with pytest.raises(ValueError, match="rows must be a non-empty 1-D array"):
+        lqr.attraction_map(K, [], [0.0])
+    with pytest.raises(ValueError, match="error must be > -1"):
+        lqr.with_mass_error(pd.PAPER, -1.0)

@@ -2,7 +2,7 @@
 import re
 from pathlib import Path
 
-from pendulum.symbolic.errata import ERRATA
+from pendulum.symbolic.paper import ERRATA
 
 ROOT = Path(__file__).resolve().parents[1]
 README = (ROOT / "README.md").read_text()

@@ -97,8 +97,8 @@ def test_free_motion_figure_energy():
     fig = widgets.free_motion_figure(t_end=3.0, samples=61)
     E = [float(v) for v in re.findall(r"E = (-?\d+\.\d+) J at t = 0, (-?\d+\.\d+) J", _title(fig))[0]]
     # The fall is the dampers' work, by another route: their power integrated along the
-    # same motion (pendulum.analysis.energy_balance), with the default b1 = b2 = 0.7.
-    from pendulum.analysis.energy_balance import energy_balance
+    # same motion (pendulum.analysis.energy), with the default b1 = b2 = 0.7.
+    from pendulum.analysis.energy import energy_balance
 
     damped = pd.PAPER.replace(b1=0.7, b2=0.7)
     sol = pd.simulate([0, math.pi / 2, math.pi / 2, 0, 0, 0], (0, 3.0), damped, dense_output=True)
@@ -162,16 +162,16 @@ def test_bad_values_raise_naming_the_field(call, field):
 
 
 def test_lqr_figure_verdict_turns_where_the_batch_does():
-    # Notebook 06 sweeps bar 1's tilt with attraction.basin (one batch, its own tolerances);
+    # Notebook 06 sweeps bar 1's tilt with lqr.basin (one batch, its own tolerances);
     # the explorer's verdict (one start at rtol 1e-8, 20 s) must turn at the same degree,
     # and the explorer's start (10 deg) must be inside.
-    from pendulum.analysis import attraction
+    from pendulum.analysis import lqr
 
     K = pd.lqr_gain()
     tilt = np.arange(0.0, 41.0)
     starts = np.repeat(np.array(pd.UPRIGHT)[:, None], tilt.size, axis=1)
     starts[1] += np.radians(tilt)
-    sweep = attraction.basin(starts, K, pd.PAPER, t_end=30.0)
+    sweep = lqr.basin(starts, K, pd.PAPER, t_end=30.0)
     n_ok = int(sweep.converged.sum())
     assert sweep.converged[:n_ok].all() and sweep.fell[n_ok:].all()
     edge = tilt[n_ok - 1]

@@ -24,7 +24,7 @@ motors (bar i receives ``-M_i``, its predecessor ``+M_i``) and the couple
 as printed (``reading="paper"``) the tip force has the arm ``l2`` about CM2
 instead of ``l2/2``, which adds the couple ``(l2/2)(Fey sin g2 + Fex cos g2)``
 on bar 2, i.e. the term ``-(l2/2)(Fex sin g2 - Fey cos g2)`` in ``U``
-(see :func:`pendulum.symbolic.errata.paper_eq21_loads`).
+(see :func:`pendulum.symbolic.paper.paper_eq21_loads`).
 
 An equilibrium is stable for bars on a cart of *prescribed* acceleration
 ``a`` when the Hessian of ``U`` is positive definite; the simulation of the

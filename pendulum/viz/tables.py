@@ -126,7 +126,7 @@ def errata_markdown(errata):
 
     Parameters
     ----------
-    errata : sequence of pendulum.symbolic.errata.Erratum
+    errata : sequence of pendulum.symbolic.paper.Erratum
 
     Returns
     -------

@@ -222,7 +222,7 @@ def circle_speed_figure(omega=1.0, gamma2=math.pi / 4, *, params=PAPER, samples=
 def _circle_speed_data(omega, gamma2, params, samples):
     from pendulum.dynamics import positions
     from pendulum.inverse import inverse_dynamics
-    from pendulum.analysis.trajectory import CircleTrajectory
+    from pendulum.analysis.tracking import CircleTrajectory
 
     traj = CircleTrajectory(gamma2, omega=omega, params=params)
     t = np.linspace(0.0, traj.period, int(samples))
@@ -344,7 +344,7 @@ ANGLE_CLIP_DEG = 120.0
 def _lqr_data(q_x, q_angles, q_rates, R, tilt_deg, t_end, params, samples):
     from pendulum.analysis.lqr import closed_loop_poles, feedback_force, feedback_loads, lqr_gain
     from pendulum.linearization import UPRIGHT
-    from pendulum.simulation import IntegrationError, simulate
+    from pendulum.simulation import integrate_until
 
     for name, value in (("q_x", q_x), ("q_angles", q_angles), ("q_rates", q_rates)):
         check_finite_number(name, value, low=0)
@@ -358,25 +358,18 @@ def _lqr_data(q_x, q_angles, q_rates, R, tilt_deg, t_end, params, samples):
     y0 = Xd + np.array([0.0, tilt, 0.0, 0.0, 0.0, 0.0])
     # Denser in the first seconds, where a fall happens (a fall drawn from eight samples is a zigzag).
     t = np.union1d(np.linspace(0.0, t_end, int(samples)), np.linspace(0.0, min(3.0, t_end), 151))
-    loads = feedback_loads(K)
-    times, states, failed = [t[:1]], [y0[:, None]], None
     # Pieces, short at first, so that a run that falls is stopped soon after it
     # falls: a spinning bar under a large gain would otherwise cost the slider
     # seconds. rtol = 1e-8 is far below what the plot can show.
     edges = np.unique(np.clip(np.array([0.0, 1.0, 2.0, 3.0, 5.0, 10.0, t_end]), 0.0, t_end))
-    for a, b in zip(edges[:-1], edges[1:]):
-        inside = t[(t > a) & (t <= b)]
-        try:
-            sol = simulate(states[-1][:, -1], (a, b), params, loads, rtol=1e-8, atol=1e-8,
-                           t_eval=np.append(inside, b) if inside.size == 0 or inside[-1] != b else inside)
-        except IntegrationError as exc:  # a runaway: say so, never raise inside a slider
-            failed = str(exc)
-            break
-        times.append(sol.t)
-        states.append(sol.y)
-        if np.any(np.abs(sol.y[1:3] - math.pi) > math.pi / 2):
-            break
-    T, Y = np.concatenate(times), np.concatenate(states, axis=1)
+    t = np.union1d(t, edges)
+
+    def fell(_t, y):  # a bar past the horizontal
+        return np.any(np.abs(y[1:3] - math.pi) > math.pi / 2)
+
+    run = integrate_until(y0, t, params, feedback_loads(K), stop=fell, pieces=np.diff(np.searchsorted(t, edges)),
+                          on_error="stop", rtol=1e-8, atol=1e-8)
+    T, Y, failed = run.t, run.y, run.failure  # a runaway is said so, never raised inside a slider
     dev = Y - Xd[:, None]
     over = np.any(np.abs(dev[1:3]) > math.pi / 2, axis=0)
     fallen = bool(over.any())

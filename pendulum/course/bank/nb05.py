@@ -158,8 +158,8 @@ def _why_simulation_2_leaves_first():
     """Which difference between the two reference motions makes simulation 2 leave its circle first."""
     import pendulum as pd
 
-    from pendulum.analysis.trajectory import SIMULATION_1, SIMULATION_2, CircleTrajectory
-    from pendulum.analysis.tracking import FeedForward, frozen_eigenvalues
+    from pendulum.analysis.tracking import (SIMULATION_1, SIMULATION_2, CircleTrajectory, FeedForward,
+                                            frozen_eigenvalues)
 
     p = _paper()
     circles = [CircleTrajectory(g2, omega=_OMEGA05, radius=_R05, params=p) for g2 in (SIMULATION_1, SIMULATION_2)]

@@ -10,7 +10,7 @@ folder and runs Sphinx on it:
   Sphinx never executes them (``nb_execution_mode = "off"``);
 * ``index.md``: the title, and per notebook its heading and a summary taken
   from its first paragraph (:func:`summary`);
-* ``errata.md``: the table of :data:`pendulum.symbolic.errata.ERRATA`;
+* ``errata.md``: the table of :data:`pendulum.symbolic.paper.ERRATA`;
 * the instructor's guide and the glossary, ``INSTRUCTORS.md`` and
   ``GLOSSARY.md``, where they exist (in the source folder, else in
   ``notebooks/``).
@@ -186,14 +186,14 @@ need a running kernel; on these pages the static figure above each slider shows 
 
 
 def errata_page(pages=()):
-    """The errata page (MyST Markdown): the table of :data:`pendulum.symbolic.errata.ERRATA`.
+    """The errata page (MyST Markdown): the table of :data:`pendulum.symbolic.paper.ERRATA`.
 
     Parameters
     ----------
     pages : collection of str
         Page names of the book's notebooks; a row's notebook is linked where it is one.
     """
-    from pendulum.symbolic.errata import ERRATA
+    from pendulum.symbolic.paper import ERRATA
     from pendulum.viz.tables import errata_markdown
 
     def linked(text):
@@ -202,7 +202,7 @@ def errata_page(pages=()):
     rows = [dataclasses.replace(row, shown_in=linked(row.shown_in)) for row in ERRATA]
     return ("# Errata\n\nWhere the paper's printed equations disagree with the model derived in the notebooks. "
             "Each row is demonstrated in the notebook named, by a cell that fails if the erratum were not real; "
-            "the table is `pendulum.symbolic.errata.ERRATA`.\n\n"
+            "the table is `pendulum.symbolic.paper.ERRATA`.\n\n"
             # In a container so that static/pendulum.css can fit its five wide columns to the page.
             "```{container} pendulum-errata\n" + errata_markdown(rows) + "\n```\n")
 

@@ -15,7 +15,7 @@ from hypothesis import strategies as st
 
 import pendulum as pd
 from pendulum.symbolic import paper as P
-from pendulum.symbolic.errata import ERRATA, erratum, errata_table, paper_eq21_loads
+from pendulum.symbolic.paper import ERRATA, erratum, errata_table, paper_eq21_loads
 from pendulum.symbolic.gibbs_appell import equations_of_motion, generalized_active_forces, partial_velocities
 from pendulum.viz.tables import errata_markdown, markdown_table, vector_latex
 
