@@ -12,7 +12,7 @@ from pendulum.course.copies import insert_solutions
 from pendulum.course.lint import new_exercise
 from pendulum.course.series import series
 from pendulum.course.book import extension
-from pendulum.symbolic.errata import ERRATA
+from pendulum.symbolic.paper import ERRATA
 
 v4 = nbformat.v4
 ROOT = Path(__file__).resolve().parents[1]
