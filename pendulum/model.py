@@ -370,8 +370,6 @@ class Model:
         return np.linalg.solve(self.actuator_matrix(params), Mqdd - f0)
 
 
-# typed: 3.0 and True must not hit the entries of 3 and 1 and skip the check.
-@lru_cache(maxsize=None, typed=True)
 def model_for(n=2):
     """The model of a cart with ``n`` bars (built once, then shared).
 
@@ -384,9 +382,14 @@ def model_for(n=2):
     -------
     Model
     """
-    checked = check_integer("n (number of bars)", n, low=1)
-    if type(n) is not int:  # numpy.int64(3): the very model of 3, shared
-        return model_for(checked)
+    # Checked before the cache: an unhashable n ([]) is named, not a bare TypeError from
+    # lru_cache, and 3.0 or True cannot hit the entries of 3 and 1; numpy.int64(3) gets
+    # the very model of 3.
+    return _shared_model(check_integer("n (number of bars)", n, low=1))
+
+
+@lru_cache(maxsize=None)
+def _shared_model(n):
     return Model(n)
 
 

@@ -121,3 +121,22 @@ def test_free_body_figure_is_labelled():
             if ld.body == body:
                 assert any(t.startswith(f"${ld.label}$") for t in texts), (body, ld.label)
     plt.close(fig)
+
+
+def test_three_bars_take_the_model_from_params():
+    # The model comes from params.n (no model= argument). Expected values by hand:
+    # v_A = (xdot, 0); each mass centre's velocity is the joint's below it plus
+    # (l_i / 2) gamma_i' (cos gamma_i, sin gamma_i), each joint's the previous plus l_i gamma_i' (cos, sin).
+    p = pd.paper_bars(3).replace(l=(1.0, 0.8, 0.6))
+    y = np.array([0.2, 0.6, 1.4, -0.3, 0.5, 1.0, -0.8, 0.4])
+    data = diagrams.mass_centre_velocities(y, p)
+    assert list(data) == ["A", "CM1", "CM2", "CM3"]
+    joint = np.array([y[4], 0.0])
+    np.testing.assert_allclose(data["A"]["v"], joint, atol=1e-8)
+    for i in range(3):
+        turn = p.l[i] * y[5 + i] * np.array([np.cos(y[1 + i]), np.sin(y[1 + i])])
+        np.testing.assert_allclose(data[f"CM{i + 1}"]["v"], joint + turn / 2, atol=1e-8)
+        joint = joint + turn
+    fig = diagrams.velocity_figure(y, p)
+    assert len([q for q in fig.axes[0].collections if isinstance(q, Quiver)]) == 4  # A and three mass centres
+    plt.close(fig)

@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 import pendulum as pd
 from pendulum.symbolic.gibbs_appell import equations_of_motion
 from pendulum.symbolic.mechanism import cart_chain
-from pendulum.model import NumericalModel
+from pendulum.model import Model
 from pendulum.generated import _cache_key
 
 angles = st.floats(-2 * math.pi, 2 * math.pi)
@@ -35,14 +35,17 @@ def _lambdified():
     return (sm.lambdify(args, M.xreplace(rep), "numpy"), sm.lambdify(args, f.xreplace(rep), "numpy"))
 
 
-_REF = _lambdified()
+@pytest.fixture(scope="module")
+def lambdified():
+    """Built once per module, when a test first needs it (not at import)."""
+    return _lambdified()
 
 
-@given(states, params_st, loads_st)
-def test_generated_matches_lambdify(y, params, loads):
-    args = [*y, *loads.as_tuple(), *params.as_tuple()]
-    M_ref = np.array(_REF[0](*args), dtype=float)
-    f_ref = np.array(_REF[1](*args), dtype=float).ravel()
+@given(y=states, params=params_st, loads=loads_st)
+def test_generated_matches_lambdify(lambdified, y, params, loads):
+    args = [*y, *loads.as_tuple(2), *params.as_tuple()]
+    M_ref = np.array(lambdified[0](*args), dtype=float)
+    f_ref = np.array(lambdified[1](*args), dtype=float).ravel()
     np.testing.assert_allclose(pd.mass_matrix(y[:3], params), M_ref, rtol=1e-12, atol=1e-12)
     np.testing.assert_allclose(pd.forcing(0.0, y, params, loads), f_ref, rtol=1e-10, atol=1e-9)
     # The unrolled LDL^T solve against LAPACK.
@@ -106,11 +109,11 @@ def test_cached_sources_equal_fresh_derivation(tmp_path, monkeypatch):
     # The disk cache must give the same functions as a derivation from scratch.
     monkeypatch.setenv("PENDULUM_CACHE", str(tmp_path))
     monkeypatch.setattr("pendulum.generated.SHIPPED", tmp_path / "nothing-shipped")
-    fresh = NumericalModel(2, use_cache=False)
-    cached_first = NumericalModel(2)   # writes the cache
-    cached_again = NumericalModel(2)   # reads it
+    fresh = Model(2, use_cache=False)
+    cached_first = Model(2)   # writes the cache
+    cached_again = Model(2)   # reads it
     assert list(tmp_path.iterdir())
-    assert cached_first.sources == fresh.sources == cached_again.sources
+    assert cached_first.code.sources == fresh.code.sources == cached_again.code.sources
     assert _cache_key(2) != _cache_key(3)
 
 
@@ -118,7 +121,7 @@ def test_unwritable_cache_still_works(tmp_path, monkeypatch):
     blocker = tmp_path / "file"
     blocker.write_text("not a directory")
     monkeypatch.setenv("PENDULUM_CACHE", str(blocker / "sub"))
-    m = NumericalModel(2)
+    m = Model(2)
     assert m.rhs(0.0, np.zeros(6), pd.PAPER).shape == (6,)
 
 
@@ -156,7 +159,7 @@ def test_actuator_matrix_is_the_state_independent_load_map(y, params):
     # f is affine in the loads; for Fk, M1, M2 the map must be the same at every state
     # (inverse dynamics and the tracking controller rely on it), and by the
     # paper's signs it is [[1, 0, 0], [0, -1, 1], [0, 0, -1]] (bar 1 gets -M1 + M2, bar 2 -M2).
-    G = pd.numerical_model(2).actuator_matrix(params)
+    G = pd.model_for(2).actuator_matrix(params)
     np.testing.assert_array_equal(G, [[1, 0, 0], [0, -1, 1], [0, 0, -1]])
     f0 = pd.forcing(0.0, y, params)
     for j, name in enumerate(["Fk", "M1", "M2"]):
@@ -165,7 +168,7 @@ def test_actuator_matrix_is_the_state_independent_load_map(y, params):
 
 
 def test_scalar_function_names():
-    m = pd.numerical_model(2)
+    m = pd.model_for(2)
     assert m.scalar_function("mass_matrix")(0.0, 0.0, 0.0, *pd.PAPER.as_tuple())[0] == pytest.approx(5.0)
     with pytest.raises(ValueError, match="name must be one of"):
         m.scalar_function("nope")

@@ -72,16 +72,16 @@ def test_all_parameters_cart_acceleration():
     np.testing.assert_allclose(acc, loads.Fex / (params.ma + params.m1 + params.m2), rtol=1e-7)
 
 
-@pytest.mark.parametrize("y_eq", [pd.HANGING, pd.UPRIGHT, (0.3, 0, 2 * np.pi, 0, 0, 0)])
+@pytest.mark.parametrize("y_eq", [pd.hanging(), pd.upright(2, x=1.0), (0.3, 0, 2 * np.pi, 0, 0, 0)])
 def test_equilibria(y_eq):
     # Straight down or straight up, at rest, nothing pushes: no acceleration.
     np.testing.assert_allclose(pd.rhs(0.0, np.array(y_eq), pd.PAPER), 0, atol=1e-12)
 
 
 def test_stability_of_equilibria():
-    A, _ = pd.linearize(pd.PAPER, pd.HANGING)
+    A, _ = pd.linearize(pd.hanging(), pd.PAPER)
     assert np.max(np.linalg.eigvals(A).real) < 1e-9          # hanging: marginally stable
-    A, _ = pd.linearize(pd.PAPER, pd.UPRIGHT)
+    A, _ = pd.linearize(pd.upright(2, x=1.0), pd.PAPER)
     eig = np.linalg.eigvals(A)
     # Upright: unstable. The largest lambda^2 of -K v = lambda^2 M v is at least the
     # Rayleigh quotient of v = e_gamma2: g m2 (l2/2) / (m2 l2^2 / 3) = 3 g / (2 l2).
@@ -125,7 +125,7 @@ def test_linearize_matches_finite_differences(y):
     params = pd.PAPER.replace(k1=3.0, b1=0.5, k2=2.0, b2=0.3)
     loads = pd.Loads(Fk=1.0, M1=0.5, Fex=-1.0, Fey=2.0)
     # Any state, not only an equilibrium: the Jacobian itself is under test.
-    A, B = pd.linearize(params, y, loads, inputs=("Fk", "M1", "Fey"), equilibrium="ignore")
+    A, B = pd.linearize(y, params, loads, inputs=("Fk", "M1", "Fey"), equilibrium="ignore")
     h = 1e-6
     A_fd = np.empty((6, 6))
     for j in range(6):
@@ -133,12 +133,13 @@ def test_linearize_matches_finite_differences(y):
         e[j] = h
         A_fd[:, j] = (pd.rhs(0, y + e, params, loads) - pd.rhs(0, y - e, params, loads)) / (2 * h)
     np.testing.assert_allclose(A, A_fd, rtol=1e-5, atol=1e-5)
-    base = loads.as_tuple()
+    base = loads.as_tuple(2)  # Fk, M1, M2, Me, Fex, Fey
     for col, idx in enumerate([0, 1, 5]):
         up, down = list(base), list(base)
         up[idx] += h
         down[idx] -= h
-        fd = (pd.rhs(0, y, params, pd.Loads(*up)) - pd.rhs(0, y, params, pd.Loads(*down))) / (2 * h)
+        as_loads = lambda v: pd.Loads(v[0], v[1:3], *v[3:])  # Loads(Fk, M, Me, Fex, Fey)
+        fd = (pd.rhs(0, y, params, as_loads(up)) - pd.rhs(0, y, params, as_loads(down))) / (2 * h)
         np.testing.assert_allclose(B[:, col], fd, rtol=1e-5, atol=1e-6)
 
 
@@ -161,12 +162,12 @@ def test_linearised_frequencies_from_small_oscillation_theory(sign):
     from scipy.linalg import eigh
 
     p = pd.PAPER
-    y_eq = pd.HANGING if sign > 0 else pd.UPRIGHT
+    y_eq = pd.hanging() if sign > 0 else pd.upright()
     M = pd.mass_matrix(np.array(y_eq[:3]), p)
     K = sign * p.g * np.diag([0.0, p.l1 * (p.m1 / 2 + p.m2), p.l2 * p.m2 / 2])
     w2 = eigh(K, M, eigvals_only=True)
     expected = np.sort_complex(np.concatenate([np.sqrt(-w2 + 0j), -np.sqrt(-w2 + 0j)]))
-    A, _ = pd.linearize(p, y_eq)
+    A, _ = pd.linearize(y_eq, p)
     got = np.sort_complex(np.linalg.eigvals(A))
     np.testing.assert_allclose(np.sort(np.abs(got)), np.sort(np.abs(expected)), rtol=1e-9, atol=1e-9)
     np.testing.assert_allclose(np.sort(got.real), np.sort(expected.real), atol=1e-7)

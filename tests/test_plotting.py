@@ -79,3 +79,19 @@ def test_the_dashed_reference_gets_a_legend_entry():
     assert fig_plain.axes[0].get_legend() is None  # unchanged without reference_label
     plt.close(fig)
     plt.close(fig_plain)
+
+
+def test_three_bars_are_drawn_inside_the_axes():
+    # The model comes from params.n (no model= argument): a 3-bar state is drawn
+    # with its three bars, every point of it inside the limits.
+    p = pd.paper_bars(3)
+    y = pd.upright(3, x=0.5)
+    y[1:4] = (math.pi - 0.3, math.pi + 0.2, 2.0)
+    ax = draw_mechanism(y, p, loads={"Fk": 1, "Fex": 1})
+    fig = ax.figure
+    lo, hi = _drawn_extent(ax, fig)
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    assert x0 - 1e-6 <= lo[0] and hi[0] <= x1 + 1e-6 and y0 - 1e-6 <= lo[1] and hi[1] <= y1 + 1e-6
+    E = pd.positions(y[:4], p)["P3"]
+    assert x0 <= E[0] <= x1 and y0 <= E[1] <= y1
+    plt.close(fig)

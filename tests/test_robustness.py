@@ -19,8 +19,7 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 import pendulum as pd
-from pendulum.chain import ChainLoads, ChainParameters, chain_model
-from pendulum.linearization import NotAnEquilibriumWarning
+from pendulum.model import NotAnEquilibriumWarning
 
 Y = np.array([0.0, 2.0, 1.0, 0.0, 0.0, 0.0])
 SECONDS = 5.0  # the issue's acceptance bound for every case
@@ -52,17 +51,21 @@ def raises_quickly(exc, match, fn, *args, **kwargs):
     assert time.perf_counter() - start < SECONDS
 
 
-class RawParameters:
-    """Parameters that skip :class:`pendulum.Parameters`' range checks (duck-typed), to
-    exercise the check of the right-hand side at t0 on its own."""
-
-    def __init__(self, **changes):
-        values = dict(zip(("g", "ma", "m1", "m2", "l1", "l2", "k1", "k2", "b1", "b2"), pd.PAPER.as_tuple()))
-        values.update(changes)
-        self._tuple = tuple(values.values())
-
-    def as_tuple(self):
-        return self._tuple
+def raw_parameters(**changes):
+    """The paper's :class:`pendulum.Parameters` with entries changed (``l1=1e300``) past its
+    range checks (built without calling the constructor), to exercise the check of the
+    right-hand side at t0 on its own."""
+    fields = {"g": pd.PAPER.g, "ma": pd.PAPER.ma, **{name: list(getattr(pd.PAPER, name)) for name in "mlkb"}}
+    for key, value in changes.items():
+        if key in ("g", "ma"):
+            fields[key] = value
+        else:
+            fields[key[0]][int(key[1:]) - 1] = value
+    p = object.__new__(pd.Parameters)
+    for name, value in fields.items():
+        object.__setattr__(p, name, value if name in ("g", "ma") else tuple(value))
+    object.__setattr__(p, "_tuple", (p.g, p.ma, *p.m, *p.l, *p.k, *p.b))
+    return p
 
 
 # -- the hangs of the issue ------------------------------------------------------
@@ -84,10 +87,10 @@ def test_huge_length_is_rejected_at_construction():
 
 @pytest.mark.parametrize("changes", [dict(l1=1e300), dict(l1=1e-300), dict(l2=1e-300)])
 def test_non_finite_rhs_at_start_ends_at_once(changes):
-    # Past Parameters' checks (a duck-typed object), the model gives NaN or divides
+    # Past Parameters' checks (raw_parameters), the model gives NaN or divides
     # by zero at t0; before the fix, solve_ivp's first step looped forever on NaN.
     raises_quickly(pd.IntegrationError, "right-hand side is not finite at t0 = 0 s|non-finite",
-                   pd.simulate, Y, (0, 1), RawParameters(**changes))
+                   pd.simulate, Y, (0, 1), raw_parameters(**changes))
 
 
 def test_non_finite_rhs_from_the_initial_state():
@@ -154,8 +157,10 @@ def test_numpy_scalars_from_a_load_are_accepted():
 def test_load_that_cannot_take_t_and_y():
     with pytest.raises(TypeError, match=r"Loads.Fk must be a callable of \(t, y\)"):
         pd.Loads(Fk=lambda t: 0.0)
-    with pytest.raises(TypeError, match=r"ChainLoads.M2 must be a callable of \(t, y\)"):
-        ChainLoads(M=(0.0, lambda: 0.0))
+    with pytest.raises(TypeError, match=r"Loads.M2 must be a callable of \(t, y\)"):
+        pd.Loads(M=(0.0, lambda: 0.0))
+    with pytest.raises(TypeError, match=r"Loads.M3 must be a callable of \(t, y\)"):
+        pd.Loads(M3=lambda: 0.0)
 
 
 # -- raw or misleading errors, and inputs accepted silently ---------------------------
@@ -163,7 +168,7 @@ def test_load_that_cannot_take_t_and_y():
 def test_tiny_lengths_are_rejected_with_the_range():
     for value in (1e-300, 1e-200):
         raises_quickly(ValueError, r"^l1 must be a finite number in \[1e-6, 1e6\] m", pd.PAPER.replace, l1=value)
-    raises_quickly(ValueError, r"^l2 must be a finite number in \[1e-6, 1e6\] m", ChainParameters,
+    raises_quickly(ValueError, r"^l2 must be a finite number in \[1e-6, 1e6\] m", pd.Parameters,
                    9.81, 1.0, (1.0, 1.0), (1.0, 1e-300))
 
 
@@ -175,8 +180,10 @@ def test_every_corner_of_the_parameter_ranges_evaluates():
     lo, hi = 1e-6, 1e6
     for g, ma, m1, m2, l1, l2, k in itertools.product((0.0, 1e3), *[(lo, hi)] * 5, (0.0, hi)):
         p = pd.Parameters(g=g, ma=ma, m1=m1, m2=m2, l1=l1, l2=l2, k1=k, k2=k, b1=k, b2=k)
-        for y in (pd.UPRIGHT, [0.3, 2.0, -1.0, 1.0, -2.0, 3.0]):
-            A, B = pd.numerical_model(2).linearize(p, y)
+        for y in (pd.upright(2, x=1.0), [0.3, 2.0, -1.0, 1.0, -2.0, 3.0]):
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", NotAnEquilibriumWarning)  # the second state moves
+                A, B = pd.model_for(2).linearize(y, p)
             assert np.all(np.isfinite(pd.rhs(0.0, y, p, pd.Loads(Fk=1e3, M1=-1e3)))) and np.isfinite(pd.energy(y, p))
             assert np.all(np.isfinite(A)) and np.all(np.isfinite(B))
 
@@ -234,7 +241,8 @@ def test_t_span(t_span, error, match):
     ({"atol": [1e-9] * 5 + [1j]}, TypeError, "atol must hold"),
     ({"method": 3}, TypeError, "method must be one of"),
     ({"dense_output": "yes"}, TypeError, "dense_output must be True or False"),
-    ({"model": "n3"}, TypeError, "model must be a NumericalModel"),
+    # The number of bars comes from params: a state of two bars for three is named.
+    ({"params": pd.paper_bars(3)}, ValueError, r"y0 must have shape \(8,\) or \(8, N\), got \(6,\)"),
 ])
 def test_simulate_options_of_the_wrong_type_or_value(kw, error, match):
     raises_quickly(error, match, pd.simulate, Y, (0, 1), **kw)
@@ -242,24 +250,25 @@ def test_simulate_options_of_the_wrong_type_or_value(kw, error, match):
 
 def test_inputs_as_a_bare_string():
     raises_quickly(TypeError, r"^inputs must be a sequence of names.*got the string 'Fk' \(write \('Fk',\)",
-                   pd.linearize, pd.PAPER, pd.UPRIGHT, inputs="Fk")
+                   pd.linearize, pd.upright(), pd.PAPER, inputs="Fk")
     # The sequence form still works and gives the Fk column.
-    A, B = pd.linearize(pd.PAPER, pd.UPRIGHT, inputs=["Fk"])
+    A, B = pd.linearize(pd.upright(), pd.PAPER, inputs=["Fk"])
     assert B.shape == (6, 1)
 
 
 def test_any_integer_type_counts_bars():
     # numpy.int64 is an integer (numbers.Integral) and gives the very model of the int.
-    assert pd.numerical_model(np.int64(3)) is pd.numerical_model(3)
-    assert chain_model(np.int32(3)) is chain_model(3)
-    assert ChainParameters.uniform(np.int64(3), g=9.81, ma=1, m=1, l=1).n == 3
+    assert pd.model_for(np.int64(3)) is pd.model_for(3)
+    assert pd.model_for(np.int32(3)) is pd.model_for(3)
+    assert pd.Parameters.uniform(np.int64(3), g=9.81, ma=1, m=1, l=1).n == 3
+    assert pd.upright(np.int64(3)).shape == (8,) and pd.state_names(np.int16(1)) == ["x", "gamma1", "xdot",
+                                                                                      "gamma1dot"]
     # A float or a bool is not a number of bars, even when 3 and 1 are cached.
-    pd.numerical_model(1)
+    pd.model_for(1)
     for bad in (3.0, True):
-        with pytest.raises(TypeError, match=r"n \(number of bars\) must be an integer >= 1"):
-            pd.numerical_model(bad)
-        with pytest.raises(TypeError, match=r"n \(number of bars\) must be an integer >= 1"):
-            chain_model(bad)
+        for fn in (pd.model_for, pd.upright, pd.hanging, pd.state_names):
+            with pytest.raises(TypeError, match=r"n \(number of bars\) must be an integer >= 1"):
+                fn(bad)
 
 
 def test_array_atol_is_accepted_and_means_one_per_component():
@@ -284,25 +293,38 @@ def test_array_atol_is_accepted_and_means_one_per_component():
 def test_linearize_off_an_equilibrium_warns_by_how_much():
     p = pd.PAPER.replace(k1=5)
     # The spring twists joint 1 by pi at upright: its torque 5 pi accelerates bar 1.
-    rate = pd.rhs(0.0, pd.UPRIGHT, p)[4]
+    rate = pd.rhs(0.0, pd.upright(), p)[4]
     assert abs(rate) > 1
     with pytest.warns(NotAnEquilibriumWarning, match=rf"gamma1ddot = {rate:.3g}\), as if the state were off by "
                                                      r"about 0\.\d+") as record:
-        pd.linearize(p, pd.UPRIGHT)
+        pd.linearize(pd.upright(), p)
     assert record[0].filename == __file__  # the warning points at the caller's line
+    with pytest.warns(NotAnEquilibriumWarning, match="not an equilibrium") as record:
+        pd.model_for(2).linearize(pd.upright(), p)  # the model's method too
+    assert record[0].filename == __file__
+    with pytest.raises(ValueError, match="not an equilibrium"):
+        pd.linearize(pd.upright(), p, equilibrium="raise")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        pd.linearize(pd.upright(), p, equilibrium="ignore")
+    with pytest.raises(ValueError, match="equilibrium must be one of"):
+        pd.linearize(pd.upright(), p, equilibrium="no")
+    # Three bars: the same spring on joint 1 of paper_bars(3).
+    with pytest.warns(NotAnEquilibriumWarning, match="gamma1ddot"):
+        pd.linearize(pd.upright(3), pd.paper_bars(3).replace(k1=5))
+
+
+def test_lqr_gain_off_an_equilibrium_warns_once_at_the_caller():
+    p = pd.PAPER.replace(k1=5)
     with pytest.warns(NotAnEquilibriumWarning, match="not an equilibrium") as record:
         pd.lqr_gain(p)
     assert len(record) == 1 and record[0].filename == __file__
     with pytest.raises(ValueError, match="not an equilibrium"):
-        pd.linearize(p, pd.UPRIGHT, equilibrium="raise")
-    with pytest.raises(ValueError, match="not an equilibrium"):
         pd.lqr_gain(p, equilibrium="raise")
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        pd.linearize(p, pd.UPRIGHT, equilibrium="ignore")
         pd.lqr_gain(p, equilibrium="ignore")
-    with pytest.raises(ValueError, match="equilibrium must be one of"):
-        pd.linearize(p, pd.UPRIGHT, equilibrium="no")
+        pd.lqr_gain()  # the paper's upright: an equilibrium, silent
 
 
 def test_linearize_at_equilibria_is_silent():
@@ -315,15 +337,14 @@ def test_linearize_at_equilibria_is_silent():
     settled = eqm.equilibria(params, loads)[0].state()
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        pd.linearize(pd.PAPER, pd.UPRIGHT)
-        pd.linearize(pd.PAPER.replace(b1=0.7, b2=0.7), pd.HANGING)
-        pd.linearize(params, settled, loads)
-        pd.lqr_gain()
-        m3 = chain_model(3)
-        m3.linearize(ChainParameters.uniform(3, g=9.98, ma=1, m=2, l=1), m3.upright(x=1.0))
+        pd.linearize(pd.upright(2, x=1.0), pd.PAPER)
+        pd.linearize(pd.hanging(), pd.PAPER.replace(b1=0.7, b2=0.7))
+        pd.linearize(settled, params, loads)
+        pd.linearize(pd.upright(3, x=1.0), pd.Parameters.uniform(3, g=9.98, ma=1, m=2, l=1))
+        pd.linearize(pd.hanging(4), pd.paper_bars(4).replace(b=0.3))
     # A bar turning is not an equilibrium, even with the bars upright.
     with pytest.warns(NotAnEquilibriumWarning, match="gamma2dot"):
-        pd.linearize(pd.PAPER, [1.0, np.pi, np.pi, 0.0, 0.0, 0.3])
+        pd.linearize([1.0, np.pi, np.pi, 0.0, 0.0, 0.3], pd.PAPER)
 
 
 # -- the property: malformed arguments of every public function ---------------------------
@@ -331,11 +352,12 @@ def test_linearize_at_equilibria_is_silent():
 def _public_calls():
     """``{(function, argument): (call, valid arguments)}`` for each public function."""
     p, L = pd.PAPER, pd.Loads()
-    q = np.array(pd.UPRIGHT[:3])
+    q = pd.upright()[:3]
     fast = dict(time_limit=2.0)  # so that a valid but enormous t_span ends quickly too
     calls = {
         "Parameters": (pd.Parameters, dict(g=9.81, ma=1.0, m1=2.0, m2=2.0, l1=1.0, l2=1.0, k1=0.0, b2=0.0)),
         "Loads": (pd.Loads, dict(Fk=0.0, M1=0.0, Fey=0.0)),
+        "Loads(M)": (pd.Loads, dict(Fk=0.0, M=(0.0, 0.0), Me=0.0)),
         "mass_matrix": (pd.mass_matrix, dict(q=q, params=p)),
         "forcing": (pd.forcing, dict(t=0.0, y=Y, params=p, loads=L)),
         "rhs": (pd.rhs, dict(t=0.0, y=Y, params=p, loads=L)),
@@ -346,11 +368,18 @@ def _public_calls():
                      dict(y0=Y, t_span=(0.0, 0.05), params=p, loads=L, method="RK45", rtol=1e-6, atol=1e-9,
                           t_eval=[0.0, 0.05], dense_output=False, max_step=1.0, time_limit=2.0)),
         "inverse_dynamics": (pd.inverse_dynamics, dict(q=q, qd=np.zeros(3), qdd=np.zeros(3), params=p)),
-        "linearize": (pd.linearize, dict(params=p, y_eq=pd.UPRIGHT, loads=L, inputs=("Fk",),
+        "linearize": (pd.linearize, dict(y_eq=pd.upright(), params=p, loads=L, inputs=("Fk",),
                                          equilibrium="ignore")),
-        "numerical_model": (pd.numerical_model, dict(n=2)),
-        "lqr_gain": (pd.lqr_gain, dict(params=p, Q=None, R=1.0, y_eq=pd.UPRIGHT, equilibrium="ignore")),
-        "ChainParameters": (ChainParameters, dict(g=9.81, ma=1.0, m=(1.0, 2.0), l=(1.0, 1.0))),
+        "model_for": (pd.model_for, dict(n=2)),
+        "upright": (pd.upright, dict(n=2, x=0.0)),
+        "hanging": (pd.hanging, dict(n=2, x=0.0)),
+        "state_names": (pd.state_names, dict(n=2)),
+        "plant": (pd.plant, dict(params=p, inputs=("Fk",), loads=L)),
+        # Through a lambda: pd.lqr_gain is loaded on first use, not when this table is built.
+        "lqr_gain": (lambda **kw: pd.lqr_gain(**kw),
+                     dict(params=p, Q=None, R=1.0, y_eq=pd.upright(), equilibrium="ignore")),
+        "Parameters(m, l)": (pd.Parameters, dict(g=9.81, ma=1.0, m=(1.0, 2.0), l=(1.0, 1.0), k=(0.0, 0.0),
+                                                 b=0.0)),
     }
     return {(name, arg): (fn, kwargs) for name, (fn, kwargs) in calls.items() for arg in kwargs}
 
@@ -385,10 +414,10 @@ def test_malformed_arguments_never_hang_and_are_named(case, value):
         except (TypeError, ValueError) as exc:
             message = str(exc)
             # The argument by its name, or for a load or a parameter, the field's own name.
-            names = {arg, f"Loads.{arg}", "n (number of bars)" if arg == "n" else arg}
-            if arg in ("m", "l"):
-                names |= {f"{arg}1", f"{arg}2"}
-            assert any(re.search(rf"(^|[^\w.]){re.escape(n)}(\W|$)", message) for n in names), \
+            names = {re.escape(n) for n in (arg, f"Loads.{arg}", "n (number of bars)" if arg == "n" else arg)}
+            if arg in ("m", "l", "k", "b", "M"):  # or one entry of the sequence: m2, Loads.M3, ...
+                names |= {rf"{arg}\d+", rf"Loads\.{arg}\d+"}
+            assert any(re.search(rf"(^|[^\w.]){n}(\W|$)", message) for n in names), \
                 f"{name}({arg}={value!r}) raised {type(exc).__name__} not naming {arg}: {message}"
 
 

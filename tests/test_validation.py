@@ -125,11 +125,11 @@ def test_integrator_failure_is_a_value_error():
 
 def test_linearize_input_names():
     with pytest.raises(ValueError, match="inputs must be names among"):
-        pd.linearize(pd.PAPER, pd.UPRIGHT, inputs=("F",))
+        pd.linearize(pd.upright(), pd.PAPER, inputs=("F",))
     with pytest.raises(TypeError, match=r"inputs must be a sequence of names.*\('Fk',\)"):
-        pd.linearize(pd.PAPER, pd.UPRIGHT, inputs="Fk")
+        pd.linearize(pd.upright(), pd.PAPER, inputs="Fk")
     with pytest.raises(ValueError, match=r"y_eq must have shape \(6,\)"):
-        pd.linearize(pd.PAPER, np.zeros((6, 2)))
+        pd.linearize(np.zeros((6, 2)), pd.PAPER)
 
 
 def test_inverse_dynamics_shapes():

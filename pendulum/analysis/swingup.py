@@ -681,7 +681,7 @@ class SwingUp:
         import control
         from scipy.integrate import solve_ivp
 
-        from pendulum.linearization import linearize
+        from pendulum.model import linearize
         from pendulum.analysis.lqr import _check_Q, _check_R
 
         Q = _check_Q(TRACKING_Q if Q is None else Q)
@@ -691,7 +691,7 @@ class SwingUp:
             return self._controllers[key]
         # The terminal condition: the upright LQR about y_final, designed as in
         # notebook 06 (control.lqr of the upright linearisation) with the same weights.
-        A_up, B_up = linearize(self.params, self.y_final)
+        A_up, B_up = linearize(self.y_final, self.params)
         K_up, S_up, _ = control.lqr(A_up, B_up, Q, R, method="scipy")
         Rinv = 1.0 / R[0, 0]
         T = self.duration
