@@ -53,11 +53,11 @@ def main():
     loads = pd.Loads(M1=-15, M2=15, Me=15, Fex=10, Fey=-30)
     y = np.array([1.0, 3.0, 2.5, 0.1, -0.2, 0.3])
     naive = naive_rhs()
-    p, L = params.as_tuple(), loads.as_tuple()
+    p, L = params.as_tuple(), loads.as_tuple(params.n)
 
     t_naive = best(lambda: naive(0.0, y, p, L), 5000)
     t_public = best(lambda: pd.rhs(0.0, y, params, loads), 20000)
-    fast = pd.numerical_model(2).rhs_function(params, loads)
+    fast = pd.model_for(2).rhs_function(params, loads)
     t_fast = best(lambda: fast(0.0, y), 20000)
     print("right-hand side, one state (us a call)")
     print(f"  naive lambdify + np.linalg.solve : {t_naive * 1e6:7.2f}")
@@ -66,7 +66,7 @@ def main():
     # A callable load (each value it returns is checked, issue 15): the LQR feedback of notebook 06.
     from pendulum.analysis.lqr import PAPER_K, feedback_loads
 
-    fb = pd.numerical_model(2).rhs_function(params, feedback_loads(PAPER_K))
+    fb = pd.model_for(2).rhs_function(params, feedback_loads(PAPER_K))
     t_fb = best(lambda: fb(0.0, y), 20000)
     print(f"  rhs_function, callable Fk (LQR)  : {t_fb * 1e6:7.2f}")
 
@@ -91,7 +91,7 @@ def main():
     first_use = "import numpy as np, pendulum as pd; pd.rhs(0.0, np.zeros(6), pd.PAPER)"
     here = os.path.dirname(os.path.abspath(__file__))
     naive_build = (f"import sys; sys.path.insert(0, {here!r}); import numpy as np, bench, pendulum as pd\n"
-                   "bench.naive_rhs()(0.0, np.zeros(6), pd.PAPER.as_tuple(), pd.Loads().as_tuple())")
+                   "bench.naive_rhs()(0.0, np.zeros(6), pd.PAPER.as_tuple(), pd.Loads().as_tuple(2))")
     # Without the shipped source and with an empty cache, the model is derived and generated.
     no_shipped = ("import pathlib, pendulum.generated as m; m.SHIPPED = pathlib.Path('/nonexistent')\n"
                   + first_use)

@@ -410,7 +410,7 @@ class Parameters:
                     tuple(by_entry[name].get(i, 0.0) for i in range(1, n + 1))
                 if name in "kb" and max(by_entry[name]) > n:
                     raise ValueError(f"{name}{max(by_entry[name])} given, but there are only {n} bars")
-            elif values[name] is None:
+            elif values[name] is None and name == "l":  # k=None, b=None: refused by _sequence, by name
                 raise ArgumentTypeError(f"Parameters needs the bar lengths: l=(l1, ..., l{n}), or l1=, l2=, ...")
             else:
                 values[name] = _sequence(name, values[name], n if name in "kb" else None)

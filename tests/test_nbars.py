@@ -66,7 +66,8 @@ def test_parameters_reject_bad_values_naming_the_field(change, field):
 @pytest.mark.parametrize("change, message", [
     (dict(l=(1.0, 1.0)), "l must have one value per bar"), (dict(k=(0.0,)), "k must have one value per bar"),
     (dict(m=()), "m must hold at least one"), (dict(m=2.0), "m must be a sequence"),
-    (dict(l="abc"), "l must be a sequence"),
+    (dict(l="abc"), "l must be a sequence"), (dict(k=None), "k must be a number or a sequence"),
+    (dict(b="0"), "b must be a number or a sequence"),
 ])
 def test_parameters_reject_bad_shapes(change, message):
     with pytest.raises(ValueError, match=message):
