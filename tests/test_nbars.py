@@ -18,7 +18,6 @@ from hypothesis import strategies as st
 
 import pendulum as pd
 from oracles import textbook_cart_pole_accelerations, textbook_cart_pole_rhs
-from pendulum.model import accelerations
 from pendulum.symbolic.codegen import expression_size
 from pendulum.symbolic.crosscheck import kane_equations
 from pendulum.symbolic.gibbs_appell import equations_of_motion
@@ -423,7 +422,7 @@ def test_three_bars_inverse_dynamics_then_forward_accelerations(y, qdd):
     p = P3.replace(k=(3.0, 2.0, 1.0), b=(0.5, 0.3, 0.1))
     tau = pd.inverse_dynamics(y[:4], y[4:], qdd, p)
     assert tau.shape == (4,)
-    acc = accelerations(0.0, y, p, pd.Loads(Fk=tau[0], M=tau[1:]))
+    acc = pd.accelerations(0.0, y, p, pd.Loads(Fk=tau[0], M=tau[1:]))
     np.testing.assert_allclose(acc, qdd, rtol=1e-9, atol=1e-9)
 
 
@@ -435,7 +434,7 @@ def test_three_bars_inverse_dynamics_batch(rng):
     assert tau.shape == (4, 5)
     for k in range(5):
         np.testing.assert_allclose(tau[:, k], pd.inverse_dynamics(y[:4, k], y[4:, k], qdd[:, k], p), rtol=1e-12)
-        acc = accelerations(0.0, y[:, k], p, pd.Loads(Fk=tau[0, k], M=tau[1:, k]))
+        acc = pd.accelerations(0.0, y[:, k], p, pd.Loads(Fk=tau[0, k], M=tau[1:, k]))
         np.testing.assert_allclose(acc, qdd[:, k], rtol=1e-9, atol=1e-9)
 
 
