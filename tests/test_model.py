@@ -33,14 +33,17 @@ def _lambdified():
     return (sm.lambdify(args, M.xreplace(rep), "numpy"), sm.lambdify(args, f.xreplace(rep), "numpy"))
 
 
-_REF = _lambdified()
+@pytest.fixture(scope="module")
+def lambdified():
+    """Built once per module, when a test first needs it (not at import)."""
+    return _lambdified()
 
 
-@given(states, params_st, loads_st)
-def test_generated_matches_lambdify(y, params, loads):
-    args = [*y, *loads.as_tuple(), *params.as_tuple()]
-    M_ref = np.array(_REF[0](*args), dtype=float)
-    f_ref = np.array(_REF[1](*args), dtype=float).ravel()
+@given(y=states, params=params_st, loads=loads_st)
+def test_generated_matches_lambdify(lambdified, y, params, loads):
+    args = [*y, *loads.as_tuple(2), *params.as_tuple()]
+    M_ref = np.array(lambdified[0](*args), dtype=float)
+    f_ref = np.array(lambdified[1](*args), dtype=float).ravel()
     np.testing.assert_allclose(pd.mass_matrix(y[:3], params), M_ref, rtol=1e-12, atol=1e-12)
     np.testing.assert_allclose(pd.forcing(0.0, y, params, loads), f_ref, rtol=1e-10, atol=1e-9)
     # The unrolled LDL^T solve against LAPACK.
@@ -105,7 +108,7 @@ def test_actuator_matrix_is_the_state_independent_load_map(y, params):
     # f is affine in the loads; for Fk, M1, M2 the map must be the same at every state
     # (inverse dynamics and the tracking controller rely on it), and by the
     # paper's signs it is [[1, 0, 0], [0, -1, 1], [0, 0, -1]] (bar 1 gets -M1 + M2, bar 2 -M2).
-    G = pd.numerical_model(2).actuator_matrix(params)
+    G = pd.model_for(2).actuator_matrix(params)
     np.testing.assert_array_equal(G, [[1, 0, 0], [0, -1, 1], [0, 0, -1]])
     f0 = pd.forcing(0.0, y, params)
     for j, name in enumerate(["Fk", "M1", "M2"]):
@@ -114,7 +117,7 @@ def test_actuator_matrix_is_the_state_independent_load_map(y, params):
 
 
 def test_scalar_function_names():
-    m = pd.numerical_model(2)
+    m = pd.model_for(2)
     assert m.scalar_function("mass_matrix")(0.0, 0.0, 0.0, *pd.PAPER.as_tuple())[0] == pytest.approx(5.0)
     with pytest.raises(ValueError, match="name must be one of"):
         m.scalar_function("nope")
