@@ -75,7 +75,7 @@ def test_shipped_modules_layout():
 def test_import_pendulum_imports_no_sympy():
     script = ("import sys, numpy as np, pendulum as pd; pd.rhs(0.0, np.zeros(6), pd.PAPER)\n"
               "assert 'sympy' not in sys.modules, 'sympy imported'\n"
-              "assert pd.numerical_model(2) and 'pendulum._generated.chain2' in sys.modules")
+              "assert pd.model_for(2) and 'pendulum._generated.chain2' in sys.modules")
     subprocess.run([sys.executable, "-c", script], check=True)
 
 

@@ -317,13 +317,13 @@ def test_linearize_off_an_equilibrium_warns_by_how_much():
 def test_lqr_gain_off_an_equilibrium_warns_once_at_the_caller():
     p = pd.PAPER.replace(k1=5)
     with pytest.warns(NotAnEquilibriumWarning, match="not an equilibrium") as record:
-        pd.lqr_gain(p)
+        pd.lqr_gain(params=p)
     assert len(record) == 1 and record[0].filename == __file__
     with pytest.raises(ValueError, match="not an equilibrium"):
-        pd.lqr_gain(p, equilibrium="raise")
+        pd.lqr_gain(params=p, equilibrium="raise")
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        pd.lqr_gain(p, equilibrium="ignore")
+        pd.lqr_gain(params=p, equilibrium="ignore")
         pd.lqr_gain()  # the paper's upright: an equilibrium, silent
 
 

@@ -103,7 +103,7 @@ def test_gain_at_duration_is_the_upright_lqr_gain(plan):
     # upright gain, here from pendulum.lqr_gain (its own linearisation and control.lqr call).
     t, K = plan.gains()
     assert t[-1] == plan.duration
-    K_up = pd.lqr_gain(P, Q=su.TRACKING_Q, R=1.0, y_eq=plan.y_final)[0]
+    K_up = pd.lqr_gain(plan.y_final, P, Q=su.TRACKING_Q, R=1.0).K[0]
     np.testing.assert_allclose(K[-1], K_up, rtol=1e-8)
     # ...and after the swing the controller is that upright LQR.
     y = plan.y_final + np.array([0.01, 0.002, -0.001, 0, 0.01, 0])
