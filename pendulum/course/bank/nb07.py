@@ -21,7 +21,7 @@ def _chain_bars(n):
 
 
 
-@exercise("07.1", "number", unit="rad/s", rtol=1e-4,
+@exercise("07.2", "number", unit="rad/s", rtol=1e-4,
           hint="two coordinates, x and gamma; the cart is free, so horizontal momentum gives x'' in terms of "
                "gamma''; then the bar's moment about A (inertia m1 l1^2 / 3) with the foot accelerating.",
           mistakes=((lambda: math.sqrt(3 * _chain_bars(1).g / (2 * _chain_bars(1).l[0])),
@@ -37,13 +37,13 @@ def _chain_bars(n):
           solution="""
 # Momentum (free cart): (ma + m1) x'' = -m1 (l1/2) gamma''. Moments about A: (m1 l1^2/3) gamma''
 # + m1 (l1/2) x'' = -m1 g (l1/2) gamma. Eliminate x'': omega^2 = stiffness / effective inertia.
-bar_07_1 = pd.paper_bars(1)
-ma_1, m_1, l_1 = bar_07_1.ma, bar_07_1.m[0], bar_07_1.l[0]
+bar_07_2 = pd.paper_bars(1)
+ma_1, m_1, l_1 = bar_07_2.ma, bar_07_2.m[0], bar_07_2.l[0]
 inertia_1 = m_1 * l_1**2 / 3 - (m_1 * l_1 / 2) ** 2 / (ma_1 + m_1)
-answer_07_1 = float(np.sqrt(m_1 * bar_07_1.g * l_1 / 2 / inertia_1))
+answer_07_2 = float(np.sqrt(m_1 * bar_07_2.g * l_1 / 2 / inertia_1))
 # Check by running: the eigenvalues of the n = 1 chain linearized hanging are 0, 0, +-i omega.
-A1, _ = pd.linearize(pd.hanging(1), bar_07_1)
-assert np.isclose(np.abs(np.linalg.eigvals(A1).imag).max(), answer_07_1)
+A1, _ = pd.linearize(pd.hanging(1), bar_07_2)
+assert np.isclose(np.abs(np.linalg.eigvals(A1).imag).max(), answer_07_2)
 """)
 def _one_bar_swing_frequency():
     """The angular frequency [rad/s] of small swings of the n = 1 chain (paper bar on its free cart) hanging at rest."""
@@ -55,10 +55,10 @@ def _one_bar_swing_frequency():
     return float(np.abs(np.linalg.eigvals(A).imag).max())
 
 
-_F07_PUSH = 1.0  # [N], the push of exercise 07.2
+_F07_PUSH = 1.0  # [N], the push of exercise 07.3
 
 
-@exercise("07.2", "number", unit="m/s^2", rtol=1e-6,
+@exercise("07.3", "number", unit="m/s^2", rtol=1e-6,
           hint="at that instant the bar is upright and at rest: gravity has no moment about A and nothing is "
                "centripetal. With H the horizontal force on the bar's foot: m1 a_G = H, "
                "(m1 l1^2 / 12) gamma'' = H l1 / 2 about its centre, and the foot moves with the cart.",
@@ -77,9 +77,9 @@ _F07_PUSH = 1.0  # [N], the push of exercise 07.2
 # Bar upright at rest: H = m1 a_G (H the push of the cart on the bar's foot), (m1 l1^2 / 12) gamma'' = H l1 / 2,
 # a_G = x'' + (l1 / 2) gamma'' (the foot moves with the cart): a_G = x'' / 4, so Fk = (ma + m1 / 4) x''.
 bar = pd.paper_bars(1)
-answer_07_2 = 1.0 / (bar.ma + bar.m[0] / 4)
+answer_07_3 = 1.0 / (bar.ma + bar.m[0] / 4)
 # Check by running: the chain model's accelerations at that instant.
-assert np.isclose(pd.accelerations(0.0, pd.upright(1), bar, pd.Loads(Fk=1.0))[0], answer_07_2)
+assert np.isclose(pd.accelerations(0.0, pd.upright(1), bar, pd.Loads(Fk=1.0))[0], answer_07_3)
 """)
 def _cart_pole_push():
     """The cart's acceleration x'' of the n = 1 chain (paper bar) upright at rest, the instant Fk = 1 N acts."""
@@ -91,10 +91,10 @@ def _cart_pole_push():
     return float(accelerations(0.0, upright(1), _chain_bars(1), Loads(Fk=_F07_PUSH))[0])
 
 
-_Q07_3 = (0.4, 0.3, 2.0, -1.0, 2.5, 0.7)  # any state: M[1, 1] does not depend on it
+_Q07_1 = (0.4, 0.3, 2.0, -1.0, 2.5, 0.7)  # any state: M[1, 1] does not depend on it
 
 
-@exercise("07.3", "number", unit="kg m^2", rtol=1e-6,
+@exercise("07.1", "number", unit="kg m^2", rtol=1e-6,
           hint="with absolute angles, turning gamma1 alone turns bar 1 about A and carries the bars beyond "
                "along without turning them: each is a point mass at bar 1's tip.",
           mistakes=((lambda: _chain_bars(5).m[0] * _chain_bars(5).l[0] ** 2 / 3,
@@ -113,10 +113,10 @@ _Q07_3 = (0.4, 0.3, 2.0, -1.0, 2.5, 0.7)  # any state: M[1, 1] does not depend o
           solution="""
 # Turning gamma1 alone turns bar 1 about A and carries the four bars beyond along without turning them.
 bars5 = pd.paper_bars(5)
-answer_07_3 = bars5.m[0] * bars5.l[0] ** 2 / 3 + sum(bars5.m[1:]) * bars5.l[0] ** 2
+answer_07_1 = bars5.m[0] * bars5.l[0] ** 2 / 3 + sum(bars5.m[1:]) * bars5.l[0] ** 2
 # Check by running: the generated five-bar model at some state.
 q_any = np.array([0.4, 0.3, 2.0, -1.0, 2.5, 0.7])
-assert np.isclose(pd.mass_matrix(q_any, bars5)[1, 1], answer_07_3)
+assert np.isclose(pd.mass_matrix(q_any, bars5)[1, 1], answer_07_1)
 """)
 def _first_bar_inertia_five_bars():
     """The entry M[1, 1] (the gamma1 diagonal) of the five-bar chain's mass matrix (paper bars), at any state."""
@@ -124,7 +124,7 @@ def _first_bar_inertia_five_bars():
 
     # The generated n = 5 model; tests/test_exercises_07.py holds it against
     # m1 l1^2 / 3 + (m2 + ... + m5) l1^2 at several states.
-    return float(mass_matrix(np.array(_Q07_3), _chain_bars(5))[1, 1])
+    return float(mass_matrix(np.array(_Q07_1), _chain_bars(5))[1, 1])
 
 
 @exercise("07.4", "integer",
