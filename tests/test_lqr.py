@@ -20,14 +20,23 @@ import pendulum as pd
 from pendulum.analysis import lqr
 from pendulum.symbolic.paper import erratum
 
-XD = np.array(pd.UPRIGHT)
-K = lqr.lqr_gain()
+# The paper's target Xd = [1, pi, pi, 0, 0, 0]: the regions of attraction and the
+# hand-computed forces below are built around the cart at x = 1.
+XD = lqr.PAPER_XD.copy()
 MIRROR = np.diag([-1.0, -1, -1, -1, -1, -1])
 
 
+@pytest.fixture(scope="module")
+def K():
+    """The default design (Q = I, R = 1) about the paper's Xd."""
+    return lqr.lqr_gain(XD).K
+
+
 def test_exported_and_shaped():
-    K = pd.lqr_gain()
-    assert K.shape == (1, 6)
+    result = pd.lqr_gain()
+    assert isinstance(result, lqr.LQRResult)
+    assert result.K.shape == (1, 6) and result.S.shape == (6, 6) and result.E.shape == (6,)
+    assert result[0] is result.K
     assert pd.lqr_gain is lqr.lqr_gain
 
 
@@ -46,7 +55,7 @@ def test_cart_gain_is_sqrt_q_over_r(q, r, ma, m2, l1):
     # A'S + SA - S B R^-1 B'S + Q = 0 reads (SB)_x^2 / R = Q_xx: |K_x| = sqrt(Q_xx / R),
     # whatever the masses, lengths and the other weights.
     params = pd.PAPER.replace(ma=ma, m2=m2, l1=l1)
-    K = lqr.lqr_gain(params, Q=np.diag(q), R=r)
+    K = lqr.lqr_gain(params=params, Q=np.diag(q), R=r).K
     assert abs(K[0, 0]) == pytest.approx(np.sqrt(q[0] / r), rel=1e-7)
 
 
@@ -55,22 +64,21 @@ def test_gain_is_optimal_kleinman_fixed_point(reading):
     # For the optimal K the closed-loop cost matrix P, from the Lyapunov equation
     # (A - BK)'P + P(A - BK) + Q + K'RK = 0, gives back K = R^-1 B'P (Kleinman 1968):
     # a check by a different equation than the Riccati solver's.
-    A, B = pd.linearize(pd.PAPER, XD)
+    A, B = pd.linearize(XD, pd.PAPER)
     Q = lqr.weight_matrix(reading)
     R = 1.0
-    K = lqr.lqr_gain(Q=Q, R=R)
+    K = lqr.lqr_gain(Q=Q, R=R).K
     Acl = A - B @ K
     assert np.all(np.linalg.eigvals(Acl).real < 0)
     P = solve_continuous_lyapunov(Acl.T, -(Q + R * K.T @ K))
     assert np.allclose(B.T @ P / R, K, rtol=1e-6, atol=1e-8 * np.abs(K).max())
 
 
-def test_gain_beats_a_perturbed_gain():
+def test_gain_beats_a_perturbed_gain(K):
     # Optimality, directly: the expected cost from random starts (trace of P) is
     # smallest at the LQR gain; any stabilising perturbation costs more.
-    A, B = pd.linearize(pd.PAPER, XD)
+    A, B = pd.linearize(XD, pd.PAPER)
     Q, R = np.eye(6), 1.0
-    K = lqr.lqr_gain()
 
     def cost(G):
         Acl = A - B @ G
@@ -87,8 +95,10 @@ def test_gain_beats_a_perturbed_gain():
 def test_default_reading_is_identity_and_reproduces_kx():
     # Q = None is the reading notebook 06 concludes: Q = I (C = the output matrix eye(6)).
     assert np.array_equal(lqr.weight_matrix("output"), np.eye(6))
-    K = lqr.lqr_gain()
-    assert np.allclose(K, lqr.lqr_gain(Q=np.eye(6)))
+    K = lqr.lqr_gain().K
+    assert np.allclose(K, lqr.lqr_gain(Q=np.eye(6)).K)
+    # x does not enter A or B: the paper's Xd (x = 1) and the origin give one gain.
+    assert np.array_equal(K, lqr.lqr_gain(XD).K)
     assert K[0, 0] == pytest.approx(lqr.PAPER_K[0, 0], rel=1e-9)   # the paper's K_x = 1
     # Every sign agrees with eq. (24).
     assert np.array_equal(np.sign(K), np.sign(lqr.PAPER_K))
@@ -99,11 +109,11 @@ def test_controllability_reading_cannot_give_the_paper():
     # so |K_x| = that norm (R = 1), far from the paper's 1.
     import control
 
-    A, B = pd.linearize(pd.PAPER, XD)
+    A, B = pd.linearize(XD, pd.PAPER)
     C = control.ctrb(A, B)
     Q = lqr.weight_matrix("controllability")
     assert np.allclose(Q, C @ C.T)
-    K = lqr.lqr_gain(Q="controllability")
+    K = lqr.lqr_gain(Q="controllability").K
     assert abs(K[0, 0]) == pytest.approx(np.linalg.norm(C[0]), rel=1e-7)
     assert abs(K[0, 0]) > 1000
     Qt = lqr.weight_matrix("controllability-transposed")
@@ -125,20 +135,20 @@ def test_paper_gain_stabilises_package_model():
     assert np.all(poles.real < 0)
     # The cart's slow pair depends on K_x and K_xdot, which the two gains share
     # (1 and 4.05 vs 4.08): within 2 % of each other.
-    ours = lqr.closed_loop_poles(lqr.lqr_gain())
+    ours = lqr.closed_loop_poles(lqr.lqr_gain().K)
     assert abs(poles[-1] - ours[-1]) / abs(ours[-1]) < 0.02
 
 
-def test_closed_loop_poles_are_eigenvalues_sorted():
-    A, B = pd.linearize(pd.PAPER, XD)
-    K = lqr.lqr_gain()
+def test_closed_loop_poles_are_eigenvalues_sorted(K):
+    A, B = pd.linearize(XD, pd.PAPER)
     poles = lqr.closed_loop_poles(K)
     assert np.allclose(np.sort_complex(poles), np.sort_complex(np.linalg.eigvals(A - B @ K)))
     assert np.all(np.diff(poles.real) >= -1e-12)
     # A plant that differs from the design model is honoured.
     heavy = pd.PAPER.replace(ma=2.0)
-    Ah, Bh = pd.linearize(heavy, XD)
+    Ah, Bh = pd.linearize(XD, heavy)
     assert np.allclose(lqr.closed_loop_matrix(K, heavy), Ah - Bh @ K)
+    assert np.allclose(lqr.closed_loop_matrix(K, heavy, XD), Ah - Bh @ K)
 
 
 def test_feedback_force_by_hand_and_shapes(rng):
@@ -146,34 +156,37 @@ def test_feedback_force_by_hand_and_shapes(rng):
     y = XD + np.array([0.5, 0.01, -0.02, 0.1, 0.2, -0.3])
     # -K (y - Xd) by hand from eq. (24)'s numbers:
     by_hand = -(1 * 0.5 + 320.59 * 0.01 - 347.43 * -0.02 + 4.05 * 0.1 + 6.75 * 0.2 - 54.07 * -0.3)
-    assert lqr.feedback_force(K, y) == pytest.approx(by_hand, rel=1e-12)
+    assert lqr.feedback_force(K, y, XD) == pytest.approx(by_hand, rel=1e-12)
+    # The default target is the upright state at the origin: 1 m further from it in x
+    # adds K_x * 1 = 1 N of push to the left.
+    assert lqr.feedback_force(K, y) == pytest.approx(by_hand - 1.0, rel=1e-12)
     batch = XD[:, None] + rng.normal(size=(6, 5)) * 0.1
-    F = lqr.feedback_force(K, batch)
+    F = lqr.feedback_force(K, batch, XD)
     assert F.shape == (5,)
-    assert np.allclose(F, [lqr.feedback_force(K, batch[:, i]) for i in range(5)])
+    assert np.allclose(F, [lqr.feedback_force(K, batch[:, i], XD) for i in range(5)])
     traj = XD[:, None, None] + rng.normal(size=(6, 4, 3))
-    assert lqr.feedback_force(K, traj).shape == (4, 3)
-    assert np.allclose(lqr.feedback_force(K, traj)[2], lqr.feedback_force(K, traj[:, 2]))
+    assert lqr.feedback_force(K, traj, XD).shape == (4, 3)
+    assert np.allclose(lqr.feedback_force(K, traj, XD)[2], lqr.feedback_force(K, traj[:, 2], XD))
     # Saturation clips, sign kept.
-    assert lqr.feedback_force(K, y, limit=1.0) == pytest.approx(np.sign(by_hand) * 1.0)
-    assert np.all(np.abs(lqr.feedback_force(K, traj, limit=2.0)) <= 2.0)
+    assert lqr.feedback_force(K, y, XD, limit=1.0) == pytest.approx(np.sign(by_hand) * 1.0)
+    assert np.all(np.abs(lqr.feedback_force(K, traj, XD, limit=2.0)) <= 2.0)
 
 
-def test_feedback_sign_follows_the_geometry():
+def test_feedback_sign_follows_the_geometry(K):
     # Bar 1 tipped by +d from upright puts its centre at x - (l1/2) sin d, towards
     # -x: the cart must be pushed towards -x to get under it, Fk < 0.
     y = XD + np.array([0, 0.01, 0, 0, 0, 0])
-    assert lqr.feedback_force(lqr.lqr_gain(), y) < 0
-    assert lqr.feedback_force(lqr.PAPER_K, y) < 0
+    assert lqr.feedback_force(K, y, XD) < 0
+    assert lqr.feedback_force(lqr.PAPER_K, y, XD) < 0
     # The cart right of its target is pushed back to the left: with Q = I, R = 1 the
     # Riccati structure gives |K_x| = sqrt(Q_xx / R) = 1 (see above), so -1 N for 1 m.
-    assert lqr.feedback_force(lqr.lqr_gain(), XD + np.array([1.0, 0, 0, 0, 0, 0])) == pytest.approx(-1.0)
+    assert lqr.feedback_force(K, XD + np.array([1.0, 0, 0, 0, 0, 0]), XD) == pytest.approx(-1.0)
+    assert lqr.feedback_force(K, pd.upright(2, x=1.0)) == pytest.approx(-1.0)   # default target: x = 0
 
 
-def test_feedback_loads_batch_matches_single_runs(rng):
-    K = lqr.lqr_gain()
+def test_feedback_loads_batch_matches_single_runs(rng, K):
     y0 = XD[:, None] + np.vstack([rng.normal(size=(3, 3)) * 0.05, np.zeros((3, 3))])
-    loads = lqr.feedback_loads(K, limit=30.0)
+    loads = lqr.feedback_loads(K, XD, limit=30.0)
     batch = pd.simulate(y0, (0, 2), loads=loads, t_eval=[2.0])
     for i in range(3):
         one = pd.simulate(y0[:, i], (0, 2), loads=loads, t_eval=[2.0])
@@ -181,15 +194,15 @@ def test_feedback_loads_batch_matches_single_runs(rng):
         assert np.allclose(batch.y[:, i, -1], one.y[:, -1], rtol=1e-7, atol=1e-8)
 
 
-def test_closed_loop_recovers_a_small_tilt():
+def test_closed_loop_recovers_a_small_tilt(K):
     # Linear theory: poles with Re < -0.3 shrink a 0.05 rad tilt by exp(-0.3 * 30) ~ 1e-4.
     y0 = XD + np.array([0, 0.05, 0.05, 0, 0, 0])
-    sol = pd.simulate(y0, (0, 30), loads=lqr.feedback_loads(lqr.lqr_gain()), t_eval=[30.0])
+    sol = pd.simulate(y0, (0, 30), loads=lqr.feedback_loads(K, XD), t_eval=[30.0])
     assert np.abs(sol.y[:, -1] - XD).max() < 1e-3
 
 
 def test_pbh_margins():
-    A, B = pd.linearize(pd.PAPER, XD)
+    A, B = pd.linearize(XD, pd.PAPER)
     lam, margin = lqr.pbh_margins(A, B)
     # Two falls and the cart's double zero are not asymptotically stable (Re >= 0).
     assert lam.size == 4 and np.all(margin > 0)
@@ -211,8 +224,8 @@ def test_erratum_row_is_real():
     assert row.shown_in == "06-lqr"
     # The paper's words give |K_x| ~ 1e3, not 1; the reading that fits differs
     # from the printed gain by more than 30 % in one entry (gamma1dot).
-    assert abs(lqr.lqr_gain(Q="controllability")[0, 0]) > 1000
-    rel = np.abs((lqr.lqr_gain()[0] - lqr.PAPER_K[0]) / lqr.PAPER_K[0])
+    assert abs(lqr.lqr_gain(Q="controllability").K[0, 0]) > 1000
+    rel = np.abs((lqr.lqr_gain().K[0] - lqr.PAPER_K[0]) / lqr.PAPER_K[0])
     assert rel.max() > 0.3 and rel[:4].max() < 0.05
 
 
@@ -234,10 +247,15 @@ def test_lqr_gain_rejects_bad_input(kwargs, match):
 
 
 def test_helpers_reject_bad_input():
-    with pytest.raises(ValueError, match="K must hold 6 finite gains"):
+    # The gain's size gives the number of bars (2(n+1) entries), so the messages name that rule.
+    with pytest.raises(ValueError, match=r"K must hold 2\(n\+1\) finite gains"):
         lqr.feedback_force(np.ones(5), XD)
-    with pytest.raises(ValueError, match="K must hold 6 finite gains"):
+    with pytest.raises(ValueError, match=r"K must hold 2\(n\+1\) finite gains"):
         lqr.feedback_loads([1, 2, 3, 4, 5, np.inf])
+    with pytest.raises(ValueError, match=r"K must hold 6 finite gains"):
+        lqr.closed_loop_matrix(np.ones(8))
+    with pytest.raises(ValueError, match=r"y_eq must have shape \(8,\)"):
+        lqr.feedback_force(np.ones(8), np.zeros(8), XD)
     with pytest.raises(ValueError, match="limit must be > 0"):
         lqr.feedback_force(lqr.PAPER_K, XD, limit=0.0)
     with pytest.raises(ValueError, match="limit must be > 0"):
@@ -260,11 +278,11 @@ def _starts(tilts):
     return y0
 
 
-def test_target_and_small_starts_converge_large_ones_fall():
+def test_target_and_small_starts_converge_large_ones_fall(K):
     # At Xd nothing moves (an equilibrium, zero force); 0.05 rad is the linear
     # regime of a stable closed loop; both bars horizontal (pi/2) is beyond
     # the pi/2 fall threshold from the start.
-    b = lqr.basin(_starts([(0, 0), (0.05, 0.05), (-0.05, 0.02), (1.6, 1.6)]), K, t_end=20.0)
+    b = lqr.basin(_starts([(0, 0), (0.05, 0.05), (-0.05, 0.02), (1.6, 1.6)]), K, y_eq=XD, t_end=20.0)
     assert b.converged.tolist() == [True, True, True, False]
     assert b.fell.tolist() == [False, False, False, True]
     assert b.t_fell[3] == 0.0 and np.isnan(b.t_fell[:3]).all()
@@ -274,7 +292,7 @@ def test_target_and_small_starts_converge_large_ones_fall():
     assert not b.undecided.any()
 
 
-def test_mirror_symmetry(rng):
+def test_mirror_symmetry(rng, K):
     # Mirroring about x = 1 flips every deviation from Xd and maps solutions to
     # solutions (the model is odd about Xd and so is the linear feedback): a
     # start and its mirror image share their fate and their peak force.
@@ -282,7 +300,7 @@ def test_mirror_symmetry(rng):
     dev[1:3] = rng.uniform(-0.7, 0.7, size=(2, 12))
     dev[0] = rng.uniform(-5, 5, size=12)
     y0 = np.hstack([XD[:, None] + dev, XD[:, None] + MIRROR @ dev])
-    b = lqr.basin(y0, K, t_end=30.0)
+    b = lqr.basin(y0, K, y_eq=XD, t_end=30.0)
     assert b.converged[:12].any() and b.fell[:12].any()   # the sample straddles the edge
     assert np.array_equal(b.converged[:12], b.converged[12:])
     assert np.array_equal(b.fell[:12], b.fell[12:])
@@ -290,11 +308,11 @@ def test_mirror_symmetry(rng):
     assert np.allclose(b.peak_force[:12][ok], b.peak_force[12:][ok], rtol=1e-6)
 
 
-def test_batch_verdicts_match_tight_single_runs():
+def test_batch_verdicts_match_tight_single_runs(K):
     # The batch's error control is the RMS over all 6 N components; starts near
     # the edge of the region, re-run one by one at 1e-10, must get the same verdict.
     offsets = np.linspace(-0.75, 0.75, 12)
-    m = lqr.attraction_map(K, offsets, offsets, t_end=30.0)
+    m = lqr.attraction_map(K, offsets, offsets, y_eq=XD, t_end=30.0)
     conv = m.grid("converged")
     edge = np.zeros_like(conv)
     edge[1:] |= conv[1:] != conv[:-1]
@@ -302,29 +320,30 @@ def test_batch_verdicts_match_tight_single_runs():
     idx = np.flatnonzero(edge.ravel())[::3][:5]
     assert 0 < m.basin.converged[idx].sum() < idx.size
     for i in idx:
-        one = lqr.basin(m.basin.y0[:, [i]], K, t_end=30.0, method="DOP853", rtol=1e-10, atol=1e-10)
+        one = lqr.basin(m.basin.y0[:, [i]], K, y_eq=XD, t_end=30.0, method="DOP853", rtol=1e-10,
+                        atol=1e-10)
         assert one.converged[0] == m.basin.converged[i]
         if one.converged[0]:
             assert one.peak_force[0] == pytest.approx(m.basin.peak_force[i], rel=1e-4)
 
 
-def test_fall_threshold_does_not_decide_the_verdict():
+def test_fall_threshold_does_not_decide_the_verdict(K):
     # A start counted as fallen at pi/2 would not have recovered had it been
     # followed until a bar passed the hanging position (pi).
     offsets = np.linspace(-0.75, 0.75, 9)
-    a = lqr.attraction_map(K, offsets, offsets, t_end=30.0)
-    b = lqr.attraction_map(K, offsets, offsets, t_end=30.0, fall_angle=math.pi)
+    a = lqr.attraction_map(K, offsets, offsets, y_eq=XD, t_end=30.0)
+    b = lqr.attraction_map(K, offsets, offsets, y_eq=XD, t_end=30.0, fall_angle=math.pi)
     assert a.basin.fell.sum() > 10
     assert np.array_equal(a.basin.converged, b.basin.converged)
 
 
-def test_saturation_leaves_unsaturated_trajectories_alone():
+def test_saturation_leaves_unsaturated_trajectories_alone(K):
     # A start whose unlimited trajectory never needs more than the limit follows
     # the same trajectory with the limit: same verdict, same peak force.
     offsets = np.linspace(-0.6, 0.6, 10)
     limit = 40.0
-    free = lqr.attraction_map(K, offsets, offsets, t_end=30.0).basin
-    lim = lqr.attraction_map(K, offsets, offsets, t_end=30.0, limit=limit).basin
+    free = lqr.attraction_map(K, offsets, offsets, y_eq=XD, t_end=30.0).basin
+    lim = lqr.attraction_map(K, offsets, offsets, y_eq=XD, t_end=30.0, limit=limit).basin
     never = free.converged & (free.peak_force < 0.95 * limit)   # margin: peaks between samples
     assert never.sum() >= 5
     assert lim.converged[never].all()
@@ -333,11 +352,11 @@ def test_saturation_leaves_unsaturated_trajectories_alone():
     assert (free.converged & ~lim.converged).any()   # the limit does cost some starts
 
 
-def test_small_start_peak_force_matches_linear_theory():
+def test_small_start_peak_force_matches_linear_theory(K):
     # 1e-3 from Xd the closed loop is linear: F(t) = -K exp((A - BK) t) dy0,
     # whose largest |F| on the same 20 ms samples is the basin's peak force.
     dy0 = np.array([0.0, 1e-3, -2e-3, 0.0, 0.0, 0.0])
-    b = lqr.basin((XD + dy0)[:, None], K, t_end=10.0)
+    b = lqr.basin((XD + dy0)[:, None], K, y_eq=XD, t_end=10.0)
     w, V = np.linalg.eig(lqr.closed_loop_matrix(K))
     ts = np.arange(501) * 0.02
     Y = np.real(V @ (np.exp(np.outer(w, ts)) * np.linalg.solve(V, dy0)[:, None]))
@@ -346,9 +365,9 @@ def test_small_start_peak_force_matches_linear_theory():
     assert b.max_tilt[0] == pytest.approx(np.abs(Y[1:3]).max(), rel=1e-4)
 
 
-def test_attraction_map_layout():
+def test_attraction_map_layout(K):
     rows, cols = np.array([-0.1, 0.0, 0.1]), np.array([0.0, 0.2])
-    m = lqr.attraction_map(K, rows, cols, ("x", "gamma2"), t_end=1.0)
+    m = lqr.attraction_map(K, rows, cols, ("x", "gamma2"), y_eq=XD, t_end=1.0)
     assert m.grid("converged").shape == (3, 2)
     # Row-major: start (i, j) has x offset rows[i] and gamma2 offset cols[j].
     y0 = m.basin.y0.reshape(6, 3, 2)
@@ -382,7 +401,7 @@ def test_mass_error_design_still_stabilises():
     # 10 % heavier or lighter design model: the LQR's gain margin keeps the true
     # plant's linearised closed loop stable.
     for error in (-0.1, 0.1):
-        Kd = lqr.lqr_gain(lqr.with_mass_error(pd.PAPER, error))
+        Kd = lqr.lqr_gain(params=lqr.with_mass_error(pd.PAPER, error)).K
         assert np.all(lqr.closed_loop_poles(Kd, pd.PAPER).real < 0)
 
 
@@ -397,12 +416,12 @@ def test_mass_error_design_still_stabilises():
     (dict(force_dt=0.0), "force_dt must be > 0"),
     (dict(limit=0.0), "limit must be > 0"),
 ])
-def test_basin_rejects_bad_input(kwargs, match):
+def test_basin_rejects_bad_input(kwargs, match, K):
     with pytest.raises(ValueError, match=match):
         lqr.basin(_starts([(0.0, 0.0)]), K, **kwargs)
 
 
-def test_bad_grids_and_states():
+def test_bad_grids_and_states(K):
     with pytest.raises(ValueError, match=r"y0 must have shape \(6, N\)"):
         lqr.basin(XD, K)
     with pytest.raises(ValueError, match="y0 must be finite"):
@@ -415,3 +434,75 @@ def test_bad_grids_and_states():
         lqr.attraction_map(K, [], [0.0])
     with pytest.raises(ValueError, match="error must be > -1"):
         lqr.with_mass_error(pd.PAPER, -1.0)
+
+
+# -- Three bars, and python-control as the oracle ----------------------------
+
+@pytest.fixture(scope="module")
+def three_bars():
+    """The paper's bars times three, their upright state with the cart at x = 1, and the default design."""
+    p3 = pd.paper_bars(3)
+    y_eq = pd.upright(3, x=1.0)
+    return p3, y_eq, lqr.lqr_gain(y_eq, p3)
+
+
+def test_three_bar_gain_solves_the_riccati_equation(three_bars):
+    # Expected values from the definitions of the LQR, not from the solver: S solves the
+    # algebraic Riccati equation A'S + SA - S B R^-1 B'S + Q = 0 (residual small against
+    # the size of its terms), K = R^-1 B'S, and E = eig(A - BK) with Re < 0 (S is the
+    # stabilising solution). Q = I (8 x 8) and R = 1 are lqr_gain's documented defaults.
+    p3, y_eq, (K, S, E) = three_bars
+    A, B = pd.linearize(y_eq, p3)
+    Q, R = np.eye(8), 1.0
+    assert K.shape == (1, 8) and S.shape == (8, 8) and E.shape == (8,)
+    assert np.allclose(S, S.T, rtol=0, atol=1e-9 * np.abs(S).max())
+    residual = A.T @ S + S @ A - S @ B @ B.T @ S / R + Q
+    scale = np.abs(A.T @ S).max() + np.abs(S @ B @ B.T @ S).max()
+    assert np.abs(residual).max() < 1e-8 * scale
+    assert np.allclose(K, B.T @ S / R, rtol=1e-9, atol=1e-12 * np.abs(K).max())
+    assert np.all(E.real < 0)
+    # The closed-loop eigenvalues by another route: the package's A - BK, eigenvalues by NumPy.
+    Acl = lqr.closed_loop_matrix(K, p3, y_eq)
+    assert np.allclose(Acl, A - B @ K)
+    assert np.allclose(np.sort_complex(E), np.sort_complex(np.linalg.eigvals(Acl)), rtol=1e-8, atol=1e-8)
+    # |K_x| = sqrt(Q_xx / R) = 1 holds for any number of bars (x enters no equation).
+    assert abs(K[0, 0]) == pytest.approx(1.0, rel=1e-7)
+
+
+def test_three_bar_feedback_brings_the_nonlinear_model_back(three_bars):
+    # The nonlinear 3-bar model from the lowest bar tilted by 0.02 rad: near y_eq the loop
+    # is linear, so the deviation decays like exp(Re(slowest pole) t) (linear theory); after
+    # 10 s it must be below that decay times the start's size, with a generous factor 10 for
+    # the transient (A - BK is not normal: the cart first runs 0.2 m to get under the bars)
+    # and the nonlinearity. An unstable loop would grow like exp(3.5 t) instead.
+    p3, y_eq, (K, _, E) = three_bars
+    dev0 = np.zeros(8)
+    dev0[1] = 0.02
+    sol = pd.simulate(y_eq + dev0, (0, 10), p3, lqr.feedback_loads(K, y_eq), t_eval=np.linspace(0, 10, 501))
+    slowest = E.real.max()
+    assert -1.0 < slowest < 0   # the cart's slow pair (K_x = 1): the bound is not vacuous
+    err = np.abs(sol.y - y_eq[:, None]).max(axis=0)
+    assert err[-1] < 10 * math.exp(slowest * 10.0) * err[0]
+    assert err[-1] < 0.1 * err[0] and err[-1] < 0.02 * err.max()   # converging, not merely staying near
+    # Every bar stayed near upright: the linear regime held along the way.
+    assert np.abs(sol.y[1:4] - math.pi).max() < 0.1
+
+
+@pytest.mark.parametrize("params, y_eq", [(pd.PAPER, lqr.PAPER_XD), (pd.paper_bars(3), pd.upright(3, x=1.0))],
+                         ids=["two-bars", "three-bars"])
+def test_lqr_gain_unpacks_and_matches_python_control(params, y_eq):
+    # The independent implementation is python-control itself, called here directly
+    # (its default method, on the package's own linearisation) with a weight that is
+    # not the default, so the Q and R handed over are the ones used.
+    import control
+
+    size = y_eq.size
+    Q = np.diag(np.arange(1.0, size + 1))
+    R = 0.5
+    result = lqr.lqr_gain(y_eq, params, Q=Q, R=R)
+    K, S, E = result
+    K_ref, S_ref, E_ref = control.lqr(*pd.linearize(y_eq, params), Q, R)
+    assert result.K is K and result.S is S and result.E is E
+    assert np.allclose(result.K, K_ref, rtol=1e-8, atol=1e-10)
+    assert np.allclose(S, S_ref, rtol=1e-8, atol=1e-10)
+    assert np.allclose(np.sort_complex(E), np.sort_complex(E_ref), rtol=1e-8, atol=1e-10)
