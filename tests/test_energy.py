@@ -128,7 +128,7 @@ def test_counted_evaluations_match_scipys_count_where_scipy_counts_all(method):
     # in its Fortran code through the same (SciPy-counted) function: for these
     # three, SciPy's nfev is an independent count of the same calls.
     (run,) = wp.work_precision(t_span=SHORT, settings=[wp.Setting(method, 1e-6, 1e-9)])
-    sol = solve_ivp(pd.numerical_model(2).rhs_function(pd.PAPER), SHORT, wp.FREE_STATE,
+    sol = solve_ivp(pd.model_for(2).rhs_function(pd.PAPER), SHORT, wp.FREE_STATE,
                     method=method, rtol=1e-6, atol=1e-9)
     assert run.nfev == sol.nfev
     assert run.steps == sol.t.size - 1
@@ -138,7 +138,7 @@ def test_counted_evaluations_include_radau_jacobians():
     # SciPy's nfev leaves out the 6 evaluations of each finite-difference
     # Jacobian (one per state component): the wrapper must see them.
     (run,) = wp.work_precision(t_span=(0, 2), settings=[wp.Setting("Radau", 1e-4, 1e-7)])
-    sol = solve_ivp(pd.numerical_model(2).rhs_function(pd.PAPER), (0, 2), wp.FREE_STATE,
+    sol = solve_ivp(pd.model_for(2).rhs_function(pd.PAPER), (0, 2), wp.FREE_STATE,
                     method="Radau", rtol=1e-4, atol=1e-7)
     assert run.nfev >= sol.nfev + 6 * sol.njev
 

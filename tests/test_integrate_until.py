@@ -75,16 +75,16 @@ def test_a_failing_piece_ends_the_run_or_raises():
     loads = pd.Loads(Fk=lambda t, y: math.nan if t > 0.5 else 0.0)
     times = np.linspace(0.0, 1.0, 101)
     never = lambda t, y: False  # noqa: E731
-    run = integrate_until(pd.HANGING, times, pd.PAPER, loads, stop=never, pieces=[10], on_error="stop")
+    run = integrate_until(pd.hanging(), times, pd.PAPER, loads, stop=never, pieces=[10], on_error="stop")
     assert "Fk" in run.failure and not run.stopped
     assert run.t[-1] == pytest.approx(0.5) and run.y.shape == (6, 51)
     with pytest.raises(IntegrationError, match="Fk"):
-        integrate_until(pd.HANGING, times, pd.PAPER, loads, stop=never, pieces=[10])
+        integrate_until(pd.hanging(), times, pd.PAPER, loads, stop=never, pieces=[10])
 
 
 def test_time_limit_bounds_the_whole_call():
     with pytest.raises(IntegrationError, match="time limit"):
-        integrate_until(pd.UPRIGHT, np.linspace(0, 1, 11), stop=lambda t, y: False, pieces=[1], time_limit=1e-9)
+        integrate_until(pd.upright(), np.linspace(0, 1, 11), stop=lambda t, y: False, pieces=[1], time_limit=1e-9)
 
 
 @pytest.mark.parametrize("kwargs, error, field", [
@@ -104,6 +104,6 @@ def test_time_limit_bounds_the_whole_call():
     ({"rtol": -1.0}, ValueError, "rtol"),
 ])
 def test_bad_input(kwargs, error, field):
-    args = {"y0": pd.HANGING, "times": [0.0, 0.5, 1.0], "stop": lambda t, y: False, "pieces": [1], **kwargs}
+    args = {"y0": pd.hanging(), "times": [0.0, 0.5, 1.0], "stop": lambda t, y: False, "pieces": [1], **kwargs}
     with pytest.raises(error, match=rf"^{field} must"):
         integrate_until(args.pop("y0"), args.pop("times"), **args)

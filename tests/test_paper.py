@@ -112,8 +112,8 @@ def test_g_is_not_a_value_of_gravity_on_earth():
 def test_g_scales_the_open_loop_poles_by_its_square_root():
     # Without springs the linearised stiffness is proportional to g and M is
     # constant, so every eigenvalue scales with sqrt(g): the row's 0.9 %.
-    A_paper, _ = pd.linearize(pd.PAPER)
-    A_std, _ = pd.linearize(pd.PAPER.replace(g=9.81))
+    A_paper, _ = pd.linearize(params=pd.PAPER)
+    A_std, _ = pd.linearize(params=pd.PAPER.replace(g=9.81))
     ev_paper = np.sort_complex(np.linalg.eigvals(A_paper))
     ev_std = np.sort_complex(np.linalg.eigvals(A_std))
     nonzero = np.abs(ev_std) > 1e-6

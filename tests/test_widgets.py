@@ -127,7 +127,9 @@ def test_lqr_figure_verdicts():
     assert "recovers" in _title(fig)
     # The poles drawn are those of A - B K with K = R^-1 B' P from the Riccati
     # equation solved here (scipy), not through pendulum.analysis.lqr / control.
-    A, B = pd.linearize(pd.PAPER, pd.UPRIGHT)
+    from pendulum.analysis.lqr import PAPER_XD
+
+    A, B = pd.linearize(PAPER_XD, pd.PAPER)
     Q = np.diag([2.0, 1, 1, 1, 1, 1])
     P = solve_continuous_are(A, B, Q, np.array([[0.5]]))
     poles = np.linalg.eigvals(A - B @ (B.T @ P / 0.5))
@@ -167,11 +169,12 @@ def test_lqr_figure_verdict_turns_where_the_batch_does():
     # and the explorer's start (10 deg) must be inside.
     from pendulum.analysis import lqr
 
-    K = pd.lqr_gain()
+    # The explorer starts at the paper's Xd (the cart at x = 1): so does the sweep.
+    K = pd.lqr_gain(lqr.PAPER_XD).K
     tilt = np.arange(0.0, 41.0)
-    starts = np.repeat(np.array(pd.UPRIGHT)[:, None], tilt.size, axis=1)
+    starts = np.repeat(lqr.PAPER_XD[:, None], tilt.size, axis=1)
     starts[1] += np.radians(tilt)
-    sweep = lqr.basin(starts, K, pd.PAPER, t_end=30.0)
+    sweep = lqr.basin(starts, K, pd.PAPER, y_eq=lqr.PAPER_XD, t_end=30.0)
     n_ok = int(sweep.converged.sum())
     assert sweep.converged[:n_ok].all() and sweep.fell[n_ok:].all()
     edge = tilt[n_ok - 1]
