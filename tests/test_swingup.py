@@ -33,7 +33,7 @@ def settled(plan, params, y0, Fk=None):
 
 def test_plan_meets_boundary_conditions(plan):
     # Boundary conditions of the BVP: hanging at rest at t = 0, upright at rest at t = duration.
-    np.testing.assert_allclose(plan.y[:, 0], pd.HANGING, atol=1e-9)
+    np.testing.assert_allclose(plan.y[:, 0], pd.hanging(), atol=1e-9)
     np.testing.assert_allclose(plan.y[:, -1], plan.y_final, atol=1e-9)
     np.testing.assert_allclose(plan.y_final, [0.0, math.pi, math.pi, 0, 0, 0], atol=0)
     # At rest with zero cart acceleration at both ends, Fk is zero there (the cart path's terms
@@ -78,7 +78,7 @@ def test_node_jacobians_match_the_linearisation():
     a = 3.0
     f, F, Df, Da, dFdy, dFda = su._node_jacobians(y, a, P)
     np.testing.assert_allclose(f, pd.rhs(0, y, P, pd.Loads(Fk=F)), atol=1e-12)
-    A, B = pd.linearize(P, y, loads=pd.Loads(Fk=F), equilibrium="ignore")   # a moving state, on purpose
+    A, B = pd.linearize(y, P, loads=pd.Loads(Fk=F), equilibrium="ignore")   # a moving state, on purpose
     np.testing.assert_allclose(Df - np.outer(B[:, 0], dFdy), A, atol=1e-10)
     h = 1e-6
     fd = [(su.cart_force(y + h * e, a) - su.cart_force(y - h * e, a)) / (2 * h) for e in np.eye(6)]
@@ -103,7 +103,7 @@ def test_gain_at_duration_is_the_upright_lqr_gain(plan):
     # upright gain, here from pendulum.lqr_gain (its own linearisation and control.lqr call).
     t, K = plan.gains()
     assert t[-1] == plan.duration
-    K_up = pd.lqr_gain(P, Q=su.TRACKING_Q, R=1.0, y_eq=plan.y_final)[0]
+    K_up = pd.lqr_gain(plan.y_final, P, Q=su.TRACKING_Q, R=1.0).K[0]
     np.testing.assert_allclose(K[-1], K_up, rtol=1e-8)
     # ...and after the swing the controller is that upright LQR.
     y = plan.y_final + np.array([0.01, 0.002, -0.001, 0, 0.01, 0])
@@ -165,11 +165,12 @@ def test_controller_clips_at_the_force_limit(plan):
     assert abs(plan.controller(limit=False)(1.0, y)) > plan.force_limit
 
 
+@pytest.mark.slow  # SLSQP's collocation from the naive guess: a minute or more (swing_up's docstring says minutes)
 def test_without_warm_start_collocation_then_bvp():
     # Another duration has no shipped start: collocation from the naive guess, then the BVP.
     # Its plan must meet the same boundary conditions and its own limits (checked here against
     # the stored trajectory, independently of swing_up's own check).
     plan = pd.swing_up(duration=3.0, rail=2.0)
-    np.testing.assert_allclose(plan.y[:, 0], pd.HANGING, atol=1e-9)
+    np.testing.assert_allclose(plan.y[:, 0], pd.hanging(), atol=1e-9)
     np.testing.assert_allclose(plan.y[:, -1], plan.y_final, atol=1e-9)
     assert np.abs(plan.y[0]).max() <= 2.0 and np.abs(plan.force).max() <= plan.force_limit
