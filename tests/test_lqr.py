@@ -397,6 +397,15 @@ def test_with_mass_error_scales_masses_only(error):
         assert getattr(p, name) == getattr(pd.PAPER, name)
 
 
+@pytest.mark.parametrize("n", [1, 3])
+def test_with_mass_error_scales_every_bar(n):
+    # Any number of bars: the paper's bars weigh 2 kg and the cart 1 kg (Table 1), so
+    # 10 % heavy is 2.2 kg per bar and 1.1 kg for the cart; lengths, springs, dampers unchanged.
+    p = lqr.with_mass_error(pd.paper_bars(n), 0.1)
+    assert p.n == n and p.ma == pytest.approx(1.1) and p.m == pytest.approx((2.2,) * n)
+    assert (p.g, p.l, p.k, p.b) == (pd.PAPER.g, (1.0,) * n, (0.0,) * n, (0.0,) * n)
+
+
 def test_mass_error_design_still_stabilises():
     # 10 % heavier or lighter design model: the LQR's gain margin keeps the true
     # plant's linearised closed loop stable.

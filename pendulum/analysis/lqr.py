@@ -401,7 +401,7 @@ STATE_NAMES = ("x", "gamma1", "gamma2", "xdot", "gamma1dot", "gamma2dot")
 
 
 def with_mass_error(params, error):
-    """The same parameters with the cart's and both bars' masses times ``1 + error``.
+    """The same parameters with the cart's and every bar's mass times ``1 + error``.
 
     Used for a design model that is wrong by ``error`` (``0.1`` is 10 % heavy).
 
@@ -417,7 +417,7 @@ def with_mass_error(params, error):
     """
     error = check_finite_number("error", error, low=-1, strict=True)
     f = 1.0 + error
-    return params.replace(ma=params.ma * f, m1=params.m1 * f, m2=params.m2 * f)
+    return params.replace(ma=params.ma * f, m=[mi * f for mi in params.m])
 
 
 @dataclass(frozen=True)
@@ -649,7 +649,7 @@ def attraction_map(K, rows, cols, names=("gamma1", "gamma2"), params=PAPER, *, y
                          basin=basin(y0, K, params, y_eq=yq, **kwargs))
 
 
-_LABELS = {"x": r"$x_0 - 1$ [m]", "gamma1": r"$\gamma_1(0) - \pi$ [rad]",
+_LABELS = {"x": r"$x(0) - x_d$ [m]", "gamma1": r"$\gamma_1(0) - \pi$ [rad]",
            "gamma2": r"$\gamma_2(0) - \pi$ [rad]", "xdot": r"$\dot x(0)$ [m/s]",
            "gamma1dot": r"$\dot\gamma_1(0)$ [rad/s]", "gamma2dot": r"$\dot\gamma_2(0)$ [rad/s]"}
 
