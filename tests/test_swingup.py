@@ -165,7 +165,7 @@ def test_controller_clips_at_the_force_limit(plan):
     assert abs(plan.controller(limit=False)(1.0, y)) > plan.force_limit
 
 
-@pytest.mark.slow  # 7 s: collocation from the naive guess, then the BVP
+@pytest.mark.slow  # SLSQP's collocation from the naive guess: 7-80 s, depending on the machine's load
 def test_without_warm_start_collocation_then_bvp():
     # Another duration has no shipped start: collocation from the naive guess, then the BVP.
     # Its plan must meet the same boundary conditions and its own limits (checked here against
