@@ -21,10 +21,10 @@ from functools import lru_cache
 
 import numpy as np
 
+from pendulum.checks import (ArgumentTypeError, check_choice, check_flag, check_integer, check_names,
+                             check_number, check_state, check_time)
 from pendulum.generated import load
-from pendulum.parameters import (PAPER, ArgumentTypeError, Parameters, check_choice, check_flag,
-                                 check_integer, check_load, check_names, check_number, check_state,
-                                 check_time, evaluate_loads)
+from pendulum.parameters import PAPER, Parameters, check_load, evaluate_loads
 
 __all__ = ["Model", "model_for", "rhs", "forcing", "accelerations", "mass_matrix", "energy", "power",
            "positions", "linearize", "inverse_dynamics", "upright", "hanging", "state_names", "plant",

@@ -15,9 +15,10 @@ import time
 
 import numpy as np
 
+from pendulum.checks import (check_choice, check_flag, check_number, check_state, check_time_span, check_times,
+                             check_tolerance)
 from pendulum.model import _model
-from pendulum.parameters import (PAPER, LoadValueError, check_choice, check_flag, check_number, check_state,
-                         check_time_span, check_times, check_tolerance)
+from pendulum.parameters import PAPER, LoadValueError
 
 __all__ = ["simulate", "IntegrationError", "DEFAULT_METHOD", "DEFAULT_RTOL", "DEFAULT_ATOL",
            "DEFAULT_TIME_LIMIT"]
@@ -223,7 +224,7 @@ class PiecewiseRun:
 
 def _stop_verdict(value, n):
     """The answer of ``stop``: a bool (``n is None``) or a bool array of shape ``(n,)``."""
-    from pendulum.parameters import ArgumentTypeError
+    from pendulum.checks import ArgumentTypeError
 
     shape = () if n is None else (n,)
     verdict = np.asarray(value)
@@ -301,7 +302,7 @@ def integrate_until(y0, times, params=PAPER, loads=None, *, stop, pieces, on_err
         (a ``ValueError``) With ``on_error="raise"``, as for :func:`simulate`,
         and when the time limit is reached.
     """
-    from pendulum.parameters import ArgumentTypeError, check_integer, real_array
+    from pendulum.checks import ArgumentTypeError, check_integer, real_array
 
     start_clock = time.perf_counter()
     times = check_times("times", times, -math.inf, math.inf)

@@ -515,3 +515,21 @@ def test_lqr_gain_unpacks_and_matches_python_control(params, y_eq):
     assert np.allclose(result.K, K_ref, rtol=1e-8, atol=1e-10)
     assert np.allclose(S, S_ref, rtol=1e-8, atol=1e-10)
     assert np.allclose(np.sort_complex(E), np.sort_complex(E_ref), rtol=1e-8, atol=1e-10)
+
+
+def test_basin_and_map_for_three_bars():
+    # Three bars: the same classification as for two. A small lean is recovered (the linear closed loop
+    # is stable: its slowest pole is about -1.85 1/s, notebook 07); a top bar tilted half a radian takes
+    # a first force of about 2000 N the cart cannot turn into recovery, so it falls (beyond pi/2 from upright).
+    p3 = pd.paper_bars(3)
+    y_eq = pd.upright(3, x=1.0)
+    K = pd.lqr_gain(y_eq, p3, Q=np.diag([1000.0, 100.0, 100.0, 100.0, 1.0, 1.0, 1.0, 1.0])).K
+    y0 = np.repeat(y_eq[:, None], 2, axis=1)
+    y0[1, 0] += 0.02
+    y0[3, 1] += 0.5
+    b = lqr.basin(y0, K, p3, y_eq=y_eq, t_end=10.0)
+    assert b.converged.tolist() == [True, False] and b.fell.tolist() == [False, True]
+    m = lqr.attraction_map(K, [0.0], [-0.02, 0.0, 0.02], ("gamma1", "gamma3"), p3, y_eq=y_eq, t_end=10.0)
+    assert m.grid("converged").all()
+    with pytest.raises(ValueError, match="gamma3"):
+        lqr.attraction_map(K, [0.0], [0.0], ("gamma1", "gamma3"), pd.PAPER, t_end=1.0)

@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "6d5985ed7126e7f78af3"
-EXACT_KEY = "31475d95782987f220ca"
+KEY = "7ecbb4a8a12cc5507e2c"
+EXACT_KEY = "bf518a33dbab6357b414"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'CM1')
 

@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "9b24b3f9b5e25575cf92"
-EXACT_KEY = "c0540a19507f77142497"
+KEY = "6ec918f0e9535a663a8f"
+EXACT_KEY = "183d1d7a476363be7a7f"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'CM1', 'CM2')
 

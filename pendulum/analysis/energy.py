@@ -51,9 +51,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from pendulum.checks import check_number
 from pendulum.model import model_for
+from pendulum.parameters import PAPER
 from pendulum.simulation import IntegrationError
-from pendulum.parameters import PAPER, check_finite_number
 
 __all__ = [
     "EnergyBalance", "energy_balance", "Setting", "Run", "DEFAULT_SETTINGS", "FREE_STATE",
@@ -197,7 +198,7 @@ class Setting:
         if self.method not in _METHODS:
             raise ValueError(f"Setting.method must be one of {_METHODS}, got {self.method!r}")
         for name in ("rtol", "atol"):
-            object.__setattr__(self, name, check_finite_number(f"Setting.{name}", getattr(self, name),
+            object.__setattr__(self, name, check_number(f"Setting.{name}", getattr(self, name),
                                                                low=0, strict=True))
         if not self.label:
             object.__setattr__(self, "label", f"{self.method} {self.rtol:.0e}")
@@ -299,7 +300,7 @@ def work_precision(y0=FREE_STATE, t_span=(0.0, 20.0), params=PAPER, settings=DEF
     y0 = model._state(y0, "y0")
     if y0.ndim != 1:
         raise ValueError(f"y0 must have shape (6,), got {y0.shape}")
-    t0, t1 = (check_finite_number(f"t_span[{i}]", v) for i, v in enumerate(t_span))
+    t0, t1 = (check_number(f"t_span[{i}]", v) for i, v in enumerate(t_span))
     if not t1 > t0:
         raise ValueError(f"t_span must have t_span[1] > t_span[0], got {t_span!r}")
     if isinstance(repeats, bool) or not isinstance(repeats, int) or repeats < 1:

@@ -55,9 +55,9 @@ from typing import NamedTuple
 
 import numpy as np
 
-from pendulum.model import linearize, upright
-from pendulum.parameters import (PAPER, Loads, check_choice, check_finite_number, check_params, check_state,
-                                 real_array)
+from pendulum.checks import check_choice, check_number, check_state, real_array
+from pendulum.model import linearize, state_names, upright
+from pendulum.parameters import PAPER, Loads, check_params
 from pendulum.simulation import integrate_until
 
 __all__ = [
@@ -152,7 +152,7 @@ def _check_Q(Q, size):
 
 def _check_R(R, m=1):
     if not isinstance(R, (np.ndarray, list, tuple)):  # one value: a number, or a TypeError naming R
-        return check_finite_number("R", R, low=0, strict=True) * np.eye(m)
+        return check_number("R", R, low=0, strict=True) * np.eye(m)
     R = real_array("R", R, f"a real number > 0 or an ({m}, {m}) array")
     if R.shape != (m, m) or not np.all(np.isfinite(R)):
         raise ValueError(f"R must be a number > 0 or a finite ({m}, {m}) array (one row per input), got {R!r}")
@@ -314,7 +314,7 @@ def feedback_force(K, y, y_eq=None, limit=None):
     e = y - yq.reshape((size,) + (1,) * (y.ndim - 1))
     u = -np.tensordot(k, e, axes=(0, 0))
     if limit is not None:
-        limit = check_finite_number("limit", limit, low=0, strict=True)
+        limit = check_number("limit", limit, low=0, strict=True)
         u = np.clip(u, -limit, limit)
     return float(u) if y.ndim == 1 else u
 
@@ -341,7 +341,7 @@ def feedback_loads(K, y_eq=None, limit=None):
     k = _check_K(K)[0].copy()
     yq = _target(y_eq, k.size).copy()
     if limit is not None:
-        limit = check_finite_number("limit", limit, low=0, strict=True)
+        limit = check_number("limit", limit, low=0, strict=True)
     col = yq[:, None]
 
     def Fk(t, y):
@@ -397,7 +397,8 @@ def pbh_margins(A, B, modes="unstable"):
 # -- Region of attraction -----------------------------------------------------
 
 #: Names of the state's components, for :func:`attraction_map`'s axes.
-STATE_NAMES = ("x", "gamma1", "gamma2", "xdot", "gamma1dot", "gamma2dot")
+#: The paper's state, in order (``pendulum.state_names(n)`` for ``n`` bars).
+STATE_NAMES = tuple(state_names(2))
 
 
 def with_mass_error(params, error):
@@ -415,7 +416,7 @@ def with_mass_error(params, error):
     -------
     Parameters
     """
-    error = check_finite_number("error", error, low=-1, strict=True)
+    error = check_number("error", error, low=-1, strict=True)
     f = 1.0 + error
     return params.replace(ma=params.ma * f, m=[mi * f for mi in params.m])
 
@@ -426,14 +427,14 @@ class Basin:
 
     Attributes
     ----------
-    y0 : ndarray, shape (6, N)
+    y0 : ndarray, shape (2d, N)
     converged, fell : ndarray of bool
     t_fell : ndarray
         Time of the first sample with a bar past ``fall_angle`` (NaN if never).
     peak_force : ndarray
         Largest ``|Fk|`` over the samples [N] (NaN for fallen starts).
     max_tilt : ndarray
-        Largest ``|gamma_i - pi|`` of either bar over the samples [rad] (for a
+        Largest ``|gamma_i - pi|`` of any bar over the samples [rad] (for a
         fallen start, over the samples until it was dropped).
     final_error : ndarray
         ``max |Y(t_end) - Xd|`` (NaN for fallen starts).
@@ -471,9 +472,9 @@ def basin(y0, K, params=PAPER, *, y_eq=None, limit=None, t_end=20.0, tol=1e-2,
 
     Parameters
     ----------
-    y0 : array_like, shape (6, N)
-        Initial states.
-    K : array_like, shape (1, 6) or (6,)
+    y0 : array_like, shape (2d, N)
+        Initial states (``d = n + 1`` for ``params.n`` bars).
+    K : array_like, shape (1, 2d) or (2d,)
         Feedback gain.
     params : Parameters, optional
         The plant simulated (may differ from the model ``K`` was designed for).
@@ -508,36 +509,37 @@ def basin(y0, K, params=PAPER, *, y_eq=None, limit=None, t_end=20.0, tol=1e-2,
     -------
     Basin
     """
-    k = _check_K(K)
     yq = _y_eq(y_eq, params)
+    size, d = yq.size, yq.size // 2
+    k = _check_K(K, size)
     y0 = np.asarray(y0, dtype=float)
-    if y0.ndim != 2 or y0.shape[0] != 6 or y0.shape[1] < 1:
-        raise ValueError(f"y0 must have shape (6, N) with N >= 1, got {y0.shape}")
+    if y0.ndim != 2 or y0.shape[0] != size or y0.shape[1] < 1:
+        raise ValueError(f"y0 must have shape ({size}, N) with N >= 1, got {y0.shape}")
     if not np.all(np.isfinite(y0)):
         raise ValueError("y0 must be finite")
-    t_end = check_finite_number("t_end", t_end, low=0, strict=True)
-    tol = check_finite_number("tol", tol, low=0, strict=True)
-    fall_angle = check_finite_number("fall_angle", fall_angle, low=0, strict=True)
+    t_end = check_number("t_end", t_end, low=0, strict=True)
+    tol = check_number("tol", tol, low=0, strict=True)
+    fall_angle = check_number("fall_angle", fall_angle, low=0, strict=True)
     if fall_angle > math.pi:
         raise ValueError(f"fall_angle must be in (0, pi], got {fall_angle!r}")
     try:
         short, longest = (float(c) for c in chunk)
     except (TypeError, ValueError):
         raise ValueError(f"chunk must be a pair (shortest, longest) of durations, got {chunk!r}") from None
-    short = check_finite_number("chunk[0]", short, low=0, strict=True)
-    longest = check_finite_number("chunk[1]", longest, low=0, strict=True)
+    short = check_number("chunk[0]", short, low=0, strict=True)
+    longest = check_number("chunk[1]", longest, low=0, strict=True)
     if longest < short:
         raise ValueError(f"chunk must have chunk[1] >= chunk[0], got {chunk!r}")
-    force_dt = check_finite_number("force_dt", force_dt, low=0, strict=True)
+    force_dt = check_number("force_dt", force_dt, low=0, strict=True)
     if limit is not None:
-        limit = check_finite_number("limit", limit, low=0, strict=True)
+        limit = check_number("limit", limit, low=0, strict=True)
 
     n = y0.shape[1]
     loads = feedback_loads(k, yq, limit)
     fell = np.zeros(n, dtype=bool)
     t_fell = np.full(n, np.nan)
     peak = np.abs(feedback_force(k, y0, yq, limit))
-    max_tilt = np.maximum(np.abs(y0[1] - yq[1]), np.abs(y0[2] - yq[2]))
+    max_tilt = np.abs(y0[1:d] - yq[1:d, None]).max(axis=0)
     # Time runs on one global grid of samples, i * force_dt, and every piece
     # starts and ends on it: two runs that differ only in which starts fell
     # (hence in their pieces) still sample every trajectory at the same times.
@@ -548,9 +550,9 @@ def basin(y0, K, params=PAPER, *, y_eq=None, limit=None, t_end=20.0, tol=1e-2,
     # Doubling from the shortest piece to the longest; back to the shortest after a fall.
     pieces = [min(short_n * 2**e, long_n) for e in range((long_n // short_n).bit_length() + 1)]
 
-    def judge(samples, Y, active):  # Y: (6, n_active, len(samples))
+    def judge(samples, Y, active):  # Y: (2d, n_active, len(samples))
         F = np.abs(feedback_force(k, Y, yq, limit))
-        tilt = np.maximum(np.abs(Y[1] - yq[1]), np.abs(Y[2] - yq[2]))
+        tilt = np.abs(Y[1:d] - yq[1:d, None, None]).max(axis=0)
         max_tilt[active] = np.maximum(max_tilt[active], tilt.max(axis=1))
         down = tilt > fall_angle
         gone = down.any(axis=1)
@@ -612,17 +614,18 @@ def attraction_map(K, rows, cols, names=("gamma1", "gamma2"), params=PAPER, *, y
 
     Parameters
     ----------
-    K : array_like, shape (1, 6) or (6,)
+    K : array_like, shape (1, 2d) or (2d,)
     rows, cols : array_like, 1-D
         Offsets added to the components ``names[0]`` and ``names[1]``.
     names : (str, str), optional
-        Components among :data:`STATE_NAMES`; default the two bar angles.
+        Components among :func:`pendulum.state_names` (``x, gamma1, ...``);
+        default the first two bar angles.
     params : Parameters, optional
         The plant simulated.
     y_eq : array_like, shape (2d,), optional
         Target; default :func:`pendulum.upright` (the cart at the origin; the paper's
         ``Xd`` is :data:`PAPER_XD`).
-    base : array_like, shape (6,), optional
+    base : array_like, shape (2d,), optional
         State the offsets are added to (default ``y_eq``).
     **kwargs
         Passed to :func:`basin` (``limit``, ``t_end``, ``tol``, ...).
@@ -633,9 +636,10 @@ def attraction_map(K, rows, cols, names=("gamma1", "gamma2"), params=PAPER, *, y
     """
     yq = _y_eq(y_eq, params)
     b = yq if base is None else check_state("base", base, yq.size, batch=False)
+    allowed = tuple(state_names(yq.size // 2 - 1))
     names = tuple(names)
-    if len(names) != 2 or any(nm not in STATE_NAMES for nm in names) or names[0] == names[1]:
-        raise ValueError(f"names must be two different names among {STATE_NAMES}, got {names!r}")
+    if len(names) != 2 or any(nm not in allowed for nm in names) or names[0] == names[1]:
+        raise ValueError(f"names must be two different names among {allowed}, got {names!r}")
     rows = np.asarray(rows, dtype=float)
     cols = np.asarray(cols, dtype=float)
     for label, v in (("rows", rows), ("cols", cols)):
@@ -643,8 +647,8 @@ def attraction_map(K, rows, cols, names=("gamma1", "gamma2"), params=PAPER, *, y
             raise ValueError(f"{label} must be a non-empty 1-D array of finite offsets")
     R, C = np.meshgrid(rows, cols, indexing="ij")
     y0 = np.repeat(b[:, None], R.size, axis=1)
-    y0[STATE_NAMES.index(names[0])] += R.ravel()
-    y0[STATE_NAMES.index(names[1])] += C.ravel()
+    y0[allowed.index(names[0])] += R.ravel()
+    y0[allowed.index(names[1])] += C.ravel()
     return AttractionMap(names=names, rows=rows, cols=cols,
                          basin=basin(y0, K, params, y_eq=yq, **kwargs))
 

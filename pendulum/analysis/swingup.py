@@ -36,8 +36,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from pendulum.checks import check_number
 from pendulum.model import model_for
-from pendulum.parameters import PAPER, Parameters, check_finite_number, check_params as _check_params
+from pendulum.parameters import PAPER, Parameters, check_params as _check_params
 from pendulum.simulation import IntegrationError
 
 __all__ = ["swing_up", "SwingUp", "CartPath", "collocate", "Collocation", "solve_internal_bvp",
@@ -613,7 +614,7 @@ def _warm_start(duration, params):
 
 
 def _check_positive(name, value):
-    return check_finite_number(name, value, low=0, strict=True)
+    return check_number(name, value, low=0, strict=True)
 
 
 @dataclass(frozen=True, eq=False)

@@ -54,9 +54,10 @@ from functools import lru_cache
 
 import numpy as np
 
+from pendulum.checks import check_number
 from pendulum.model import model_for
+from pendulum.parameters import PAPER, Loads, Parameters, check_params as _check_params
 from pendulum.simulation import IntegrationError
-from pendulum.parameters import PAPER, Loads, Parameters, check_finite_number, check_params as _check_params
 
 __all__ = [
     "circle_expressions", "CircleTrajectory", "SIMULATION_1", "SIMULATION_2", "FeedForward",
@@ -128,12 +129,12 @@ class CircleTrajectory:
     def __init__(self, gamma2, omega=1.0, radius=0.5, c1=1.0, params=PAPER):
         if not isinstance(params, Parameters):
             raise ValueError(f"params must be a Parameters object, got {type(params).__name__}")
-        self.gamma2 = check_finite_number("gamma2", gamma2)
-        self.omega = check_finite_number("omega", omega, low=0, strict=True)
-        self.radius = check_finite_number("radius", radius, low=0, strict=True)
+        self.gamma2 = check_number("gamma2", gamma2)
+        self.omega = check_number("omega", omega, low=0, strict=True)
+        self.radius = check_number("radius", radius, low=0, strict=True)
         if not self.radius < params.l1:
             raise ValueError(f"radius must be < l1 = {params.l1:g} m (0 < radius < l1), got {radius!r}")
-        self.c1 = check_finite_number("c1", c1)
+        self.c1 = check_number("c1", c1)
         self.params = params
         self._args = (self.omega, self.radius, params.l1, self.c1)
         self._math = _circle_function("math")
@@ -345,8 +346,8 @@ class ComputedTorque:
     def __init__(self, trajectory, params=None, bandwidth=10.0, damping=1.0):
         self.trajectory = trajectory
         self.params = _check_params(trajectory.params if params is None else params)
-        wc = check_finite_number("bandwidth", bandwidth, low=0, strict=True)
-        zeta = check_finite_number("damping", damping, low=0, strict=True)
+        wc = check_number("bandwidth", bandwidth, low=0, strict=True)
+        zeta = check_number("damping", damping, low=0, strict=True)
         self.kp, self.kd = wc * wc, 2 * zeta * wc
         self._inverse = _FastInverse(self.params)
         self._last = (None, None, None)
@@ -418,7 +419,7 @@ class Run:
 
     def departure(self, threshold):
         """First sample time [s] at which ``error > threshold`` (``inf`` if none)."""
-        threshold = check_finite_number("threshold", threshold, low=0, strict=True)
+        threshold = check_number("threshold", threshold, low=0, strict=True)
         over = np.nonzero(self.error > threshold)[0]
         return float(self.t[over[0]]) if over.size else math.inf
 
@@ -463,13 +464,13 @@ def track(trajectory, loads, params=PAPER, *, t_max=60.0, stop=math.inf, y0=None
     """
     from pendulum.simulation import integrate_until
 
-    t_max = check_finite_number("t_max", t_max, low=0, strict=True)
+    t_max = check_number("t_max", t_max, low=0, strict=True)
     if isinstance(stop, bool) or not (isinstance(stop, (int, float)) and stop > 0):
         raise ValueError(f"stop must be a number > 0 (inf allowed), got {stop!r}")
-    dt = check_finite_number("dt", dt, low=0, strict=True)
-    chunk = check_finite_number("chunk", chunk, low=dt)
-    rtol = check_finite_number("rtol", rtol, low=0, strict=True)
-    atol = rtol if atol is None else check_finite_number("atol", atol, low=0, strict=True)
+    dt = check_number("dt", dt, low=0, strict=True)
+    chunk = check_number("chunk", chunk, low=dt)
+    rtol = check_number("rtol", rtol, low=0, strict=True)
+    atol = rtol if atol is None else check_number("atol", atol, low=0, strict=True)
     if t_max / dt > _MAX_SAMPLES:
         raise ValueError(f"t_max / dt must be at most {_MAX_SAMPLES:.0e} samples, got t_max = {t_max:g} s, "
                          f"dt = {dt:g} s")
@@ -530,7 +531,7 @@ def divergence_time(trajectory, loads, params=PAPER, *, threshold=0.05, t_max=60
     -------
     Divergence
     """
-    threshold = check_finite_number("threshold", threshold, low=0, strict=True)
+    threshold = check_number("threshold", threshold, low=0, strict=True)
     run = track(trajectory, loads, params, t_max=t_max, stop=threshold, method=method,
                 rtol=rtol, atol=atol, dt=dt)
     return Divergence(run.departure(threshold), run.nfev)
@@ -630,8 +631,8 @@ def random_force(seed, rms, f_max=2.0, n_modes=8):
     callable
         ``force(t, y) -> float``, usable as a field of :class:`pendulum.Loads`.
     """
-    rms = check_finite_number("rms", rms, low=0)
-    f_max = check_finite_number("f_max", f_max, low=0, strict=True)
+    rms = check_number("rms", rms, low=0)
+    f_max = check_number("f_max", f_max, low=0, strict=True)
     if not isinstance(n_modes, int) or isinstance(n_modes, bool) or n_modes < 1:
         raise ValueError(f"n_modes must be an integer >= 1, got {n_modes!r}")
     rng = np.random.default_rng(seed)

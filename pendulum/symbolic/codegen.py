@@ -232,7 +232,7 @@ def expression_size(n):
     """
     import sympy as sm
 
-    from pendulum.parameters import check_integer
+    from pendulum.checks import check_integer
 
     exprs = _lower_and_forcing(check_integer("n (number of bars)", n, low=1))
     before = sum(sm.count_ops(e) for e in exprs)

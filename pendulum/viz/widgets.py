@@ -33,7 +33,8 @@ import math
 
 import numpy as np
 
-from pendulum.parameters import PAPER, check_finite_number
+from pendulum.checks import check_number
+from pendulum.parameters import PAPER
 
 __all__ = ["free_motion_figure", "free_motion_explorer", "circle_speed_figure", "circle_speed_explorer",
            "lqr_figure", "lqr_explorer"]
@@ -104,9 +105,9 @@ def _free_motion_data(b1, b2, gamma1, gamma2, t_end, params, samples, rtol):
     from pendulum.model import energy
     from pendulum.simulation import simulate
 
-    t_end = check_finite_number("t_end", t_end, low=0, strict=True)
-    gamma1 = check_finite_number("gamma1", gamma1)
-    gamma2 = check_finite_number("gamma2", gamma2)
+    t_end = check_number("t_end", t_end, low=0, strict=True)
+    gamma1 = check_number("gamma1", gamma1)
+    gamma2 = check_number("gamma2", gamma2)
     p = params.replace(b1=b1, b2=b2)
     y0 = np.array([0.0, gamma1, gamma2, 0.0, 0.0, 0.0])
     t = np.linspace(0.0, t_end, int(samples))
@@ -346,9 +347,9 @@ def _lqr_data(q_x, q_angles, q_rates, R, tilt_deg, t_end, params, samples):
     from pendulum.simulation import integrate_until
 
     for name, value in (("q_x", q_x), ("q_angles", q_angles), ("q_rates", q_rates)):
-        check_finite_number(name, value, low=0)
-    t_end = check_finite_number("t_end", t_end, low=0, strict=True)
-    tilt = math.radians(check_finite_number("tilt_deg", tilt_deg))
+        check_number(name, value, low=0)
+    t_end = check_number("t_end", t_end, low=0, strict=True)
+    tilt = math.radians(check_number("tilt_deg", tilt_deg))
     Q = np.diag([q_x, q_angles, q_angles, q_rates, q_rates, q_rates])
     Xd = PAPER_XD
     K = lqr_gain(Xd, params, Q=Q, R=R).K

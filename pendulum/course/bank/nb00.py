@@ -8,8 +8,8 @@ import math
 
 import numpy as np
 
-from pendulum.course.exercises import exercise
 from pendulum.course.bank._common import paper as _paper
+from pendulum.course.exercises import exercise
 
 # 00 -- the system (paper: Model, Table 1, Figure 1)
 

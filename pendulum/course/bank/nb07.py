@@ -8,8 +8,8 @@ import math
 
 import numpy as np
 
-from pendulum.course.exercises import exercise
 from pendulum.course.bank._common import paper as _paper
+from pendulum.course.exercises import exercise
 
 # 07 -- beyond the paper: n bars on a cart (notebook 07-n-bars)
 

@@ -8,8 +8,8 @@ import math
 
 import numpy as np
 
-from pendulum.course.exercises import exercise
 from pendulum.course.bank._common import paper as _paper
+from pendulum.course.exercises import exercise
 
 # 08 -- swing-up (beyond the paper)
 
