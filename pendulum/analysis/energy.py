@@ -24,7 +24,7 @@ output, not by adding ``W`` and ``D`` to the integrated state:
   quadrature with a few nodes per step is exact up to the interpolant's own
   error, which is of the order of the integrator's local tolerance.
 
-``tests/test_energy.py`` compares the quadrature with the augmented-state
+``tests/analysis/test_energy.py`` compares the quadrature with the augmented-state
 integration as the independent method.
 
 The work-precision comparison

@@ -43,7 +43,7 @@ member's local error may be up to ``sqrt(6 N)`` times the tolerance a single
 run would allow (about 100 times for 1600 starts). A verdict needs far less
 than a trajectory: :func:`basin` defaults to RK45 at ``rtol = atol = 1e-6``
 (2-3 times cheaper than DOP853 with 20 ms output here), and notebook 06 and
-``tests/test_lqr.py`` check starts near the edge of the region against
+``tests/analysis/test_lqr.py`` check starts near the edge of the region against
 runs at the package's default ``1e-10``.
 """
 from __future__ import annotations

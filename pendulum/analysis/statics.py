@@ -421,7 +421,7 @@ def settled(params=PAPER, loads=None, reading="derived", start=None, *, lowest=F
     hanging) by steepest descent of ``U``: a damped motion loses energy in the
     cart's frame and ends at a minimum of ``U``, and for the loads of Figure 4b
     it is the one the simulated motion reaches, for every ``k1`` from 40 down to 0
-    (``tests/test_equilibrium.py``). Unlike a search of all roots, its cost does
+    (``tests/analysis/test_statics.py``). Unlike a search of all roots, its cost does
     not depend on the springs. With ``lowest=True``, the stable equilibrium of
     lowest ``U`` among :func:`equilibria` within one turn of ``start`` instead.
 

@@ -490,7 +490,7 @@ def solve_internal_bvp(path, t_guess, z_guess, params=PAPER, *, free=N_FREE, tol
 #: from the naive guess (50 SLSQP iterations, about 15 s), then
 #: ``solve_internal_bvp`` from the collocation's path and internal states; the
 #: BVP's path coefficients (8 digits) and its internal states at 51 equally
-#: spaced times (6 digits) are kept. ``tests/test_swingup.py`` checks that the BVP re-solved from this
+#: spaced times (6 digits) are kept. ``tests/analysis/test_swingup.py`` checks that the BVP re-solved from this
 #: start meets its boundary conditions and the equations of motion.
 WARM_START = {
     "duration": 2.5,

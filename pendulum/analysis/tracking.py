@@ -44,7 +44,7 @@ Following it
 The loads are evaluated in the integrator's inner loop, so they use the
 model's generated straight-line code on Python floats (a few microseconds)
 rather than :func:`pendulum.inverse_dynamics` (tens of microseconds, for
-batches); the two agree to rounding (tests/test_tracking.py).
+batches); the two agree to rounding (tests/analysis/test_tracking.py).
 """
 from __future__ import annotations
 

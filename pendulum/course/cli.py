@@ -23,7 +23,7 @@ check, a cell tagged ``solution`` holding the exercise's solution from
 ``### END SOLUTION`` markers (and nbgrader's cell metadata), so a lecturer's
 nbgrader can strip it again. It is built from the stored outputs: the solution
 cells print nothing and have no outputs, and each check cell's stored output is
-the "correct" verdict; strict nbval on that copy (``tests/test_instructor_series.py``)
+the "correct" verdict; strict nbval on that copy (``tests/course/test_instructor_series.py``)
 proves in one pass that every solution passes its check and changes nothing else.
 ``--execute`` runs the copy instead, so that its outputs are the kernel's own.
 

@@ -1,6 +1,6 @@
 """The paper as printed: its tables and equations typed as SymPy, and its errata against the derivation.
 
-Notebooks 00-02 and ``tests/test_paper.py`` hold the printed text against the
+Notebooks 00-02 and ``tests/symbolic/test_paper.py`` hold the printed text against the
 model the package derives (:func:`derived`), so the printed text is typed once,
 here. Each expression keeps the paper's slips; where a slip is a row of
 :data:`ERRATA`, :data:`EQUATIONS` also holds the *minimal* correction of the

@@ -39,7 +39,7 @@ def _cart_under_motor_one():
     """Hanging at rest, motor 1 switched on (M1 = 5 N m, nothing else): which way does the cart start to move?"""
     import pendulum as pd
 
-    # The package's equations of motion at the first instant; tests/test_exercises.py holds the
+    # The package's equations of motion at the first instant; tests/course/test_exercises.py holds the
     # direction against the hand mass matrix and the momentum balance sum m_i a_x,i = 0.
     xdd = pd.rhs(0.0, pd.hanging(), pd.PAPER, pd.Loads(M1=_M1_00))[3]
     return "stays" if abs(xdd) < 1e-12 else ("+x" if xdd > 0 else "-x")
@@ -59,7 +59,7 @@ answer_00_2 = pd.PAPER.m1 * pd.PAPER.l1**2 / 12 + pd.PAPER.m1 * (pd.PAPER.l1 / 2
 """)
 def _bar_inertia_about_end():
     """Moment of inertia of bar 1 about its end A (the joint with the cart)."""
-    # Analytic: J_CM = m l^2 / 12 (eq. 16) plus m (l/2)^2; tests/test_exercises.py
+    # Analytic: J_CM = m l^2 / 12 (eq. 16) plus m (l/2)^2; tests/course/test_exercises.py
     # holds it against the one-bar model's mass matrix.
     p = _paper()
     return p.m1 * p.l1 ** 2 / 12 + p.m1 * (p.l1 / 2) ** 2

@@ -33,7 +33,7 @@ def _end_effector_position():
     """Position (x0, y0) of the end effector E at x = 0.5 m, gamma1 = pi/3, gamma2 = pi/2 (Table 1 lengths)."""
     import pendulum as pd
 
-    # The package's positions; tests/test_exercises.py holds them against the hand formula
+    # The package's positions; tests/course/test_exercises.py holds them against the hand formula
     # E = A + l1 (sin g1, -cos g1) + l2 (sin g2, -cos g2).
     return np.asarray(pd.positions(np.array(_Q01), pd.PAPER)["P2"], dtype=float)
 

@@ -26,7 +26,7 @@ def _mass_matrix_hanging():
     """The mass matrix M(q) of the paper's system hanging at rest (x = gamma1 = gamma2 = 0), entries in kg, kg m, kg m^2."""
     import pendulum as pd
 
-    # The generated model; tests/test_exercises.py holds it against M by hand from Table 2's
+    # The generated model; tests/course/test_exercises.py holds it against M by hand from Table 2's
     # partial velocities (rods about their ends, bar 2's mass at B).
     return np.asarray(pd.mass_matrix(np.zeros(3), pd.PAPER), dtype=float)
 
@@ -45,7 +45,7 @@ def _coupling_entry():
     """The entry M[1, 2] of the mass matrix (coupling gamma1 and gamma2), in the symbols m_2, l_1, l_2, gamma_1, gamma_2."""
     from pendulum.symbolic.gibbs_appell import equations_of_motion
 
-    # Eq. (1)'s mass matrix; tests/test_exercises.py holds it against the hand form
+    # Eq. (1)'s mass matrix; tests/course/test_exercises.py holds it against the hand form
     # m2 (l1 cos g1, l1 sin g1) . (l2/2 cos g2, l2/2 sin g2) = m2 l1 l2 cos(g1 - g2) / 2.
     M, _ = equations_of_motion(2)
     return M[1, 2]

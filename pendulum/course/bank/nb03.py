@@ -32,7 +32,7 @@ def _energy_at_rest():
     """Energy of the state at rest with bar 1 horizontal (gamma1 = pi/2) and bar 2 hanging (gamma2 = 0)."""
     import pendulum as pd
 
-    # The package's energy; tests/test_exercises*.py hold it against the hand value
+    # The package's energy; tests/course/test_exercises*.py hold it against the hand value
     # -m2 g l2 / 2 (T = 0, CM1 at the rail's height, CM2 l2/2 below it).
     return float(pd.energy(np.array(_Y03), pd.PAPER))
 
@@ -97,5 +97,5 @@ def _cart_final_position():
     """Where the cart comes to rest, x [m], after the damped motion (b1 = b2 = 0.7) from both bars horizontal at rest with the cart at x = 0."""
     # Conservation of horizontal momentum (zero at rest): x_G(t) = x_G(0). Hanging at
     # rest, every mass centre is under the cart, so the cart ends at x_G(0).
-    # tests/test_exercises_03_04.py holds it against the hand formula and a simulation.
+    # tests/course/test_exercises_03_04.py holds it against the hand formula and a simulation.
     return _mass_centre_x(_Y03_2, _paper())

@@ -66,7 +66,7 @@ def _load_power_settled():
     """The power [W] of all the loads together (M1, M2, Me, Fex, Fey) at t = 30 s of the all-parameters run."""
     # Analytic: impulse-momentum gives xdot = Fex t / (ma + m1 + m2) once the bars are
     # at rest relative to the cart; then the torques and Fey do no work (constant angles,
-    # constant height of E), Fex works at Fex xdot. tests/test_exercises_03_04.py holds
+    # constant height of E), Fex works at Fex xdot. tests/course/test_exercises_03_04.py holds
     # it against pendulum.power along a simulation.
     p = _paper()
     return _FEX_PAPER * (_FEX_PAPER * _T04 / (p.ma + p.m1 + p.m2))

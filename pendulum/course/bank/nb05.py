@@ -26,7 +26,7 @@ def _holding_torques():
     """Motor torques [M1, M2] that hold both bars horizontal (gamma1 = gamma2 = pi/2) at rest."""
     import pendulum as pd
 
-    # Inverse dynamics at rest; tests/test_exercises.py holds it against the statics by hand:
+    # Inverse dynamics at rest; tests/course/test_exercises.py holds it against the statics by hand:
     # M2 = -m2 g l2/2, M1 = -(m1 g l1/2 + m2 g (l1 + l2/2)).
     q = np.array([0.0, math.pi / 2, math.pi / 2])
     return np.asarray(pd.inverse_dynamics(q, np.zeros(3), np.zeros(3), pd.PAPER), dtype=float)[1:]
@@ -80,7 +80,7 @@ assert np.isclose(pd.inverse_dynamics(*circle_1(0.0), P)[0], answer_05_2, rtol=1
 """)
 def _cart_force_rightmost():
     """The feed-forward cart force Fk at t = 0, joint B at the rightmost point of its circle (omega = 1 rad/s, R = 0.5 m), either simulation."""
-    # Analytic (momentum balance, see _fk_at); tests/test_exercises_05.py holds it against
+    # Analytic (momentum balance, see _fk_at); tests/course/test_exercises_05.py holds it against
     # pendulum.inverse_dynamics and against the mass centre's acceleration by finite differences.
     return _fk_at(0.0)
 
@@ -113,7 +113,7 @@ def _motor2_unloads():
     """The angular speed omega* above which the torque M2 reaches zero somewhere on the circle (simulation 1, gamma2 = pi/4, R = 0.5 m)."""
     # Analytic, Newton-Euler for bar 2 alone (notebook 05, section 4): the peak moment of
     # B's centripetal acceleration, m2 (l2/2) R w^2, equals gravity's, m2 g (l2/2) sin(gamma2).
-    # tests/test_exercises_05.py finds the same speed from pendulum.inverse_dynamics.
+    # tests/course/test_exercises_05.py finds the same speed from pendulum.inverse_dynamics.
     return math.sqrt(_paper().g * math.sin(math.pi / 4) / _R05)
 
 

@@ -38,7 +38,7 @@ answer_06_1 = int(np.sum(np.linalg.eigvals(A_up).real > 1e-9))
 """)
 def _unstable_upright():
     """Number of unstable eigenvalues of the upright equilibrium without control."""
-    # tests/test_exercises.py holds it at 2 by the counting argument: one real pair +-lambda per bar
+    # tests/course/test_exercises.py holds it at 2 by the counting argument: one real pair +-lambda per bar
     # (gravity's stiffness is negative in both angles upright), the free cart a double zero.
     A, _ = _upright_ab()
     return int(np.sum(np.linalg.eigvals(A).real > 1e-9))
@@ -54,7 +54,7 @@ answer_06_2 = bool(np.all(lqr.closed_loop_poles(lqr.PAPER_K, p).real < 0))
 """)
 def _paper_gain_stabilises():
     """Does the paper's gain (eq. 24) with Fk = -K (y - Xd) make the upright equilibrium stable?"""
-    # tests/test_exercises.py confirms it on the nonlinear model: a perturbed upright start returns.
+    # tests/course/test_exercises.py confirms it on the nonlinear model: a perturbed upright start returns.
     A, B = _upright_ab()
     return bool(np.all(np.linalg.eigvals(A - B @ _paper_k()).real < 0))
 
@@ -83,7 +83,7 @@ assert np.isclose(pushed.y[0, -1] - Xd[0], answer_06_3, rtol=1e-4)
 def _cart_offset_under_push():
     """With the paper's gain, a constant extra force Fd = 1 N pushes the cart: how far from Xd's x = 1 does the cart settle [m]?"""
     # The linearized closed loop's steady state, (A - B K) dy + B Fd = 0 (exact for the nonlinear
-    # model too: the state found is an equilibrium of it); tests/test_exercises.py holds it against
+    # model too: the state found is an equilibrium of it); tests/course/test_exercises.py holds it against
     # the analytic Fd / K_x and a nonlinear simulation.
     A, B = _upright_ab()
     return float(-np.linalg.solve(A - B @ _paper_k(), B[:, 0] * _FD06)[0])

@@ -50,7 +50,7 @@ def _one_bar_swing_frequency():
     from pendulum.model import hanging, linearize
 
     # The generated n = 1 model linearized hanging: eigenvalues 0, 0, +-i omega.
-    # tests/test_exercises_07.py holds it against the hand formula (momentum + moments about A).
+    # tests/course/test_exercises_07.py holds it against the hand formula (momentum + moments about A).
     A, _ = linearize(hanging(1), _chain_bars(1))
     return float(np.abs(np.linalg.eigvals(A).imag).max())
 
@@ -86,7 +86,7 @@ def _cart_pole_push():
     from pendulum.model import accelerations, upright
     from pendulum.parameters import Loads
 
-    # The package's n = 1 model; tests/test_exercises_07.py holds it against the
+    # The package's n = 1 model; tests/course/test_exercises_07.py holds it against the
     # textbook cart-pole and the analytic Fk / (ma + m1/4).
     return float(accelerations(0.0, upright(1), _chain_bars(1), Loads(Fk=_F07_PUSH))[0])
 
@@ -122,7 +122,7 @@ def _first_bar_inertia_five_bars():
     """The entry M[1, 1] (the gamma1 diagonal) of the five-bar chain's mass matrix (paper bars), at any state."""
     from pendulum.model import mass_matrix
 
-    # The generated n = 5 model; tests/test_exercises_07.py holds it against
+    # The generated n = 5 model; tests/course/test_exercises_07.py holds it against
     # m1 l1^2 / 3 + (m2 + ... + m5) l1^2 at several states.
     return float(mass_matrix(np.array(_Q07_1), _chain_bars(5))[1, 1])
 
@@ -148,7 +148,7 @@ def _unstable_mixed_five_bars():
     with bars 1-2 hanging and bars 3-5 upright."""
     from pendulum.model import linearize
 
-    # The generated Jacobians of the n = 5 model; tests/test_exercises_07.py holds the count
+    # The generated Jacobians of the n = 5 model; tests/course/test_exercises_07.py holds the count
     # against Sylvester's law of inertia applied to the hand-written potential Hessian.
     A, _ = linearize(np.array([1.0, 0.0, 0.0, np.pi, np.pi, np.pi] + [0.0] * 6), _chain_bars(5))
     eig = np.linalg.eigvals(A)

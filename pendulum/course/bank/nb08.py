@@ -30,7 +30,7 @@ assert np.isclose(answer_08_1, pd.energy(plan.y_final, p) - pd.energy(pd.hanging
 """)
 def _swing_up_work():
     """The work Fk does from hanging at rest to upright at rest [J]."""
-    # tests/test_exercises_08.py holds it against pd.energy at both ends and the plan's feed-forward work.
+    # tests/course/test_exercises_08.py holds it against pd.energy at both ends and the plan's feed-forward work.
     p = _paper()
     return p.m1 * p.g * p.l1 + p.m2 * p.g * (2 * p.l1 + p.l2)
 
@@ -56,7 +56,7 @@ answer_08_2 = np.log(0.1 / 1e-9) / np.linalg.eigvals(A_up).real.max()
 """)
 def _time_to_grow():
     """Upright, open loop: time for an error of 1e-9 rad to grow to 0.1 rad [s]."""
-    # tests/test_exercises_08.py holds it against a simulation of the linearised model.
+    # tests/course/test_exercises_08.py holds it against a simulation of the linearised model.
     return math.log(0.1 / 1e-9) / _fastest_upright_rate()
 
 
@@ -74,7 +74,7 @@ answer_08_3 = np.sqrt(swingup.TRACKING_Q[0, 0] / 1.0)
 """)
 def _terminal_cart_gain():
     """K_x of the time-varying gain at t = duration, for Q_xx = 100 and R = 1 [N/m]."""
-    # tests/test_exercises_08.py holds it against the Riccati integration's K(duration).
+    # tests/course/test_exercises_08.py holds it against the Riccati integration's K(duration).
     from pendulum.analysis.swingup import TRACKING_Q
 
     return math.sqrt(TRACKING_Q[0, 0] / 1.0)

@@ -1,7 +1,7 @@
 """The annotated diagrams draw what the mechanics says.
 
 Expected values: the paper's printed Table 2 and eqs. 2-4 (typed in pendulum.symbolic.paper, checked against the
-derivation in tests/test_paper.py), evaluated at a state, and the signs of the printed eqs. 19-21.
+derivation in tests/symbolic/test_paper.py), evaluated at a state, and the signs of the printed eqs. 19-21.
 """
 import matplotlib
 

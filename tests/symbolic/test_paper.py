@@ -19,7 +19,7 @@ from pendulum.symbolic.paper import ERRATA, erratum, errata_table, paper_eq21_lo
 from pendulum.symbolic.gibbs_appell import equations_of_motion, generalized_active_forces, partial_velocities
 from pendulum.viz.tables import errata_markdown, markdown_table, vector_latex
 
-NOTEBOOKS = Path(__file__).resolve().parent.parent / "notebooks"
+NOTEBOOKS = Path(__file__).resolve().parents[2] / "notebooks"
 KEYS = {row.key for row in ERRATA}
 
 

@@ -1,5 +1,5 @@
 """pendulum.course.book on a tiny series made here (the pages, titles, buttons, offline assets) and the
-index summaries of the real series (issue 14). The browser check is tests/test_book_browser.py."""
+index summaries of the real series (issue 14). The browser check is tests/course/test_book_browser.py."""
 import re
 from html.parser import HTMLParser
 from pathlib import Path
@@ -15,7 +15,7 @@ from pendulum.course.book import extension
 from pendulum.symbolic.paper import ERRATA
 
 v4 = nbformat.v4
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 NAMES = ["00-the-system", "01-kinematics", "07-n-bars"]
 
 

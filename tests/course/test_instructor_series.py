@@ -12,11 +12,15 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 from pendulum.course.copies import make_instructor, make_student
 from pendulum.course.lint import lint
 from pendulum.course.series import series
 
-ROOT = Path(__file__).resolve().parents[1]
+pytestmark = pytest.mark.slow  # strict nbval over the whole instructor copy: 80-200 s
+
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_instructor_copy_of_the_series_passes_strict_nbval(tmp_path):

@@ -15,7 +15,9 @@ from pendulum.course import book
 from pendulum.course.book import extension
 from pendulum.course.series import read_notebook, series
 
-ROOT = Path(__file__).resolve().parents[1]
+pytestmark = pytest.mark.slow  # Chromium renders every page of the book: about 25 s
+
+ROOT = Path(__file__).resolve().parents[2]
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 CHROMEDRIVER = shutil.which("chromedriver") or ("/usr/bin/chromedriver" if Path("/usr/bin/chromedriver").exists()
                                                  else None)

@@ -108,7 +108,7 @@ def test_registered_values_against_independent_sources():
     # 04.1: Newton for the total mass holds at every instant for the mass centre, so the
     # model's accelerations at eq. (22)'s start (at rest: no centripetal terms) under the
     # all-parameters loads must give a_G = Fex / (ma + m1 + m2) (the registry's formula is
-    # the same law written for the settled motion; tests/test_exercises_03_04.py checks it
+    # the same law written for the settled motion; tests/course/test_exercises_03_04.py checks it
     # at the end of the simulated run).
     P4 = p.replace(b1=5, b2=5, k1=40, k2=20)
     L4 = pd.Loads(M1=-15, M2=15, Me=15, Fex=10, Fey=-30)

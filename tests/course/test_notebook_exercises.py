@@ -11,7 +11,7 @@ from pendulum.course.lint import BEGIN_SOLUTION, exercise_cells, lint, new_exerc
 from pendulum.course.series import series
 from pendulum.course import exercises
 
-NOTEBOOKS = Path(__file__).resolve().parents[1] / "notebooks"
+NOTEBOOKS = Path(__file__).resolve().parents[2] / "notebooks"
 
 
 def _series(folder):
