@@ -10,24 +10,8 @@ Commands (``python -m pendulum.course --help``)::
     python -m pendulum.course lint         # the exercise cells follow CONTRIBUTING.md's convention
 
 The series is every ``NN-name.ipynb`` in the source folder, in the order of
-the names. The committed notebooks *are* the student copy: each exercise is a
-question, an ``answer`` cell (``answer_NN_K = None``) and, right after it, the
-check cell, whose stored output says "no answer yet". No solution is in them.
-
-*Student copy.* The committed notebooks, copied (``--execute`` runs them again
-in a fresh kernel).
-
-*Instructor copy.* The same notebooks with, between each answer cell and its
-check, a cell tagged ``solution`` holding the exercise's solution from
-:mod:`pendulum.course.bank` inside nbgrader's ``### BEGIN SOLUTION`` /
-``### END SOLUTION`` markers (and nbgrader's cell metadata), so a lecturer's
-nbgrader can strip it again. It is built from the stored outputs: the solution
-cells print nothing and have no outputs, and each check cell's stored output is
-the "correct" verdict; strict nbval on that copy (``tests/course/test_instructor_series.py``)
-proves in one pass that every solution passes its check and changes nothing else.
-``--execute`` runs the copy instead, so that its outputs are the kernel's own.
-
-*Lint.* :func:`lint` checks the exercise cells against the convention.
+the names. The copies are made by :mod:`pendulum.course.copies`, the lint by
+:mod:`pendulum.course.lint`.
 """
 from __future__ import annotations
 
