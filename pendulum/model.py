@@ -129,6 +129,8 @@ class Model:
 
     # -- argument handling -------------------------------------------------
     def _params(self, params):
+        if type(params) is Parameters and len(params.m) == self.n:  # the usual case, cheaply
+            return params._tuple
         if not isinstance(params, Parameters):
             raise ArgumentTypeError(f"params must be a Parameters object, got {type(params).__name__}")
         if params.n != self.n:
@@ -397,7 +399,7 @@ def _model(params):
     """The model for ``params`` (its ``n``), or a ``TypeError`` naming ``params``."""
     if not isinstance(params, Parameters):
         raise ArgumentTypeError(f"params must be a Parameters object, got {type(params).__name__}")
-    return model_for(params.n)
+    return _shared_model(len(params.m))  # a valid n by construction: no check on this hot path
 
 
 def mass_matrix(q, params=PAPER):

@@ -310,6 +310,7 @@ class Loads:
         set_("Me", check_load("Loads.Me", Me))
         set_("Fex", check_load("Loads.Fex", Fex))
         set_("Fey", check_load("Loads.Fey", Fey))
+        set_("_tuples", {})  # as_tuple(n) for each n asked (every right-hand-side call asks)
 
     def __getattr__(self, name):
         match = re.fullmatch(r"M([1-9][0-9]*)", name)
@@ -333,6 +334,9 @@ class Loads:
         ValueError
             If ``M`` has more than ``n`` entries.
         """
+        cached = self._tuples.get(n)
+        if cached is not None:
+            return cached
         M = self.M
         if n is not None and len(M) != n:
             if len(M) > n:
@@ -340,7 +344,8 @@ class Loads:
             M = M + (0.0,) * (n - len(M))
         elif n is None and not M:
             raise ValueError("Loads.as_tuple needs n (the number of bars) when no motor torque is given")
-        return (self.Fk, *M, self.Me, self.Fex, self.Fey)
+        values = self._tuples[n] = (self.Fk, *M, self.Me, self.Fex, self.Fey)
+        return values
 
     @property
     def is_constant(self):
