@@ -15,13 +15,13 @@ import time
 
 import numpy as np
 
-from pendulum.checks import (check_choice, check_flag, check_number, check_state, check_time_span, check_times,
-                             check_tolerance)
+from pendulum.checks import (ArgumentTypeError, check_choice, check_flag, check_integer, check_number, check_state,
+                             check_time_span, check_times, check_tolerance, real_array)
 from pendulum.model import _model
 from pendulum.parameters import PAPER, LoadValueError
 
-__all__ = ["simulate", "IntegrationError", "DEFAULT_METHOD", "DEFAULT_RTOL", "DEFAULT_ATOL",
-           "DEFAULT_TIME_LIMIT"]
+__all__ = ["simulate", "integrate_until", "PiecewiseRun", "IntegrationError", "DEFAULT_METHOD", "DEFAULT_RTOL",
+           "DEFAULT_ATOL", "DEFAULT_TIME_LIMIT"]
 
 DEFAULT_METHOD = "DOP853"
 DEFAULT_RTOL = 1e-10
@@ -224,8 +224,6 @@ class PiecewiseRun:
 
 def _stop_verdict(value, n):
     """The answer of ``stop``: a bool (``n is None``) or a bool array of shape ``(n,)``."""
-    from pendulum.checks import ArgumentTypeError
-
     shape = () if n is None else (n,)
     verdict = np.asarray(value)
     if verdict.dtype != bool:
@@ -302,8 +300,6 @@ def integrate_until(y0, times, params=PAPER, loads=None, *, stop, pieces, on_err
         (a ``ValueError``) With ``on_error="raise"``, as for :func:`simulate`,
         and when the time limit is reached.
     """
-    from pendulum.checks import ArgumentTypeError, check_integer, real_array
-
     start_clock = time.perf_counter()
     times = check_times("times", times, -math.inf, math.inf)
     if times.size < 2:
@@ -370,5 +366,3 @@ def integrate_until(y0, times, params=PAPER, loads=None, *, stop, pieces, on_err
     y = None if batch else np.concatenate(samples, axis=1)
     return PiecewiseRun(times[: i + 1], y, final, stopped, nfev, failure)
 
-
-__all__ += ["integrate_until", "PiecewiseRun"]

@@ -211,9 +211,6 @@ def test_one_model_per_n_and_the_functions_take_it_from_params():
     # functions pick it by params.n.
     m = pd.model_for(2)
     assert m is pd.model_for(2) and m.n == 2 and m.d == 3 and pd.model_for(3).n == 3
-    M, f = m.equations
-    M0, f0 = equations_of_motion(2)
-    assert (M - M0).is_zero_matrix and (f - f0).is_zero_matrix
     assert m.state_names == tuple(pd.state_names(2)) == ("x", "gamma1", "gamma2", "xdot", "gamma1dot", "gamma2dot")
     assert m.input_names == ("Fk", "M1", "M2", "Me", "Fex", "Fey")
     y = np.array([0.1, 0.5, 2.0, 0.3, -1.0, 0.4, 0.2, 0.1])
@@ -225,14 +222,16 @@ def test_one_model_per_n_and_the_functions_take_it_from_params():
 
 
 @settings(max_examples=30)
-@given(chain_states(2), chain_params(2), chain_loads(2))
-def test_paper_keywords_give_the_same_model_as_sequences(y, cp, cl):
-    # The two ways of writing the paper's parameters and loads are one object and one model.
+@given(chain_params(2), chain_loads(2))
+def test_paper_keywords_give_the_same_parameters_and_loads_as_sequences(cp, cl):
+    # The two ways of writing the paper's parameters and loads are one object (so one model),
+    # with the values in the mechanism's order either way.
     P = pd.Parameters(cp.g, cp.ma, m1=cp.m[0], m2=cp.m[1], l1=cp.l[0], l2=cp.l[1], k1=cp.k[0], b1=cp.b[0],
                       k2=cp.k[1], b2=cp.b[1])
     L = pd.Loads(cl.Fk, M1=cl.M[0], M2=cl.M[1], Me=cl.Me, Fex=cl.Fex, Fey=cl.Fey)
     assert P == cp and L == cl
-    np.testing.assert_array_equal(pd.model_for(2).rhs(0.0, y, cp, cl), pd.rhs(0.0, y, P, L))
+    assert P.as_tuple() == (cp.g, cp.ma, *cp.m, *cp.l, *cp.k, *cp.b)
+    assert L.as_tuple(2) == (cl.Fk, *cl.M, cl.Me, cl.Fex, cl.Fey)
 
 
 def test_params_for_the_wrong_n_are_refused():

@@ -54,7 +54,7 @@ import numpy as np
 from pendulum.checks import check_number
 from pendulum.model import model_for
 from pendulum.parameters import PAPER
-from pendulum.simulation import IntegrationError
+from pendulum.simulation import DEFAULT_ATOL, DEFAULT_METHOD, DEFAULT_RTOL, IntegrationError
 
 __all__ = [
     "EnergyBalance", "energy_balance", "Setting", "Run", "DEFAULT_SETTINGS", "FREE_STATE",
@@ -374,8 +374,6 @@ def plot_work_precision(runs, *, highlight=None):
     Figure
     """
     import matplotlib.pyplot as plt
-
-    from pendulum.simulation import DEFAULT_ATOL, DEFAULT_METHOD, DEFAULT_RTOL
 
     if highlight is None:
         highlight = Setting(DEFAULT_METHOD, DEFAULT_RTOL, DEFAULT_ATOL)

@@ -55,9 +55,9 @@ from functools import lru_cache
 import numpy as np
 
 from pendulum.checks import check_number
-from pendulum.model import model_for
+from pendulum.model import inverse_dynamics, linearize, model_for, positions
 from pendulum.parameters import PAPER, Loads, Parameters, check_params as _check_params
-from pendulum.simulation import IntegrationError
+from pendulum.simulation import IntegrationError, integrate_until
 
 __all__ = [
     "circle_expressions", "CircleTrajectory", "SIMULATION_1", "SIMULATION_2", "FeedForward",
@@ -208,8 +208,6 @@ class CircleTrajectory:
             ``"gamma2"``: max ``|gamma2(t) - gamma2|`` [rad] (the bar's angle
             read from the positions of B and E).
         """
-        from pendulum.model import positions
-
         t = np.atleast_1d(np.asarray(t, dtype=float))
         q, _, _ = self(t)
         pts = positions(q, self.params)
@@ -240,8 +238,6 @@ class CircleTrajectory:
         angle : ndarray, shape (N,)
             ``|gamma1 - gamma2|`` [rad], 0 at full extension.
         """
-        from pendulum.model import positions
-
         t = np.atleast_1d(np.asarray(t, dtype=float))
         q, _, _ = self(t)
         pts = positions(q, self.params)
@@ -308,8 +304,6 @@ class FeedForward:
 
     def batch(self, t):
         """``[Fk, M1, M2]`` at many times, shape ``(3, N)``, by :func:`pendulum.inverse_dynamics`."""
-        from pendulum.model import inverse_dynamics
-
         q, qd, qdd = self.trajectory(np.atleast_1d(np.asarray(t, dtype=float)))
         return inverse_dynamics(q, qd, qdd, self.params)
 
@@ -389,8 +383,6 @@ def effector_error(trajectory, t, y, params=PAPER):
     -------
     ndarray, shape (T,)
     """
-    from pendulum.model import positions
-
     y = np.asarray(y, dtype=float)
     E = positions(y[:3], params)["P2"]
     return np.hypot(*(E - trajectory.effector(np.asarray(t, dtype=float))))
@@ -462,8 +454,6 @@ def track(trajectory, loads, params=PAPER, *, t_max=60.0, stop=math.inf, y0=None
     -------
     Run
     """
-    from pendulum.simulation import integrate_until
-
     t_max = check_number("t_max", t_max, low=0, strict=True)
     if isinstance(stop, bool) or not (isinstance(stop, (int, float)) and stop > 0):
         raise ValueError(f"stop must be a number > 0 (inf allowed), got {stop!r}")
@@ -557,8 +547,6 @@ def frozen_eigenvalues(feedforward, times, params=None):
     ndarray, shape (N, 6), complex
         Each row sorted by decreasing real part.
     """
-    from pendulum.model import linearize
-
     params = feedforward.params if params is None else _check_params(params)
     rows = []
     for t in np.atleast_1d(np.asarray(times, dtype=float)):
@@ -592,8 +580,6 @@ def floquet_multipliers(feedforward, params=None, rtol=1e-10, atol=1e-12):
         The multipliers, by decreasing modulus.
     """
     from scipy.integrate import solve_ivp
-
-    from pendulum.model import linearize
 
     params = feedforward.params if params is None else _check_params(params)
     traj = feedforward.trajectory

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from pendulum.model import _model
 from pendulum.parameters import PAPER
 
 __all__ = ["animate", "animation_html"]
@@ -44,8 +45,6 @@ def animate(sol, params=PAPER, *, fps=20, duration=None, trace=True, others=(),
     import matplotlib.pyplot as plt
     from matplotlib.animation import FuncAnimation
     from matplotlib.patches import Rectangle
-
-    from pendulum.model import _model
 
     model = _model(params)
     runs = [sol, *others]

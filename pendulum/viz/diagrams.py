@@ -18,6 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from pendulum.model import _model
 from pendulum.parameters import PAPER
 from pendulum.viz.plotting import draw_mechanism
 
@@ -52,8 +53,6 @@ def mass_centre_velocities(y, params=PAPER, h=1e-6):
         ``"CM1"`` ... ``"CMn"``; ``partial[k]`` is ``v^k`` in m per unit of
         ``u_k`` (m/m for the cart, m/rad for the angles).
     """
-    from pendulum.model import _model
-
     model = _model(params)
     y = np.asarray(y, dtype=float)
     d = model.d
@@ -316,8 +315,6 @@ def free_body_figure(q=(0.0, 2.4, 1.9), params=PAPER, mech=None, *, length=0.45)
     """
     import matplotlib.pyplot as plt
     from matplotlib.patches import Rectangle
-
-    from pendulum.model import _model
 
     loads = free_body_loads(mech)
     model = _model(params)

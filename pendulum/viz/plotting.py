@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from pendulum.model import _model
 from pendulum.parameters import PAPER
 
 __all__ = ["state_labels", "plot_states", "plot_energy", "draw_mechanism", "use_course_style"]
@@ -94,8 +95,6 @@ def plot_energy(t, curves, *, ax=None, title=None, ylabel="energy [J]"):
 
 
 def _chain_xy(q, params):
-    from pendulum.model import _model
-
     model = _model(params)
     pts = model.positions(q, params)
     n = model.n
@@ -132,7 +131,6 @@ def draw_mechanism(y, params=PAPER, *, ax=None, cart_width=0.4, cart_height=0.2,
     from matplotlib.patches import FancyArrowPatch, Rectangle
 
     y = np.asarray(y, dtype=float)
-    from pendulum.model import _model
 
     model = _model(params)
     d = model.d

@@ -34,7 +34,9 @@ import math
 import numpy as np
 
 from pendulum.checks import check_number
+from pendulum.model import energy, inverse_dynamics, positions
 from pendulum.parameters import PAPER
+from pendulum.simulation import integrate_until, simulate
 
 __all__ = ["free_motion_figure", "free_motion_explorer", "circle_speed_figure", "circle_speed_explorer",
            "lqr_figure", "lqr_explorer"]
@@ -102,9 +104,6 @@ def _float_slider(value, low, high, step, description, readout_format=".2f"):
 # --------------------------------------------------------------------------- free and damped motion
 
 def _free_motion_data(b1, b2, gamma1, gamma2, t_end, params, samples, rtol):
-    from pendulum.model import energy
-    from pendulum.simulation import simulate
-
     t_end = check_number("t_end", t_end, low=0, strict=True)
     gamma1 = check_number("gamma1", gamma1)
     gamma2 = check_number("gamma2", gamma2)
@@ -221,8 +220,6 @@ def circle_speed_figure(omega=1.0, gamma2=math.pi / 4, *, params=PAPER, samples=
 
 
 def _circle_speed_data(omega, gamma2, params, samples):
-    from pendulum.model import positions
-    from pendulum.model import inverse_dynamics
     from pendulum.analysis.tracking import CircleTrajectory
 
     traj = CircleTrajectory(gamma2, omega=omega, params=params)
@@ -344,7 +341,6 @@ ANGLE_CLIP_DEG = 120.0
 
 def _lqr_data(q_x, q_angles, q_rates, R, tilt_deg, t_end, params, samples):
     from pendulum.analysis.lqr import PAPER_XD, closed_loop_poles, feedback_force, feedback_loads, lqr_gain
-    from pendulum.simulation import integrate_until
 
     for name, value in (("q_x", q_x), ("q_angles", q_angles), ("q_rates", q_rates)):
         check_number(name, value, low=0)
