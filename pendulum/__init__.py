@@ -22,10 +22,10 @@ Every function takes the number of bars from its ``params`` (a
 three; see :mod:`pendulum.model` for the argument convention.
 """
 from pendulum.model import (Model, NotAnEquilibriumWarning, accelerations, energy, forcing, hanging, inverse_dynamics,
-                            linearize, mass_matrix, model_for, plant, positions, power, rhs, state_names,
+                            linearize, mass_matrix, model_for, model_of, plant, positions, power, rhs, state_names,
                             upright)
 from pendulum.parameters import PAPER, Loads, Parameters, paper_bars
-from pendulum.simulation import IntegrationError, simulate
+from pendulum.simulation import IntegrationError, integrate, simulate
 
 __version__ = "0.1.0"
 
@@ -45,7 +45,7 @@ def __getattr__(name):
 __all__ = [
     "Parameters", "PAPER", "paper_bars", "Loads",
     "mass_matrix", "forcing", "accelerations", "rhs", "energy", "power", "positions",
-    "simulate", "IntegrationError", "inverse_dynamics", "linearize", "plant",
-    "upright", "hanging", "state_names", "NotAnEquilibriumWarning", "model_for", "Model", "lqr_gain",
+    "simulate", "integrate", "IntegrationError", "inverse_dynamics", "linearize", "plant",
+    "upright", "hanging", "state_names", "NotAnEquilibriumWarning", "model_for", "model_of", "Model", "lqr_gain",
     "swing_up", "SwingUp",
 ]

@@ -262,14 +262,15 @@ def check_times(name, value, t0, t1):
     return t
 
 
-def check_tolerance(name, value, size):
-    """A solver tolerance: a number ``> 0``, or a finite array of ``size`` entries each ``> 0``
-    (one per state component, as ``solve_ivp`` accepts for ``atol``)."""
+def check_tolerance(name, value, size, *, high=None):
+    """A solver tolerance: a number in ``(0, high]``, or a finite array of ``size`` entries each
+    in that range (one per state component, as ``solve_ivp`` accepts for ``atol``)."""
     if _is_real(value):
-        return check_number(name, value, low=0, strict=True)
-    tol = real_array(name, value, f"numbers > 0 (one, or an array of shape ({size},))")
+        return check_number(name, value, low=0, high=high, strict=True)
+    rng = f"in (0, {_g(high)}]" if high is not None else "> 0"
+    tol = real_array(name, value, f"numbers {rng} (one, or an array of shape ({size},))")
     if tol.shape != (size,):
-        raise ValueError(f"{name} must be a number > 0 or an array of shape ({size},), got shape {tol.shape}")
-    if not (np.all(np.isfinite(tol)) and np.all(tol > 0)):
-        raise ValueError(f"{name} must have finite entries > 0, got {tol.tolist()}")
+        raise ValueError(f"{name} must be a number {rng} or an array of shape ({size},), got shape {tol.shape}")
+    if not (np.all(np.isfinite(tol)) and np.all(tol > 0) and (high is None or np.all(tol <= high))):
+        raise ValueError(f"{name} must have finite entries {rng}, got {tol.tolist()}")
     return tol

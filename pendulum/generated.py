@@ -29,6 +29,8 @@ from pathlib import Path
 
 import numpy as np
 
+from pendulum.checks import check_integer
+
 #: Generated modules shipped with the package (``python -m pendulum.symbolic.regenerate``
 #: rewrites them), so that a fresh install does not need SymPy to start.
 SHIPPED = Path(__file__).parent / "_generated"
@@ -39,11 +41,31 @@ _ROOT = Path(__file__).parent
 _DERIVATION = ("symbolic/mechanism.py", "symbolic/gibbs_appell.py", "symbolic/codegen.py")
 
 #: The layout of a generated module (the constants this loader reads); part of the key.
-#: (1 was the JSON files of sources that were passed to exec.)
 _FORMAT = 2
+
+#: The most bars a model may have. The derivation's cost grows steeply with n
+#: (:data:`DERIVATION_SECONDS`): 10 bars take about half a minute of SymPy on first
+#: use, and the generated code grows as about n^4 terms; past that a first call
+#: would keep a kernel busy for minutes with no use for teaching.
+MAX_BARS = 10
+
+#: Seconds the first derivation and code generation of an ``n``-bar model takes
+#: (one core of the course's 2-core machine, measured by benchmarks/chain_scaling.py),
+#: announced before a derivation starts.
+DERIVATION_SECONDS = {6: 3.0, 7: 5.0, 8: 9.0, 9: 16.0, 10: 26.0}
 
 #: The globals of the NumPy functions: the names in ``pendulum.symbolic.codegen.GLOBALS``.
 _NUMPY_GLOBALS = {"__builtins__": builtins, "cos": np.cos, "sin": np.sin, "tan": np.tan}
+
+
+def check_bars(n, name="n (number of bars)"):
+    """``int(n)`` for a number of bars, ``1 <= n <= MAX_BARS``, or an error naming ``name``."""
+    n = check_integer(name, n, low=1)
+    if n > MAX_BARS:
+        raise ValueError(f"{name} must be at most MAX_BARS = {MAX_BARS}, got {n}: the symbolic derivation "
+                         f"grows steeply with n ({MAX_BARS} bars take about "
+                         f"{DERIVATION_SECONDS[MAX_BARS]:.0f} s on first use)")
+    return n
 
 
 def cache_dir():
@@ -207,8 +229,15 @@ def write_shipped(ns=SHIPPED_NS, directory=None):
 
 def _generate(n, use_cache):
     """Generate the module for ``n``, write it (cache directory, else a temporary one) and import it."""
+    import sys
     import tempfile
+    import time
 
+    expected = DERIVATION_SECONDS.get(n)
+    if expected is not None:  # a wait of seconds is announced, not left to look like a hang
+        print(f"pendulum: deriving the {n}-bar model with SymPy, about {expected:.0f} s "
+              f"(once: the code is cached in {cache_dir()})", file=sys.stderr, flush=True)
+    start = time.perf_counter()
     text = module_text(n)
     path = cache_dir() / f"chain{n}-{key(n)}.py" if use_cache else None
     if path is not None:
@@ -224,6 +253,8 @@ def _generate(n, use_cache):
     module = _import_file(path, n)
     if module is None:
         raise RuntimeError(f"generated {path} but could not read it back as current code")
+    if expected is not None:
+        print(f"pendulum: the {n}-bar model took {time.perf_counter() - start:.1f} s", file=sys.stderr, flush=True)
     return module, tmp
 
 
@@ -278,6 +309,7 @@ def load(n, use_cache=True):
     -------
     GeneratedCode
     """
+    n = check_bars(n)
     module = tmp = None
     if use_cache:
         module = _shipped(n) if n in SHIPPED_NS else None

@@ -23,10 +23,10 @@ import numpy as np
 
 from pendulum.checks import (ArgumentTypeError, check_choice, check_flag, check_integer, check_names,
                              check_number, check_state, check_time)
-from pendulum.generated import load
-from pendulum.parameters import PAPER, Parameters, check_load, evaluate_loads
+from pendulum.generated import MAX_BARS, SHIPPED_NS, check_bars, load
+from pendulum.parameters import LOAD_LIMIT, PAPER, Parameters, check_load, evaluate_loads
 
-__all__ = ["Model", "model_for", "rhs", "forcing", "accelerations", "mass_matrix", "energy", "power",
+__all__ = ["Model", "model_for", "model_of", "MAX_BARS", "rhs", "forcing", "accelerations", "mass_matrix", "energy", "power",
            "positions", "linearize", "inverse_dynamics", "upright", "hanging", "state_names", "plant",
            "NotAnEquilibriumWarning", "equilibrium_residual"]
 
@@ -119,13 +119,6 @@ class Model:
         from pendulum.symbolic.mechanism import cart_chain
 
         return cart_chain(self.n)
-
-    @property
-    def equations(self):
-        """``(M, f)`` with ``M(q) qdd = f``, by the Gibbs-Appell method (paper eq. 1)."""
-        from pendulum.symbolic.gibbs_appell import equations_of_motion
-
-        return equations_of_motion(self.n)
 
     # -- argument handling -------------------------------------------------
     def _params(self, params):
@@ -246,13 +239,18 @@ class Model:
         mechanism's inputs (``Fk`` first). ``y_eq`` need not be an equilibrium:
         the accelerations there are used.
         """
-        y = self._state(y_eq, "y_eq")
-        if y.ndim != 1:
-            raise ValueError(f"y_eq must have shape ({2 * self.d},), got {y.shape}")
-        p = self._params(params)
-        L = self._evaluate_loads(loads, t, y)
-        a = self._math["accelerations"](*y.tolist(), *L, *p)
-        out = np.array(self._math["jacobians"](*y.tolist(), *a, *L, *p))
+        y, p, L = self._point(y_eq, params, loads, t)
+        return self._jacobians(y, p, L)
+
+    def _point(self, y_eq, params, loads, t=0.0):
+        """``y_eq``, the parameter tuple and the loads evaluated there, each checked once."""
+        y = check_state("y_eq", y_eq, 2 * self.d, batch=False)
+        return y, self._params(params), tuple(self._evaluate_loads(loads, t, y))
+
+    def _jacobians(self, y, p, L):
+        s = y.tolist()
+        a = self._math["accelerations"](*s, *L, *p)
+        out = np.array(self._math["jacobians"](*s, *a, *L, *p))
         d = self.d
         M = out[: d * d].reshape(d, d)
         J = out[d * d: d * d + 2 * d * d].reshape(d, 2 * d)
@@ -263,6 +261,17 @@ class Model:
         B = np.zeros((2 * d, self.n_inputs))
         B[d:] = np.linalg.solve(M, Bf)
         return A, B
+
+    def _residual(self, y, p, L, A):
+        """:func:`equilibrium_residual` on checked values."""
+        d = self.d
+        s = y.tolist()
+        r = np.array(s[d:] + list(self._math["accelerations"](*s, *L, *p)))
+        r[0] = r[d] = 0.0
+        offset = float(np.abs(np.linalg.lstsq(A, r, rcond=None)[0]).max())
+        k = int(np.argmax(np.abs(r)))
+        names = [v + "dot" for v in self.state_names[:d]] + [v + "ddot" for v in self.state_names[:d]]
+        return offset, names[k], float(r[k])
 
     def scalar_function(self, name):
         """The generated function ``name`` (one of ``code.names``) on Python floats.
@@ -293,6 +302,29 @@ class Model:
             unit[j] = 1.0
             G[:, j] = np.array(forcing(*zero, *unit, *p)) - f_ref
         return G
+
+    def inverse_dynamics_function(self, params):
+        """A fast ``tau(q, qd, qdd) -> (Fk, M1, ..., Mn)`` on Python floats, ``params`` checked once, here.
+
+        :meth:`inverse_dynamics` for one instant at a time, in a hot loop (a
+        load evaluated at every step): ``tau = G^-1 (M(q) qdd - f(q, qd, 0))``
+        with the constant actuator matrix ``G`` (:meth:`actuator_matrix`).
+        ``q``, ``qd`` and ``qdd`` are sequences of ``d`` floats, unchecked.
+        """
+        p = self._params(params)
+        mass, forcing = self._math["mass_matrix"], self._math["forcing"]
+        zero = (0.0,) * self.n_inputs
+        G = np.linalg.inv(self.actuator_matrix(params)).tolist()
+        d = self.d
+        rows = range(d)
+
+        def tau(q, qd, qdd):
+            m = mass(*q, *p)
+            f = forcing(*q, *qd, *zero, *p)
+            r = [sum(m[d * i + j] * qdd[j] for j in rows) - f[i] for i in rows]
+            return tuple(sum(G[i][j] * r[j] for j in rows) for i in rows)
+
+        return tau
 
     def rhs_function(self, params, loads=None):
         """A fast ``f(t, y)`` for ``solve_ivp``: arguments checked once, here.
@@ -341,13 +373,14 @@ class Model:
         """:func:`pendulum.linearize` on this model."""
         check_choice("equilibrium", equilibrium, _EQUILIBRIUM_CHOICES)
         cols = check_names("inputs", inputs, self.input_names)
-        A, B = self.jacobians(y_eq, params, loads)
+        y, p, L = self._point(y_eq, params, loads)
+        A, B = self._jacobians(y, p, L)
         if not (np.all(np.isfinite(A)) and np.all(np.isfinite(B))):
             raise ValueError(f"the linearisation at y_eq is not finite: the model cannot be evaluated there "
-                             f"(largest |y_eq| = {np.abs(np.asarray(y_eq, dtype=float)).max():.3g}); "
+                             f"(largest |y_eq| = {np.abs(y).max():.3g}); "
                              "check y_eq, the parameters and the loads")
         if equilibrium != "ignore":
-            offset, name, rate = equilibrium_residual(y_eq, params, loads, A=A)
+            offset, name, rate = self._residual(y, p, L, A)
             if offset > _EQUILIBRIUM_TOL:
                 message = (f"y_eq is not an equilibrium of these parameters and loads: the bars are not "
                            f"at rest there ({name} = {rate:.3g}), as if the state were off by about "
@@ -378,7 +411,10 @@ def model_for(n=2):
     Parameters
     ----------
     n : int, optional
-        Number of bars, ``>= 1``, of any integer type; 2 is the paper's double pendulum.
+        Number of bars, ``1 <= n <= MAX_BARS`` (10), of any integer type; 2 is the
+        paper's double pendulum. ``n <= 5`` is shipped; a larger ``n`` is derived
+        with SymPy on first use (announced with its expected time, then cached
+        on disk).
 
     Returns
     -------
@@ -387,7 +423,7 @@ def model_for(n=2):
     # Checked before the cache: an unhashable n ([]) is named, not a bare TypeError from
     # lru_cache, and 3.0 or True cannot hit the entries of 3 and 1; numpy.int64(3) gets
     # the very model of 3.
-    return _shared_model(check_integer("n (number of bars)", n, low=1))
+    return _shared_model(check_bars(n))
 
 
 @lru_cache(maxsize=None)
@@ -395,11 +431,32 @@ def _shared_model(n):
     return Model(n)
 
 
-def _model(params):
-    """The model for ``params`` (its ``n``), or a ``TypeError`` naming ``params``."""
-    if not isinstance(params, Parameters):
-        raise ArgumentTypeError(f"params must be a Parameters object, got {type(params).__name__}")
-    return _shared_model(len(params.m))  # a valid n by construction: no check on this hot path
+def model_of(params, name="params"):
+    """The model of ``params``'s bars: the one check every public function makes of ``params``.
+
+    Parameters
+    ----------
+    params : Parameters
+    name : str, optional
+        The argument's name in the message.
+
+    Returns
+    -------
+    Model
+
+    Raises
+    ------
+    ArgumentTypeError
+        (a ``TypeError``) naming ``name`` if ``params`` is not a :class:`Parameters`.
+    ValueError
+        If it has more than :data:`MAX_BARS` bars.
+    """
+    if type(params) is not Parameters and not isinstance(params, Parameters):
+        raise ArgumentTypeError(f"{name} must be a Parameters object, got {type(params).__name__}")
+    n = len(params.m)
+    if n <= SHIPPED_NS[-1]:  # the usual case: a valid n by construction, no further check on this hot path
+        return _shared_model(n)
+    return _shared_model(check_bars(n, "params.n (number of bars)"))
 
 
 def mass_matrix(q, params=PAPER):
@@ -416,7 +473,7 @@ def mass_matrix(q, params=PAPER):
     -------
     ndarray, shape (d, d) or (d, d, N)
     """
-    return _model(params).mass_matrix(q, params)
+    return model_of(params).mass_matrix(q, params)
 
 
 def forcing(t, y, params=PAPER, loads=None):
@@ -433,12 +490,12 @@ def forcing(t, y, params=PAPER, loads=None):
     -------
     ndarray, shape (d,) or (d, N)
     """
-    return _model(params).forcing(t, y, params, loads)
+    return model_of(params).forcing(t, y, params, loads)
 
 
 def accelerations(t, y, params=PAPER, loads=None):
     """``qddot = M^-1 f``: shape ``(d,)`` or ``(d, N)`` (arguments as :func:`forcing`)."""
-    return _model(params).accelerations(t, y, params, loads)
+    return model_of(params).accelerations(t, y, params, loads)
 
 
 def rhs(t, y, params=PAPER, loads=None):
@@ -455,7 +512,7 @@ def rhs(t, y, params=PAPER, loads=None):
     -------
     ndarray, shape (2d,) or (2d, N)
     """
-    return _model(params).rhs(t, y, params, loads)
+    return model_of(params).rhs(t, y, params, loads)
 
 
 def energy(y, params=PAPER, parts=False):
@@ -472,7 +529,7 @@ def energy(y, params=PAPER, parts=False):
     -------
     float or ndarray of shape (N,)
     """
-    return _model(params).energy(y, params, parts=parts)
+    return model_of(params).energy(y, params, parts=parts)
 
 
 def power(t, y, params=PAPER, loads=None):
@@ -481,13 +538,13 @@ def power(t, y, params=PAPER, loads=None):
     ``P_loads`` is the power of the applied loads; ``P_dampers`` the
     (non-negative) power the joint dampers dissipate.
     """
-    return _model(params).power(t, y, params, loads)
+    return model_of(params).power(t, y, params, loads)
 
 
 def positions(q, params=PAPER):
     """Coordinates of the cart ``A``, the bar tips ``P1..Pn`` (``Pn`` is the end
     effector E) and the mass centres ``CM1..CMn``: a dict of arrays ``(2,)`` or ``(2, N)``."""
-    return _model(params).positions(q, params)
+    return model_of(params).positions(q, params)
 
 
 def equilibrium_residual(y, params=PAPER, loads=None, *, A=None):
@@ -505,15 +562,11 @@ def equilibrium_residual(y, params=PAPER, loads=None, *, A=None):
     accelerates uniformly (notebook 04's settled state under ``Fex``) have the
     same ``A`` all along and are an equilibrium for linearisation.
     """
-    model = _model(params)
-    r = np.array(model.rhs(0.0, y, params, loads), dtype=float)
-    r[0] = r[model.d] = 0.0
+    model = model_of(params)
+    y, p, L = model._point(y, params, loads)
     if A is None:
-        A, _ = model.jacobians(y, params, loads)
-    offset = float(np.abs(np.linalg.lstsq(A, r, rcond=None)[0]).max())
-    k = int(np.argmax(np.abs(r)))
-    names = [v + "dot" for v in model.state_names[:model.d]] + [v + "ddot" for v in model.state_names[:model.d]]
-    return offset, names[k], float(r[k])
+        A, _ = model._jacobians(y, p, L)
+    return model._residual(y, p, L, A)
 
 
 def linearize(y_eq=None, params=PAPER, loads=None, *, inputs=("Fk",), equilibrium="warn"):
@@ -548,7 +601,7 @@ def linearize(y_eq=None, params=PAPER, loads=None, *, inputs=("Fk",), equilibriu
     A : ndarray, shape (2d, 2d)
     B : ndarray, shape (2d, len(inputs))
     """
-    model = _model(params)
+    model = model_of(params)
     return model.linearize(model.upright() if y_eq is None else y_eq, params, loads,
                            inputs=inputs, equilibrium=equilibrium)
 
@@ -573,7 +626,7 @@ def inverse_dynamics(q, qd, qdd, params=PAPER):
     ndarray, shape (d,) or (d, N)
         ``[Fk, M1, ..., Mn]``.
     """
-    return _model(params).inverse_dynamics(q, qd, qdd, params)
+    return model_of(params).inverse_dynamics(q, qd, qdd, params)
 
 
 def plant(params=PAPER, inputs=("Fk",), loads=None, *, name="cart"):
@@ -602,7 +655,7 @@ def plant(params=PAPER, inputs=("Fk",), loads=None, *, name="cart"):
     """
     import control
 
-    model = _model(params)
+    model = model_of(params)
     cols = check_names("inputs", inputs, model.input_names)
     p = model._params(params)
     base = list(model._loads(loads))
@@ -610,14 +663,26 @@ def plant(params=PAPER, inputs=("Fk",), loads=None, *, name="cart"):
     d = model.d
     names = model.input_names
 
+    input_names = [names[c] for c in cols]
+    size = 2 * d
+
     def update(t, x, u, _params):
-        L = list(evaluate_loads(base, t, np.asarray(x, dtype=float), names))
+        # python-control hands any array here: checked, so a NaN input ends in an error naming
+        # it rather than in a solver whose step size turned NaN (which never returns).
+        s = np.asarray(x, dtype=float).ravel().tolist()
+        if len(s) != size or not all(map(math.isfinite, s)):
+            raise ValueError(f"the plant's state x must be {size} finite numbers ({', '.join(model.state_names)}), "
+                             f"got {s} at t = {t:.6g} s")
+        v = np.asarray(u, dtype=float).ravel().tolist()
+        if len(v) != len(cols) or not all(-LOAD_LIMIT <= vj <= LOAD_LIMIT for vj in v):
+            raise ValueError(f"the plant's input u must be {len(cols)} finite numbers within +-{LOAD_LIMIT:.0e} "
+                             f"({', '.join(input_names)}), got {v} at t = {t:.6g} s")
+        L = list(evaluate_loads(base, t, np.asarray(s), names))
         for j, c in enumerate(cols):
-            L[c] = float(u[j])
-        s = np.asarray(x, dtype=float).tolist()
+            L[c] = v[j]
         return np.array(s[d:] + list(acc(*s, *L, *p)))
 
-    return control.nlsys(update, None, states=list(model.state_names), inputs=[names[c] for c in cols],
+    return control.nlsys(update, None, states=list(model.state_names), inputs=input_names,
                          outputs=list(model.state_names), name=name)
 
 

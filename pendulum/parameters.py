@@ -11,11 +11,11 @@ import numpy as np
 from pendulum.checks import ArgumentTypeError, _is_real, check_integer, check_number
 
 __all__ = ["Parameters", "PAPER", "paper_bars", "Loads", "PARAMETER_RANGES", "LoadValueError",
-           "check_parameter", "check_params", "check_load", "check_load_value", "evaluate_loads"]
+           "check_parameter", "check_load", "LOAD_LIMIT", "check_load_value", "evaluate_loads"]
 
 
 class LoadValueError(ValueError):
-    """A callable load returned something that is not a finite number."""
+    """A callable load raised, or returned something that is not a finite number within range."""
 
 
 #: Allowed ranges ``(low, high, unit)`` of each kind of physical parameter.
@@ -62,9 +62,11 @@ def _entries(name, entries, n):
     """Values ``name1 .. name_n`` given as keywords (``m1=2.0, m2=2.0``), as a tuple."""
     missing = [f"{name}{i}" for i in range(1, n + 1) if i not in entries]
     extra = sorted(i for i in entries if i > n)
-    if missing or extra:
-        raise ValueError(f"{name} given by entries must have {name}1..{name}{n} (one per bar), "
-                         f"got {', '.join(f'{name}{i}' for i in sorted(entries))}")
+    if extra:
+        raise ValueError(f"{name}{extra[-1]} given, but there are only {n} bars (m has {n} entries)")
+    if missing:
+        raise ValueError(f"{', '.join(missing)} missing: {name} given by entries needs {name}1..{name}{n}, "
+                         f"one per bar (n = {n}, the largest index of m or l given)")
     return tuple(entries[i] for i in range(1, n + 1))
 
 
@@ -141,7 +143,7 @@ class Parameters:
         if m is None and not by_entry["m"]:
             raise ArgumentTypeError("Parameters needs the bar masses: m=(m1, ..., mn), or m1=, m2=, ...")
         m = _sequence("m", m) if m is not None else None
-        n = len(m) if m is not None else max(by_entry["m"])
+        n = len(m) if m is not None else max(by_entry["m"] | by_entry["l"])
         if n < 1:
             raise ValueError("m must hold at least one bar mass (n >= 1), got ()")
         for name in "mlkb":
@@ -243,6 +245,12 @@ def paper_bars(n):
 
 _LOAD_NAMES = ("Fk", "M1", "M2", "Me", "Fex", "Fey")
 
+#: The largest load magnitude accepted [N or N m], given or returned by a callable.
+#: The heaviest body the ranges allow (1e6 kg) under the strongest gravity (1e3
+#: m/s^2) weighs 1e9 N; a load a thousand times that moves nothing the model can
+#: describe, and 1e300 would only end in the solver's step-size failure.
+LOAD_LIMIT = 1e12
+
 
 def check_load(name, value):
     """A load as given: a callable ``(t, y) -> number`` unchanged, else a finite number as ``float``."""
@@ -258,7 +266,7 @@ def check_load(name, value):
     if not _is_real(value):
         raise ArgumentTypeError(f"{name} must be a finite number or a callable (t, y) -> number, "
                                 f"got {value!r} ({type(value).__name__})")
-    return check_number(name, value)
+    return check_number(name, value, low=-LOAD_LIMIT, high=LOAD_LIMIT)
 
 
 @dataclass(frozen=True, init=False)
@@ -354,33 +362,41 @@ class Loads:
 
 
 def check_load_value(name, value, t, n_states=None):
-    """What a callable load returned at ``t``, checked: a finite number, or for a
-    batch of ``n_states`` states also a finite array of shape ``(n_states,)``.
+    """What a callable load returned at ``t``, checked: a finite number within
+    ``+-LOAD_LIMIT``, or for a batch of ``n_states`` states also such an array of
+    shape ``(n_states,)``.
 
     Raises
     ------
     LoadValueError
         (a ``ValueError``) naming the load and the time.
     """
-    if type(value) is float and value - value == 0.0:  # the common case, in the hot loop: finite
+    if type(value) is float and -LOAD_LIMIT <= value <= LOAD_LIMIT:  # the hot loop's usual case
         return value
     if _is_real(value):
         v = float(value)
-        if math.isfinite(v):
+        if -LOAD_LIMIT <= v <= LOAD_LIMIT:
             return v
         what = repr(v)
     elif isinstance(value, np.ndarray) and value.dtype.kind in "iuf":
         if value.ndim == 0 or (n_states is not None and value.shape == (n_states,)):
-            if np.isfinite(value).all():
+            if (np.abs(value) <= LOAD_LIMIT).all():
                 return float(value) if value.ndim == 0 else value
-            what = "a non-finite value" if value.ndim == 0 else "an array with non-finite entries"
+            what = "a value out of range" if value.ndim == 0 else "an array with entries out of range"
         else:
             what = f"an array of shape {value.shape}"
     else:
         what = f"{value!r} ({type(value).__name__})"
     shape = "" if n_states is None else f" (or an array of shape ({n_states},) for this batch)"
     raise LoadValueError(f"load {name} returned {what} at t = {t:.6g} s; a load must return "
-                         f"a finite number{shape}")
+                         f"a finite number within +-{LOAD_LIMIT:.0e}{shape}")
+
+
+def _call_load(name, load, t, y):
+    try:
+        return load(t, y)
+    except Exception as exc:  # named here: inside the solver it would read as a non-finite state
+        raise LoadValueError(f"load {name} raised {type(exc).__name__} ({exc}) at t = {t:.6g} s") from exc
 
 
 def evaluate_loads(loads, t, y, names=_LOAD_NAMES):
@@ -393,15 +409,8 @@ def evaluate_loads(loads, t, y, names=_LOAD_NAMES):
     out = []
     for name, v in zip(names, loads):
         if callable(v):
-            v = v(t, y)
-            if type(v) is not float or v - v != 0.0:  # not a finite float (the hot loop's usual case)
+            v = _call_load(name, v, t, y)
+            if type(v) is not float or not -LOAD_LIMIT <= v <= LOAD_LIMIT:
                 v = check_load_value(name, v, t, y.shape[1] if y.ndim == 2 else None)
         out.append(v)
     return out
-
-
-def check_params(params, name="params"):
-    """``params`` itself if it is a :class:`Parameters`, else an :class:`ArgumentTypeError` naming it."""
-    if not isinstance(params, Parameters):
-        raise ArgumentTypeError(f"{name} must be a Parameters object, got {type(params).__name__}")
-    return params

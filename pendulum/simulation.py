@@ -1,4 +1,11 @@
-"""Integrating the equations of motion with ``scipy.integrate.solve_ivp``.
+"""Integrating equations of motion with ``scipy.integrate.solve_ivp``, guarded so that every call ends.
+
+:func:`integrate` integrates any right-hand side ``fun(t, y)`` and guarantees
+an answer in bounded time: the right-hand side is checked finite at ``t0``, the
+wall-clock cost is estimated from the rate of the first steps (a span that
+would take hours fails at once, saying how long), a budget ends any run,
+and a load that fails is named. :func:`simulate` integrates the model of
+``params`` with it.
 
 Default method and tolerances come from the work-precision comparison in
 ``benchmarks/work_precision.py`` (also shown in notebook 03): for the free
@@ -17,11 +24,11 @@ import numpy as np
 
 from pendulum.checks import (ArgumentTypeError, check_choice, check_flag, check_integer, check_number, check_state,
                              check_time_span, check_times, check_tolerance, real_array)
-from pendulum.model import _model
+from pendulum.model import model_of
 from pendulum.parameters import PAPER, LoadValueError
 
-__all__ = ["simulate", "integrate_until", "PiecewiseRun", "IntegrationError", "DEFAULT_METHOD", "DEFAULT_RTOL",
-           "DEFAULT_ATOL", "DEFAULT_TIME_LIMIT"]
+__all__ = ["integrate", "simulate", "integrate_until", "PiecewiseRun", "IntegrationError", "DEFAULT_METHOD",
+           "DEFAULT_RTOL", "DEFAULT_ATOL", "DEFAULT_TIME_LIMIT", "RTOL_RANGE", "ATOL_RANGE"]
 
 DEFAULT_METHOD = "DOP853"
 DEFAULT_RTOL = 1e-10
@@ -34,6 +41,22 @@ DEFAULT_ATOL = 1e-10
 #: is never reached by a legitimate one, and a kernel stuck in a runaway
 #: integration answers again within a minute.
 DEFAULT_TIME_LIMIT = 60.0
+#: Allowed ``rtol``: SciPy raises anything below ``100 eps`` to that with only a
+#: warning (a silent change of what was asked), and above 0.1 the step control
+#: accepts errors of the size of the motion itself: no result means anything.
+RTOL_RANGE = (100 * np.finfo(float).eps, 0.1)
+#: Allowed ``atol`` (per component): the states are in m and rad (and their
+#: rates), so an absolute error of more than 1 (a radian, a metre) lets the
+#: solver step over the whole motion; below 1e-300 it underflows.
+ATOL_RANGE = (1e-300, 1.0)
+#: The cost estimate (see :func:`integrate`): taken once this much wall clock
+#: has passed (or this fraction of the budget, if later), and fatal when the
+#: projected total exceeds the budget this many times over. The rate of the
+#: first steps is a rough guide (a motion speeds up or calms down), hence the
+#: margin; a legitimate call is never near it (the budget is itself 40 times the
+#: longest notebook call).
+_ESTIMATE_AFTER = (0.5, 0.02)
+_ESTIMATE_MARGIN = 4.0
 
 _METHODS = ("RK45", "RK23", "DOP853", "Radau", "BDF", "LSODA")
 
@@ -42,8 +65,13 @@ class IntegrationError(ValueError):
     """The integrator failed or the state stopped being finite."""
 
 
-def _bounded(solver_class, deadline, time_limit):
-    """``solver_class`` that fails once the wall clock passes ``deadline``.
+def _seconds(x):
+    return f"{x:.3g} s" if x < 3600 else f"{x / 3600:.3g} h" if x < 3.6e6 else f"{x / 3.15576e7:.3g} years"
+
+
+def _bounded(solver_class, t_span, start_clock, time_limit):
+    """``solver_class`` that fails once the wall clock passes the budget, or as soon as
+    the rate of its first steps shows that the span cannot be done within it.
 
     The check is once a step (``solve_ivp`` calls ``step`` in its loop, a
     public method of every ``OdeSolver``), so the right-hand side itself pays
@@ -51,18 +79,31 @@ def _bounded(solver_class, deadline, time_limit):
     finite at ``t0`` (checked before): the step-size search only loops forever
     when the first step size is NaN, which a NaN right-hand side at ``t0`` makes.
     """
-    if deadline is None:
+    if time_limit is None or time_limit == math.inf:
         return solver_class
-
+    t0, t1 = t_span
+    deadline = start_clock + time_limit
+    estimate_at = start_clock + max(_ESTIMATE_AFTER[0], _ESTIMATE_AFTER[1] * time_limit)
     stiff_hint = "" if solver_class.__name__ in ("Radau", "BDF", "LSODA") else \
         ", or try method='Radau' if the motion is stiff"
 
     def step(self):
-        if self.status == "running" and time.perf_counter() > deadline:
-            self.status = "failed"
-            return (f"stopped at the time limit ({time_limit:g} s of wall clock, after "
-                    f"{self.nfev} right-hand-side evaluations); pass a larger time_limit (or None) "
-                    f"if so long a run is meant{stiff_hint}")
+        if self.status == "running":
+            now = time.perf_counter()
+            if now > deadline:
+                self.status = "failed"
+                return (f"stopped at the time limit ({time_limit:g} s of wall clock, after "
+                        f"{self.nfev} right-hand-side evaluations); pass a larger time_limit (or None) "
+                        f"if so long a run is meant{stiff_hint}")
+            if now > estimate_at and self.t > t0:
+                projected = (now - start_clock) * (t1 - t0) / (self.t - t0)
+                if projected > _ESTIMATE_MARGIN * time_limit:
+                    self.status = "failed"
+                    return (f"would take about {_seconds(projected)} of wall clock at the rate of its first "
+                            f"steps ({self.t - t0:.3g} s of the {t1 - t0:.3g} s span in "
+                            f"{now - start_clock:.2g} s), past the time limit of {time_limit:g} s; "
+                            f"integrate a shorter span, loosen rtol/atol, or pass a larger time_limit "
+                            f"(or None){stiff_hint}")
         return solver_class.step(self)
 
     return type(solver_class.__name__, (solver_class,), {"step": step})
@@ -77,12 +118,143 @@ def _check_start(fun, t0, start, shape):
     """Raise if the right-hand side is not finite at ``t0``: handed to ``solve_ivp``,
     a NaN there makes its first step size NaN, and its step loop never ends."""
     f0 = np.asarray(fun(t0, start), dtype=float)
+    if f0.shape != start.shape:
+        raise IntegrationError(f"the right-hand side returned shape {f0.shape} at t0 = {t0:g} s, "
+                               f"the state has shape {start.shape}")
     if not np.all(np.isfinite(f0)):
         bad = np.unique(np.nonzero(~np.isfinite(f0.reshape(shape)))[0]).tolist()
         raise IntegrationError(
             f"the right-hand side is not finite at t0 = {t0:g} s (components {bad} of dy/dt): "
             f"the model cannot be evaluated there; check the parameters, the loads and y0 "
             f"(largest |y0| = {np.abs(start).max():.3g})")
+
+
+def _failure(method, sol, fun):
+    """The message of a failed ``solve_ivp``, with the size of ``dy/dt`` where it stopped:
+    SciPy's "required step size is less than spacing between numbers" means a
+    right-hand side too large to follow, and that is what the user can act on."""
+    where = f" at t = {sol.t[-1]:.6g} s" if sol.t.size else ""
+    extra = ""
+    if sol.t.size and "step size" in sol.message:
+        try:
+            rate = float(np.abs(np.asarray(fun(sol.t[-1], sol.y[:, -1]), dtype=float)).max())
+        except Exception:  # only a hint: the failure itself is reported either way
+            rate = math.nan
+        extra = (f"; |dy/dt| reached {rate:.3g} there: a load or a state far beyond the model's "
+                 "scale, check the loads and the initial state")
+    return IntegrationError(f"{method} failed{where}: {sol.message}{extra}")
+
+
+def _options(t_span, size, method, rtol, atol, t_eval, dense_output, max_step, time_limit, events):
+    """The integration options checked once, each error naming its argument."""
+    t0, t1 = check_time_span(t_span)
+    opts = {
+        "method": check_choice("method", method, _METHODS),
+        "rtol": check_number("rtol", rtol, low=RTOL_RANGE[0], high=RTOL_RANGE[1]),
+        "atol": check_tolerance("atol", atol, size, high=ATOL_RANGE[1]),
+        "t_eval": None if t_eval is None else check_times("t_eval", t_eval, t0, t1),
+        "dense_output": check_flag("dense_output", dense_output),
+        "max_step": check_number("max_step", max_step, low=0, strict=True, unit="s", finite=False),
+    }
+    if time_limit is not None:
+        time_limit = check_number("time_limit", time_limit, low=0, strict=True, unit="s", finite=False)
+    if events is not None and not (callable(events) or all(map(callable, events))):
+        raise ArgumentTypeError(f"events must be a callable or a sequence of callables, got {events!r}")
+    opts["events"] = events
+    return (t0, t1), time_limit, opts
+
+
+def _solve(fun, y0, shape, t_span, time_limit, start_clock, opts):
+    """``solve_ivp`` on checked arguments, under the guards of :func:`integrate`."""
+    import scipy.integrate  # here, not at import: it costs 0.35 s
+
+    method = opts.pop("method")
+    solver = _bounded(getattr(scipy.integrate, method), t_span, start_clock, time_limit)
+    try:
+        _check_start(fun, t_span[0], y0, shape)
+        sol = scipy.integrate.solve_ivp(fun, t_span, y0, method=solver, **opts)
+    except LoadValueError as exc:
+        raise IntegrationError(str(exc)) from None
+    except (OverflowError, ZeroDivisionError) as exc:
+        raise _non_finite(f"{type(exc).__name__}: {exc}") from None
+    except ValueError as exc:
+        # math.sin(inf) in the generated code: the state overflowed.
+        if type(exc) is ValueError and str(exc) == "math domain error":
+            raise _non_finite(exc) from None
+        raise
+    if sol.status == -1:
+        raise _failure(method, sol, fun)
+    if not np.all(np.isfinite(sol.y)):
+        raise IntegrationError("the state became non-finite during integration; "
+                               "check the loads and the initial state")
+    return sol
+
+
+def integrate(fun, y0, t_span, *, method=DEFAULT_METHOD, rtol=DEFAULT_RTOL, atol=DEFAULT_ATOL, t_eval=None,
+              dense_output=False, max_step=math.inf, time_limit=DEFAULT_TIME_LIMIT, events=None):
+    """Integrate ``dy/dt = fun(t, y)`` from ``y0`` over ``t_span``, ending in bounded time.
+
+    The guarded core of :func:`simulate`, for any right-hand side (a
+    derived symbolic system, an augmented state).
+
+    Parameters
+    ----------
+    fun : callable
+        ``fun(t, y) -> array_like`` of the shape of ``y``.
+    y0 : array_like, shape (N,)
+        Initial state, finite.
+    t_span : (float, float)
+        Start and end time [s], ``t_span[1] > t_span[0]``.
+    method : str, optional
+        A ``solve_ivp`` method; default ``"DOP853"``.
+    rtol : float, optional
+        Relative tolerance, in :data:`RTOL_RANGE`; default ``1e-10``.
+    atol : float or array_like, shape (N,), optional
+        Absolute tolerance, in :data:`ATOL_RANGE`, or one per component; default ``1e-10``.
+    t_eval : array_like, optional
+        Increasing times within ``t_span`` at which to store the solution, at
+        least one (default: the solver's steps).
+    dense_output : bool, optional
+        Keep a continuous solution ``sol(t)``.
+    max_step : float, optional
+        Largest step the solver may take [s], ``> 0`` (default ``inf``).
+    time_limit : float or None, optional
+        Wall-clock budget [s], ``> 0``; default :data:`DEFAULT_TIME_LIMIT`
+        (60 s). Past it the integration stops with :class:`IntegrationError`;
+        and once the first steps show that the span would take more than four
+        times the budget at their rate, it stops then, with that estimate.
+        ``None`` (or ``inf``): no limit.
+    events : callable or sequence of callables, optional
+        As for ``solve_ivp``.
+
+    Returns
+    -------
+    OdeResult
+        ``solve_ivp``'s result: ``.t``, ``.y`` (shape ``(N, T)``), ``.sol``
+        (if ``dense_output``), ``.nfev``, ``.t_events`` (with ``events``).
+
+    Raises
+    ------
+    TypeError
+        On an argument of the wrong type (naming it).
+    ValueError
+        On a bad argument (naming it and the allowed range).
+    IntegrationError
+        (a ``ValueError``) If the right-hand side is not finite at ``t0``, a
+        load fails or returns something other than a finite number (naming
+        the load and the time), the solver fails, the state becomes
+        non-finite, the time limit is reached or would be, by the estimate.
+    """
+    start_clock = time.perf_counter()
+    if not callable(fun):
+        raise ArgumentTypeError(f"fun must be a callable fun(t, y), got {fun!r} ({type(fun).__name__})")
+    y0 = real_array("y0", y0, "real numbers (a state of shape (N,))")
+    if y0.ndim != 1 or y0.size == 0:
+        raise ValueError(f"y0 must be a state of shape (N,) with N >= 1, got shape {y0.shape}")
+    y0 = check_state("y0", y0, y0.size, batch=False)
+    t_span, time_limit, opts = _options(t_span, y0.size, method, rtol, atol, t_eval, dense_output, max_step,
+                                        time_limit, events)
+    return _solve(fun, y0, y0.shape, t_span, time_limit, start_clock, opts)
 
 
 def simulate(y0, t_span, params=PAPER, loads=None, *, method=DEFAULT_METHOD,
@@ -103,25 +275,8 @@ def simulate(y0, t_span, params=PAPER, loads=None, *, method=DEFAULT_METHOD,
         Default: the paper's Table 1.
     loads : Loads, optional
         Applied loads; default none.
-    method : str, optional
-        A ``solve_ivp`` method; default ``"DOP853"``.
-    rtol : float, optional
-        Relative tolerance, ``> 0``; default ``1e-10`` (see the module docstring for why).
-    atol : float or array_like, shape (2d,), optional
-        Absolute tolerance, ``> 0``, or one per state component; default ``1e-10``.
-    t_eval : array_like, optional
-        Increasing times within ``t_span`` at which to store the solution, at
-        least one (default: the solver's steps).
-    dense_output : bool, optional
-        Keep a continuous solution ``sol(t)``.
-    max_step : float, optional
-        Largest step the solver may take [s], ``> 0`` (default ``inf``).
-    time_limit : float or None, optional
-        Wall-clock budget [s], ``> 0``; past it the integration stops with
-        :class:`IntegrationError` instead of running on (a kernel that stops
-        answering). Default :data:`DEFAULT_TIME_LIMIT`, 60 s: 40 times the
-        longest call in the notebooks and twice what a whole notebook may take,
-        so no legitimate call reaches it. ``None`` (or ``inf``): no limit.
+    method, rtol, atol, t_eval, dense_output, max_step, time_limit
+        As for :func:`integrate` (``atol`` may be one per component of a state).
 
     Returns
     -------
@@ -136,62 +291,23 @@ def simulate(y0, t_span, params=PAPER, loads=None, *, method=DEFAULT_METHOD,
     ValueError
         On a bad argument (naming it and the allowed range).
     IntegrationError
-        (a ``ValueError``) If the right-hand side is not finite at ``t0``, a
-        callable load returns something other than a finite number (naming
-        the load and the time), the solver fails, the state becomes
-        non-finite or the time limit is reached.
+        (a ``ValueError``) As for :func:`integrate`.
     """
     start_clock = time.perf_counter()
-    model = _model(params)  # n bars: from the parameters
+    model = model_of(params)  # n bars: from the parameters
     y0 = model._state(y0, "y0")
     if y0.ndim == 2 and y0.shape[1] == 0:
         raise ValueError(f"y0 must hold at least one state: shape ({y0.shape[0]},) or "
                          f"({y0.shape[0]}, N) with N >= 1, got {y0.shape}")
-    t0, t1 = check_time_span(t_span)
-    method = check_choice("method", method, _METHODS)
-    rtol = check_number("rtol", rtol, low=0, strict=True)
-    atol = check_tolerance("atol", atol, y0.shape[0])
-    if t_eval is not None:
-        t_eval = check_times("t_eval", t_eval, t0, t1)
-    dense_output = check_flag("dense_output", dense_output)
-    max_step = check_number("max_step", max_step, low=0, strict=True, unit="s", finite=False)
-    if time_limit is not None:
-        time_limit = check_number("time_limit", time_limit, low=0, strict=True, unit="s", finite=False)
-
-    import scipy.integrate  # here, not at import: it costs 0.35 s
-
-    batch = y0.ndim == 2
-    if batch:
-        fun = model.batch_rhs_function(params, loads, y0.shape[1])
-        start = y0.ravel()
-        if np.ndim(atol):  # one per component: the same for every state of the batch
-            atol = np.repeat(atol, y0.shape[1])
-    else:
-        fun = model.rhs_function(params, loads)
-        start = y0
-    deadline = None if time_limit in (None, math.inf) else start_clock + time_limit
-    solver = _bounded(getattr(scipy.integrate, method), deadline, time_limit)
-    try:
-        _check_start(fun, t0, start, y0.shape)
-        sol = scipy.integrate.solve_ivp(fun, (t0, t1), start, method=solver, rtol=rtol, atol=atol,
-                        t_eval=t_eval, dense_output=dense_output, max_step=max_step)
-    except LoadValueError as exc:
-        raise IntegrationError(str(exc)) from None
-    except (OverflowError, ZeroDivisionError) as exc:
-        raise _non_finite(exc) from None
-    except ValueError as exc:
-        # math.sin(inf) in the generated code: the state overflowed.
-        if type(exc) is ValueError and str(exc) == "math domain error":
-            raise _non_finite(exc) from None
-        raise
-    if sol.status != 0:
-        where = f" at t = {sol.t[-1]:.6g} s" if sol.t.size else ""
-        raise IntegrationError(f"{method} failed{where}: {sol.message}")
-    if not np.all(np.isfinite(sol.y)):
-        raise IntegrationError("the state became non-finite during integration; "
-                               "check the loads and the initial state")
-    if batch:
-        sol.y = sol.y.reshape(y0.shape + (-1,))
+    t_span, time_limit, opts = _options(t_span, y0.shape[0], method, rtol, atol, t_eval, dense_output, max_step,
+                                        time_limit, None)
+    if y0.ndim == 1:
+        return _solve(model.rhs_function(params, loads), y0, y0.shape, t_span, time_limit, start_clock, opts)
+    if np.ndim(opts["atol"]):  # one per component: the same for every state of the batch
+        opts["atol"] = np.repeat(opts["atol"], y0.shape[1])
+    sol = _solve(model.batch_rhs_function(params, loads, y0.shape[1]), y0.ravel(), y0.shape, t_span, time_limit,
+                 start_clock, opts)
+    sol.y = sol.y.reshape(y0.shape + (-1,))
     return sol
 
 

@@ -37,9 +37,14 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from pendulum.checks import check_number
-from pendulum.model import model_for
-from pendulum.parameters import PAPER, Parameters, check_params as _check_params
+from pendulum.model import model_for, model_of
+from pendulum.parameters import PAPER, Parameters
 from pendulum.simulation import IntegrationError
+
+
+def _check_params(params):
+    model_of(params)
+    return params
 
 __all__ = ["swing_up", "SwingUp", "CartPath", "collocate", "Collocation", "solve_internal_bvp",
            "internal_accelerations", "cart_force", "DEFAULT_DURATION", "DEFAULT_RAIL",

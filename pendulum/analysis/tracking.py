@@ -55,13 +55,13 @@ from functools import lru_cache
 import numpy as np
 
 from pendulum.checks import check_number
-from pendulum.model import inverse_dynamics, linearize, model_for, positions
-from pendulum.parameters import PAPER, Loads, Parameters, check_params as _check_params
+from pendulum.model import inverse_dynamics, linearize, model_of, positions
+from pendulum.parameters import PAPER, Loads
 from pendulum.simulation import IntegrationError, integrate_until
 
 __all__ = [
     "circle_expressions", "CircleTrajectory", "SIMULATION_1", "SIMULATION_2", "FeedForward",
-    "ComputedTorque", "effector_error", "track", "Run", "divergence_time", "Divergence",
+    "ComputedTorque", "effector_error", "track", "TrackingRun", "divergence_time", "Divergence",
     "frozen_eigenvalues", "floquet_multipliers", "random_force",
 ]
 
@@ -127,8 +127,8 @@ class CircleTrajectory:
     """
 
     def __init__(self, gamma2, omega=1.0, radius=0.5, c1=1.0, params=PAPER):
-        if not isinstance(params, Parameters):
-            raise ValueError(f"params must be a Parameters object, got {type(params).__name__}")
+        if model_of(params).n != 2:
+            raise ValueError(f"params must describe the paper's two bars for eq. (23), got n = {params.n}")
         self.gamma2 = check_number("gamma2", gamma2)
         self.omega = check_number("omega", omega, low=0, strict=True)
         self.radius = check_number("radius", radius, low=0, strict=True)
@@ -247,32 +247,6 @@ class CircleTrajectory:
 
 # -- Following the reference ---------------------------------------------------
 
-class _FastInverse:
-    """``(Fk, M1, M2)`` giving accelerations ``qdd`` at ``(q, qd)``, on Python floats.
-
-    ``M(q) qdd = f(q, qd, loads)`` and the loads enter ``f`` through a constant
-    actuator matrix ``G`` (the model's ``actuator_matrix``, also used by
-    :func:`pendulum.inverse_dynamics`), so ``tau = G^-1 (M qdd - f(q, qd, 0))``.
-    """
-
-    def __init__(self, params):
-        model = model_for(2)
-        self._p = _check_params(params).as_tuple()
-        self._mass = model.scalar_function("mass_matrix")
-        self._forcing = model.scalar_function("forcing")
-        self._zero = (0.0,) * model.n_inputs
-        G = model.actuator_matrix(params)
-        self._Ginv = np.linalg.inv(G).tolist()
-
-    def __call__(self, q, qd, qdd):
-        p = self._p
-        m = self._mass(q[0], q[1], q[2], *p)
-        f = self._forcing(q[0], q[1], q[2], qd[0], qd[1], qd[2], *self._zero, *p)
-        r = [m[3 * i] * qdd[0] + m[3 * i + 1] * qdd[1] + m[3 * i + 2] * qdd[2] - f[i] for i in range(3)]
-        G = self._Ginv
-        return tuple(G[i][0] * r[0] + G[i][1] * r[1] + G[i][2] * r[2] for i in range(3))
-
-
 class FeedForward:
     """The inverse-dynamics loads along a trajectory: ``Fk(t), M1(t), M2(t)``.
 
@@ -288,8 +262,8 @@ class FeedForward:
 
     def __init__(self, trajectory, params=None):
         self.trajectory = trajectory
-        self.params = _check_params(trajectory.params if params is None else params)
-        self._inverse = _FastInverse(self.params)
+        self.params = trajectory.params if params is None else params
+        self._inverse = model_of(self.params).inverse_dynamics_function(self.params)
         self._last = (None, None)
 
     def __call__(self, t):
@@ -339,11 +313,11 @@ class ComputedTorque:
 
     def __init__(self, trajectory, params=None, bandwidth=10.0, damping=1.0):
         self.trajectory = trajectory
-        self.params = _check_params(trajectory.params if params is None else params)
+        self.params = trajectory.params if params is None else params
+        self._inverse = model_of(self.params).inverse_dynamics_function(self.params)
         wc = check_number("bandwidth", bandwidth, low=0, strict=True)
         zeta = check_number("damping", damping, low=0, strict=True)
         self.kp, self.kd = wc * wc, 2 * zeta * wc
-        self._inverse = _FastInverse(self.params)
         self._last = (None, None, None)
 
     def __call__(self, t, y):
@@ -389,7 +363,7 @@ def effector_error(trajectory, t, y, params=PAPER):
 
 
 @dataclass(frozen=True)
-class Run:
+class TrackingRun:
     """A motion from :func:`track`, sampled every ``dt``.
 
     Attributes
@@ -420,7 +394,7 @@ class Run:
 _MAX_SAMPLES = 1e6
 
 
-def track(trajectory, loads, params=PAPER, *, t_max=60.0, stop=math.inf, y0=None,
+def track(trajectory, params=PAPER, loads=None, *, t_max=60.0, stop=math.inf, y0=None,
           method="DOP853", rtol=1e-10, atol=None, dt=0.01, chunk=1.0):
     """Integrate from the reference's initial state and record the tracking error.
 
@@ -431,10 +405,10 @@ def track(trajectory, loads, params=PAPER, *, t_max=60.0, stop=math.inf, y0=None
     Parameters
     ----------
     trajectory : CircleTrajectory
-    loads : Loads
-        The applied loads (``FeedForward(...).loads()``, ``ComputedTorque(...).loads()``).
     params : Parameters
         The plant.
+    loads : Loads
+        The applied loads (``FeedForward(...).loads()``, ``ComputedTorque(...).loads()``).
     t_max : float, optional
         End time [s], ``> 0``.
     stop : float, optional
@@ -452,7 +426,7 @@ def track(trajectory, loads, params=PAPER, *, t_max=60.0, stop=math.inf, y0=None
 
     Returns
     -------
-    Run
+    TrackingRun
     """
     t_max = check_number("t_max", t_max, low=0, strict=True)
     if isinstance(stop, bool) or not (isinstance(stop, (int, float)) and stop > 0):
@@ -478,7 +452,7 @@ def track(trajectory, loads, params=PAPER, *, t_max=60.0, stop=math.inf, y0=None
 
     run = integrate_until(y, times, params, loads, stop=departed, pieces=counts, method=method, rtol=rtol,
                           atol=atol)
-    return Run(run.t, run.y, effector_error(trajectory, run.t, run.y, params), run.nfev)
+    return TrackingRun(run.t, run.y, effector_error(trajectory, run.t, run.y, params), run.nfev)
 
 
 @dataclass(frozen=True)
@@ -498,7 +472,7 @@ class Divergence:
     nfev: int
 
 
-def divergence_time(trajectory, loads, params=PAPER, *, threshold=0.05, t_max=60.0,
+def divergence_time(trajectory, params=PAPER, loads=None, *, threshold=0.05, t_max=60.0,
                     method="DOP853", rtol=1e-10, atol=None, dt=0.01):
     """When the end effector first strays more than ``threshold`` from the reference.
 
@@ -507,9 +481,9 @@ def divergence_time(trajectory, loads, params=PAPER, *, threshold=0.05, t_max=60
     Parameters
     ----------
     trajectory : CircleTrajectory
-    loads : Loads
     params : Parameters
         The plant.
+    loads : Loads
     threshold : float, optional
         End-effector distance from the reference point [m], ``> 0``.
     t_max : float, optional
@@ -522,7 +496,7 @@ def divergence_time(trajectory, loads, params=PAPER, *, threshold=0.05, t_max=60
     Divergence
     """
     threshold = check_number("threshold", threshold, low=0, strict=True)
-    run = track(trajectory, loads, params, t_max=t_max, stop=threshold, method=method,
+    run = track(trajectory, params, loads, t_max=t_max, stop=threshold, method=method,
                 rtol=rtol, atol=atol, dt=dt)
     return Divergence(run.departure(threshold), run.nfev)
 
@@ -547,7 +521,7 @@ def frozen_eigenvalues(feedforward, times, params=None):
     ndarray, shape (N, 6), complex
         Each row sorted by decreasing real part.
     """
-    params = feedforward.params if params is None else _check_params(params)
+    params = feedforward.params if params is None else params
     rows = []
     for t in np.atleast_1d(np.asarray(times, dtype=float)):
         A, _ = linearize(feedforward.trajectory.state(float(t)), params, feedforward.held(t),
@@ -581,7 +555,7 @@ def floquet_multipliers(feedforward, params=None, rtol=1e-10, atol=1e-12):
     """
     from scipy.integrate import solve_ivp
 
-    params = feedforward.params if params is None else _check_params(params)
+    params = feedforward.params if params is None else params
     traj = feedforward.trajectory
 
     def rhs(t, phi):

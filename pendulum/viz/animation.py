@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from pendulum.model import _model
+from pendulum.model import model_of
 from pendulum.parameters import PAPER
 
 __all__ = ["animate", "animation_html"]
@@ -46,7 +46,7 @@ def animate(sol, params=PAPER, *, fps=20, duration=None, trace=True, others=(),
     from matplotlib.animation import FuncAnimation
     from matplotlib.patches import Rectangle
 
-    model = _model(params)
+    model = model_of(params)
     runs = [sol, *others]
     t0 = sol.t[0]
     t1 = sol.t[-1] if duration is None else min(sol.t[-1], t0 + duration)

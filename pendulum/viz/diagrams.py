@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pendulum.model import _model
+from pendulum.model import model_of as _model
 from pendulum.parameters import PAPER
 from pendulum.viz.plotting import draw_mechanism
 

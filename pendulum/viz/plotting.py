@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from pendulum.model import _model
+from pendulum.model import model_of as _model
 from pendulum.parameters import PAPER
 
 __all__ = ["state_labels", "plot_states", "plot_energy", "draw_mechanism", "use_course_style"]

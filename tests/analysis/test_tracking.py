@@ -143,10 +143,10 @@ def test_bad_time_shape():
 @given(q=st.lists(finite, min_size=3, max_size=3), qd=st.lists(finite, min_size=3, max_size=3),
        qdd=st.lists(finite, min_size=3, max_size=3), k=st.floats(0, 50), b=st.floats(0, 5),
        m=st.floats(0.5, 3))
-def test_fast_inverse_matches_package(q, qd, qdd, k, b, m):
+def test_fast_scalar_inverse_matches_the_batch_inverse(q, qd, qdd, k, b, m):
     # pendulum.inverse_dynamics is a separate implementation (arrays, np.linalg.solve).
     params = P.replace(m1=m, k1=k, b1=b, k2=k / 2, b2=b / 2)
-    fast = tr._FastInverse(params)(q, qd, qdd)
+    fast = pd.model_of(params).inverse_dynamics_function(params)(q, qd, qdd)
     ref = pd.inverse_dynamics(np.array(q), np.array(qd), np.array(qdd), params)
     np.testing.assert_allclose(fast, ref, rtol=1e-12, atol=1e-10)
 
@@ -192,7 +192,7 @@ def test_computed_torque_error_is_critically_damped():
     wc, e0 = 4.0, 0.02
     ct = tr.ComputedTorque(traj, bandwidth=wc)
     y0 = traj.state(0.0) + np.r_[e0, 0, 0, 0, 0, 0]
-    run = tr.track(traj, ct.loads(), P, t_max=2.0, y0=y0, rtol=1e-11, dt=0.05, chunk=2.0)
+    run = tr.track(traj, P, ct.loads(), t_max=2.0, y0=y0, rtol=1e-11, dt=0.05, chunk=2.0)
     x_ref = traj(run.t)[0][0]
     np.testing.assert_allclose(run.y[0] - x_ref, e0 * (1 + wc * run.t) * np.exp(-wc * run.t), atol=1e-9)
 
@@ -246,24 +246,24 @@ def test_departure_grows_with_tighter_tolerance():
     # The open-loop departure is amplified integration error: less error, later departure.
     traj = CircleTrajectory(SIMULATION_2)
     loads = tr.FeedForward(traj).loads()
-    loose = tr.divergence_time(traj, loads, P, rtol=1e-6, t_max=20)
-    tight = tr.divergence_time(traj, loads, P, rtol=1e-11, t_max=20)
+    loose = tr.divergence_time(traj, P, loads, rtol=1e-6, t_max=20)
+    tight = tr.divergence_time(traj, P, loads, rtol=1e-11, t_max=20)
     assert math.isfinite(loose.time) and tight.time > loose.time + 1.0
 
 
 def test_closed_loop_does_not_depart():
     traj = CircleTrajectory(SIMULATION_2)
     ct = tr.ComputedTorque(traj)
-    d = tr.divergence_time(traj, ct.loads(), P, threshold=1e-3, t_max=12.0, rtol=1e-9)
+    d = tr.divergence_time(traj, P, ct.loads(), threshold=1e-3, t_max=12.0, rtol=1e-9)
     assert d.time == math.inf
     # The same span open loop leaves (simulation 2 departs in a few seconds).
-    d_open = tr.divergence_time(traj, tr.FeedForward(traj).loads(), P, threshold=1e-3, t_max=12.0, rtol=1e-9)
+    d_open = tr.divergence_time(traj, P, tr.FeedForward(traj).loads(), threshold=1e-3, t_max=12.0, rtol=1e-9)
     assert d_open.time < 12.0
 
 
 def test_run_departure_and_stop():
     traj = CircleTrajectory(SIMULATION_2)
-    run = tr.track(traj, tr.FeedForward(traj).loads(), P, t_max=30.0, stop=0.01, rtol=1e-8)
+    run = tr.track(traj, P, tr.FeedForward(traj).loads(), t_max=30.0, stop=0.01, rtol=1e-8)
     # Stops within one piece (1 s) after the first sample above 'stop'.
     assert run.t[-1] < run.departure(0.01) + 1.0 + 1e-9
     assert run.departure(10.0) == math.inf
@@ -308,10 +308,10 @@ def test_disturbance_composes_with_loads():
     (lambda tj: tr.ComputedTorque(tj, bandwidth=0), "bandwidth"),
     (lambda tj: tr.ComputedTorque(tj, damping=-1), "damping"),
     (lambda tj: tr.FeedForward(tj, params="paper"), "params"),
-    (lambda tj: tr.track(tj, pd.Loads(), P, t_max=-1), "t_max"),
-    (lambda tj: tr.track(tj, pd.Loads(), P, stop=0), "stop"),
-    (lambda tj: tr.track(tj, pd.Loads(), P, dt=0), "dt"),
-    (lambda tj: tr.divergence_time(tj, pd.Loads(), P, threshold=0), "threshold"),
+    (lambda tj: tr.track(tj, P, pd.Loads(), t_max=-1), "t_max"),
+    (lambda tj: tr.track(tj, P, pd.Loads(), stop=0), "stop"),
+    (lambda tj: tr.track(tj, P, pd.Loads(), dt=0), "dt"),
+    (lambda tj: tr.divergence_time(tj, P, pd.Loads(), threshold=0), "threshold"),
     (lambda tj: tr.random_force(0, rms=-1), "rms"),
     (lambda tj: tr.random_force(0, rms=1, n_modes=0), "n_modes"),
 ])
