@@ -139,11 +139,10 @@ def test_settled_picks_the_lowest_or_the_one_reached_from_a_start():
     turn = [e for e in eqm.equilibria(p, around=(2 * math.pi, 2 * math.pi)) if e.stable]
     assert len(turn) == 1 and 5 < turn[0].gamma[0] < 2 * math.pi   # the spring pulls it back a little
     # Hanging is the lowest U (U = -g (...) + 0 spring energy); a start near the
-    # turned minimum descends to that one, and so does `near`, its former name.
+    # turned minimum descends to that one.
     assert eqm.settled(p).gamma[0] == pytest.approx(0.0, abs=1e-12)
     assert eqm.settled(p, lowest=True).gamma[0] == pytest.approx(0.0, abs=1e-12)
-    for kw in ({"start": turn[0].gamma + 0.3}, {"near": turn[0].gamma + 0.3}):
-        np.testing.assert_allclose(eqm.settled(p, **kw).gamma, turn[0].gamma, atol=1e-10)
+    np.testing.assert_allclose(eqm.settled(p, start=turn[0].gamma + 0.3).gamma, turn[0].gamma, atol=1e-10)
 
 
 # Figure 4b's loads with k1 from the paper's 40 down to nothing: the number of
@@ -203,3 +202,52 @@ def test_a_root_found_on_the_first_step_counts():
     (found,) = eqm.equilibria(p, loads)
     g1 = (loads.Me - loads.M1) / p.k1
     assert found.gamma == pytest.approx([g1, g1 + (loads.Me - loads.M2) / p.k2], abs=1e-9)
+
+
+# -- n bars: the same statics for three, against the equations of motion -------------------------
+
+def test_three_free_bars_have_two_to_the_n_equilibria_one_stable():
+    # No springs, no loads: dU/dgamma_j = g w_j sin(gamma_j), so each bar is straight down or up:
+    # 2^3 = 8 equilibria, and only all three down is a minimum (any bar up can fall).
+    p = pd.paper_bars(3)
+    found = eqm.equilibria(p)
+    assert len(found) == 2**3
+    assert [e.stable for e in found].count(True) == 1
+    np.testing.assert_allclose(found[0].gamma, 0.0, atol=1e-12)
+    assert found[0].stable
+    # The independent route: the Gibbs-Appell model, started at rest there, does not accelerate.
+    for e in found:
+        np.testing.assert_allclose(pd.accelerations(0.0, e.state(), p), 0.0, atol=1e-9)
+
+
+def test_three_bars_under_loads_are_at_rest_in_the_model():
+    # Every load and spring at once: at each equilibrium the model's bars do not accelerate
+    # and the cart accelerates at (Fk + Fex) / (total mass), Newton's law for the whole system.
+    p = pd.paper_bars(3).replace(k=(40.0, 20.0, 10.0), b=(1.0, 1.0, 1.0))
+    loads = pd.Loads(Fk=3.0, M=(-5.0, 5.0, 2.0), Me=4.0, Fex=10.0, Fey=-30.0)
+    found = eqm.equilibria(p, loads)
+    assert found and any(e.stable for e in found)
+    for e in found:
+        acc = pd.accelerations(0.0, e.state(), p, loads)
+        assert acc[0] == pytest.approx((3.0 + 10.0) / (p.ma + sum(p.m)), rel=1e-9)
+        np.testing.assert_allclose(acc[1:], 0.0, atol=1e-8)
+
+
+def test_three_bar_gradient_is_the_models_generalized_force_at_rest():
+    # As test_statics_by_hand_matches_the_gibbs_appell_model, for three bars at random angles.
+    p = pd.paper_bars(3).replace(k=(4.0, 2.0, 1.0))
+    loads = pd.Loads(Fk=1.0, M=(-2.0, 1.0, 0.5), Me=0.7, Fex=2.0, Fey=-3.0)
+    a = eqm.cart_acceleration(p, loads)
+    for gamma in np.random.default_rng(3).uniform(-4, 4, (10, 3)):
+        y = np.concatenate([[0.3], gamma, np.zeros(4)])
+        Q = pd.forcing(0.0, y, p, loads) - pd.mass_matrix(y[:4], p) @ np.array([a, 0.0, 0.0, 0.0])
+        assert Q[0] == pytest.approx(0.0, abs=1e-9)
+        np.testing.assert_allclose(-eqm.gradient(gamma, p, loads), Q[1:], rtol=1e-10, atol=1e-9)
+    assert eqm.settled(p, loads).stable
+
+
+def test_paper_reading_is_for_two_bars_and_a_fine_grid_is_refused():
+    with pytest.raises(ValueError, match="n = 3"):
+        eqm.equilibria(pd.paper_bars(3), reading="paper")
+    with pytest.raises(ValueError, match="MAX_STARTS"):
+        eqm.equilibria(pd.paper_bars(5), spacing=0.1)
