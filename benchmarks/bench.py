@@ -1,6 +1,6 @@
 """Speed of the numerical model, each figure beside a naive baseline measured in the same run.
 
-Run: ``python benchmarks/bench.py``. Targets (issue 2): ``rhs`` at most 5 us a
+Run: ``python benchmarks/bench.py``. Targets: ``rhs`` at most 5 us a
 call; the paper's all-parameters case over 20 s (RK45, rtol 1e-6, atol 1e-9)
 under 40 ms; ``import pendulum`` plus building the numerical model under 1 s.
 """
@@ -63,7 +63,7 @@ def main():
     print(f"  naive lambdify + np.linalg.solve : {t_naive * 1e6:7.2f}")
     print(f"  pendulum.rhs (checked, public)   : {t_public * 1e6:7.2f}   ({t_naive / t_public:4.1f}x faster)")
     print(f"  rhs_function (what simulate uses): {t_fast * 1e6:7.2f}   ({t_naive / t_fast:4.1f}x faster)")
-    # A callable load (each value it returns is checked, issue 15): the LQR feedback of notebook 06.
+    # A callable load (each value it returns is checked): the LQR feedback of notebook 06.
     from pendulum.analysis.lqr import PAPER_K, feedback_loads
 
     fb = pd.model_for(2).rhs_function(params, feedback_loads(PAPER_K))

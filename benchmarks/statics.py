@@ -1,4 +1,4 @@
-"""Cost of the cart-frame statics search against the spring constant k1 (issue 11).
+"""Cost of the cart-frame statics search against the spring constant k1.
 
 Run: ``python benchmarks/statics.py``. With Figure 4b's loads and k1 from the
 paper's 40 down to 0, times ``settled`` (steepest descent from eq. 22's angles,

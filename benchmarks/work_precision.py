@@ -51,7 +51,9 @@ def main(argv=None):
         import matplotlib
 
         matplotlib.use("Agg")
-        wp.plot_work_precision(runs).savefig(args.plot, dpi=100)
+        from pendulum.viz.work_precision import plot_work_precision
+
+        plot_work_precision(runs).savefig(args.plot, dpi=100)
         print(f"\nfigure: {args.plot}")
     return 0
 

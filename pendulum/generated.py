@@ -31,7 +31,7 @@ import numpy as np
 
 from pendulum.checks import check_integer
 
-#: Generated modules shipped with the package (``python -m pendulum.symbolic.regenerate``
+#: Generated modules shipped with the package (``python -m pendulum.regenerate``
 #: rewrites them), so that a fresh install does not need SymPy to start.
 SHIPPED = Path(__file__).parent / "_generated"
 SHIPPED_NS = (1, 2, 3, 4, 5)
@@ -44,15 +44,15 @@ _DERIVATION = ("symbolic/mechanism.py", "symbolic/gibbs_appell.py", "symbolic/co
 _FORMAT = 2
 
 #: The most bars a model may have. The derivation's cost grows steeply with n
-#: (:data:`DERIVATION_SECONDS`): 10 bars take about half a minute of SymPy on first
+#: (:data:`DERIVATION_SECONDS`): 10 bars take a minute or two of SymPy on first
 #: use, and the generated code grows as about n^4 terms; past that a first call
 #: would keep a kernel busy for minutes with no use for teaching.
 MAX_BARS = 10
 
 #: Seconds the first derivation and code generation of an ``n``-bar model takes
-#: (one core of the course's 2-core machine, measured by benchmarks/chain_scaling.py),
+#: (measured for n = 6..9 on the course's shared 2-core machine under load, 10 extrapolated),
 #: announced before a derivation starts.
-DERIVATION_SECONDS = {6: 3.0, 7: 5.0, 8: 9.0, 9: 16.0, 10: 26.0}
+DERIVATION_SECONDS = {6: 17.0, 7: 30.0, 8: 50.0, 9: 55.0, 10: 90.0}
 
 #: The globals of the NumPy functions: the names in ``pendulum.symbolic.codegen.GLOBALS``.
 _NUMPY_GLOBALS = {"__builtins__": builtins, "cos": np.cos, "sin": np.sin, "tan": np.tan}
@@ -214,7 +214,7 @@ def module_text(n):
 def write_shipped(ns=SHIPPED_NS, directory=None):
     """Regenerate the modules shipped in ``pendulum/_generated`` (or write them to ``directory``).
 
-    Run ``python -m pendulum.symbolic.regenerate`` after changing the derivation's
+    Run ``python -m pendulum.regenerate`` after changing the derivation's
     code; ``tests/test_generated.py`` fails while the shipped modules are stale.
     Returns the paths written.
     """

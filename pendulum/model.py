@@ -23,7 +23,7 @@ import numpy as np
 
 from pendulum.checks import (ArgumentTypeError, check_choice, check_flag, check_integer, check_names,
                              check_number, check_state, check_time)
-from pendulum.generated import MAX_BARS, SHIPPED_NS, check_bars, load
+from pendulum.generated import MAX_BARS, check_bars, load
 from pendulum.parameters import LOAD_LIMIT, PAPER, Parameters, check_load, evaluate_loads
 
 __all__ = ["Model", "model_for", "model_of", "MAX_BARS", "rhs", "forcing", "accelerations", "mass_matrix", "energy", "power",
@@ -453,10 +453,14 @@ def model_of(params, name="params"):
     """
     if type(params) is not Parameters and not isinstance(params, Parameters):
         raise ArgumentTypeError(f"{name} must be a Parameters object, got {type(params).__name__}")
-    n = len(params.m)
-    if n <= SHIPPED_NS[-1]:  # the usual case: a valid n by construction, no further check on this hot path
-        return _shared_model(n)
-    return _shared_model(check_bars(n, "params.n (number of bars)"))
+    model = _BY_N.get(len(params.m))  # the hot path: one dict lookup
+    if model is None:
+        n = check_bars(len(params.m), "params.n (number of bars)")
+        model = _BY_N[n] = _shared_model(n)
+    return model
+
+
+_BY_N = {}
 
 
 def mass_matrix(q, params=PAPER):

@@ -28,7 +28,7 @@ from pendulum.model import model_of
 from pendulum.parameters import PAPER, LoadValueError
 
 __all__ = ["integrate", "simulate", "integrate_until", "PiecewiseRun", "IntegrationError", "DEFAULT_METHOD",
-           "DEFAULT_RTOL", "DEFAULT_ATOL", "DEFAULT_TIME_LIMIT", "RTOL_RANGE", "ATOL_RANGE"]
+           "DEFAULT_RTOL", "DEFAULT_ATOL", "DEFAULT_TIME_LIMIT", "RTOL_RANGE", "ATOL_RANGE", "METHODS"]
 
 DEFAULT_METHOD = "DOP853"
 DEFAULT_RTOL = 1e-10
@@ -58,7 +58,7 @@ ATOL_RANGE = (1e-300, 1.0)
 _ESTIMATE_AFTER = (0.5, 0.02)
 _ESTIMATE_MARGIN = 4.0
 
-_METHODS = ("RK45", "RK23", "DOP853", "Radau", "BDF", "LSODA")
+METHODS = ("RK45", "RK23", "DOP853", "Radau", "BDF", "LSODA")
 
 
 class IntegrationError(ValueError):
@@ -83,7 +83,7 @@ def _bounded(solver_class, t_span, start_clock, time_limit):
         return solver_class
     t0, t1 = t_span
     deadline = start_clock + time_limit
-    estimate_at = start_clock + max(_ESTIMATE_AFTER[0], _ESTIMATE_AFTER[1] * time_limit)
+    estimate_after = max(_ESTIMATE_AFTER[0], _ESTIMATE_AFTER[1] * time_limit)
     stiff_hint = "" if solver_class.__name__ in ("Radau", "BDF", "LSODA") else \
         ", or try method='Radau' if the motion is stiff"
 
@@ -95,13 +95,14 @@ def _bounded(solver_class, t_span, start_clock, time_limit):
                 return (f"stopped at the time limit ({time_limit:g} s of wall clock, after "
                         f"{self.nfev} right-hand-side evaluations); pass a larger time_limit (or None) "
                         f"if so long a run is meant{stiff_hint}")
-            if now > estimate_at and self.t > t0:
-                projected = (now - start_clock) * (t1 - t0) / (self.t - t0)
+            first = self.__dict__.setdefault("_first_step", (now, self.t))  # the rate, not the start-up
+            if now > first[0] + estimate_after and self.t > first[1]:
+                projected = (now - first[0]) * (t1 - first[1]) / (self.t - first[1])
                 if projected > _ESTIMATE_MARGIN * time_limit:
                     self.status = "failed"
                     return (f"would take about {_seconds(projected)} of wall clock at the rate of its first "
-                            f"steps ({self.t - t0:.3g} s of the {t1 - t0:.3g} s span in "
-                            f"{now - start_clock:.2g} s), past the time limit of {time_limit:g} s; "
+                            f"steps ({self.t - first[1]:.3g} s of the {t1 - t0:.3g} s span in "
+                            f"{now - first[0]:.2g} s), past the time limit of {time_limit:g} s; "
                             f"integrate a shorter span, loosen rtol/atol, or pass a larger time_limit "
                             f"(or None){stiff_hint}")
         return solver_class.step(self)
@@ -149,7 +150,7 @@ def _options(t_span, size, method, rtol, atol, t_eval, dense_output, max_step, t
     """The integration options checked once, each error naming its argument."""
     t0, t1 = check_time_span(t_span)
     opts = {
-        "method": check_choice("method", method, _METHODS),
+        "method": check_choice("method", method, METHODS),
         "rtol": check_number("rtol", rtol, low=RTOL_RANGE[0], high=RTOL_RANGE[1]),
         "atol": check_tolerance("atol", atol, size, high=ATOL_RANGE[1]),
         "t_eval": None if t_eval is None else check_times("t_eval", t_eval, t0, t1),

@@ -39,11 +39,11 @@ def _assert_same_functions(a, b, rng):
 
 
 def test_shipped_modules_are_current(tmp_path, rng):
-    # If this fails, run `python -m pendulum.symbolic.regenerate`.
+    # If this fails, run `python -m pendulum.regenerate`.
     for n in SHIPPED_NS:
         text = (SHIPPED / f"chain{n}.py").read_text()
         assert gen._constant(text, "KEY") == key(n), \
-            f"stale pendulum/_generated/chain{n}.py: run `python -m pendulum.symbolic.regenerate`"
+            f"stale pendulum/_generated/chain{n}.py: run `python -m pendulum.regenerate`"
     # The shipped modules are what the derivation gives now: regenerate them elsewhere and compare
     # (numerically: the text could differ between SymPy versions).
     write_shipped(directory=tmp_path)
@@ -59,7 +59,7 @@ def test_shipped_modules_layout():
         path = SHIPPED / f"chain{n}.py"
         text = path.read_text()
         assert path.read_bytes().count(b"\r") == 0
-        assert "python -m pendulum.symbolic.regenerate" in text and "do not edit" in text
+        assert "python -m pendulum.regenerate" in text and "do not edit" in text
         code = load(n)
         assert code.n == n and code.path == path
         assert code.names == ("accelerations", "mass_matrix", "forcing", "energy", "power", "positions",

@@ -1,4 +1,4 @@
-"""Issue 15: no call hangs, and every bad argument gets a TypeError or ValueError naming it.
+"""No call hangs, and every bad argument gets a TypeError or ValueError naming it.
 
 Every call that could hang runs under :func:`time_limit` (SIGALRM), so a hang
 fails its test within seconds instead of stopping CI. The expected messages
@@ -71,7 +71,7 @@ def raw_parameters(**changes):
 # -- the hangs of the issue ------------------------------------------------------
 
 def test_tuple_of_loads_is_validated():
-    raises_quickly(ValueError, r"loads\[0\] \(Fk\) must be finite, got nan",
+    raises_quickly(ValueError, r"loads\[0\] \(Fk\) must be finite, in \[-1e12, 1e12\], got nan",
                    pd.simulate, Y, (0, 1), pd.PAPER, (np.nan, 0, 0, 0, 0, 0))
 
 
@@ -236,8 +236,8 @@ def test_t_span(t_span, error, match):
     ({"max_step": 0.0}, ValueError, "max_step must be > 0"),
     ({"max_step": "1"}, TypeError, "max_step must be a real number"),
     ({"rtol": "1e-6"}, TypeError, "rtol must be a real number"),
-    ({"atol": np.full(5, 1e-9)}, ValueError, r"atol must be a number > 0 or an array of shape \(6,\)"),
-    ({"atol": np.array([1e-9] * 5 + [-1.0])}, ValueError, "atol must have finite entries > 0"),
+    ({"atol": np.full(5, 1e-9)}, ValueError, r"atol must be a number in \(0, 1\] or an array of shape \(6,\)"),
+    ({"atol": np.array([1e-9] * 5 + [-1.0])}, ValueError, r"atol must have finite entries in \(0, 1\]"),
     ({"atol": [1e-9] * 5 + [1j]}, TypeError, "atol must hold"),
     ({"method": 3}, TypeError, "method must be one of"),
     ({"dense_output": "yes"}, TypeError, "dense_output must be True or False"),
@@ -434,3 +434,100 @@ def test_time_of_a_batch_may_be_one_per_state():
         pd.rhs(np.zeros(2), Y3)
     with pytest.raises(TypeError, match="t must be a real number"):
         pd.rhs(np.zeros(2), Y)  # one state, one time
+
+
+# -- what slipped through the argument checks ------------------------------------------------------
+
+@pytest.mark.filterwarnings("ignore:invalid value encountered in multiply:RuntimeWarning")  # control, on U = inf
+def test_plant_refuses_a_nan_or_infinite_input():
+    # python-control's solver would otherwise loop on a NaN step size (NaN) or fail with a RuntimeError (inf).
+    import control
+
+    plant = pd.plant(pd.PAPER)
+    T = np.linspace(0.0, 1.0, 11)
+    for U in (np.nan, np.inf):
+        raises_quickly(ValueError, r"the plant's input u must be 1 finite numbers .*\(Fk\)",
+                       control.input_output_response, plant, T, U=U, X0=pd.upright())
+    with time_limit(), pytest.raises(ValueError, match="the plant's state x must be 6 finite numbers"):
+        plant.dynamics(0.0, [0.0, np.nan, 0.0, 0.0, 0.0, 0.0], [0.0])
+    with time_limit(), pytest.raises(ValueError, match="the plant's state x must be 6 finite numbers"):
+        plant.dynamics(0.0, [0.0, 1.0, 0.0], [0.0])
+
+
+def test_lqr_refuses_a_weight_that_leaves_the_cart_position_undetectable():
+    # Q_xx = 0: x enters neither the dynamics nor the cost, so the Riccati solution leaves the
+    # closed loop a pole at zero (-2e-16): not the stabilising gain the docstring promises.
+    raises_quickly(ValueError, "no stabilising LQR solution.*Q_xx > 0",
+                   pd.lqr_gain, Q=np.diag([0.0, 1, 1, 1, 1, 1]))
+
+
+@pytest.mark.parametrize("kw, match", [({"rtol": 10.0}, r"rtol must be a finite number in \[2.22045e-14, 0.1\]"),
+                                       ({"atol": 10.0}, r"atol must be a finite number in \(0, 1\]"),
+                                       ({"rtol": 1e-16}, "rtol must be"),
+                                       ({"atol": [1e-9] * 5 + [2.0]}, r"atol must have finite entries in \(0, 1\]")])
+def test_tolerances_out_of_range_are_refused(kw, match):
+    raises_quickly(ValueError, match, pd.simulate, Y, (0, 1), **kw)
+
+
+def test_a_load_that_raises_is_named():
+    raises_quickly(pd.IntegrationError, r"load Fk raised ZeroDivisionError \(division by zero\) at t = 0 s",
+                   pd.simulate, Y, (0, 1), loads=pd.Loads(Fk=lambda t, y: 1 / 0))
+    # Later in the run, and in a batch.
+    late = pd.Loads(M2=lambda t, y: math.sqrt(-1.0) if t > 0.2 else 0.0)
+    raises_quickly(pd.IntegrationError, r"load M2 raised ValueError \(math domain error\) at t = 0\.2",
+                   pd.simulate, Y, (0, 1), loads=late)
+
+
+def test_a_huge_load_is_named_not_left_to_the_step_size():
+    # 1e300 N is finite, but far past anything the parameter ranges can balance (LOAD_LIMIT).
+    raises_quickly(pd.IntegrationError, r"load Fk returned 1e\+300 at t = 0 s; a load must return a finite "
+                   r"number within \+-1e\+12", pd.simulate, Y, (0, 1), loads=pd.Loads(Fk=lambda t, y: 1e300))
+    raises_quickly(ValueError, r"Loads.Fk must be a finite number in \[-1e12, 1e12\]", pd.Loads, Fk=1e300)
+
+
+def test_a_missing_entry_is_named():
+    raises_quickly(ValueError, r"m2 missing: m given by entries needs m1..m2",
+                   pd.Parameters, g=9.98, ma=1, m1=2, l1=1, l2=1)
+    raises_quickly(ValueError, r"l3 given, but there are only 2 bars",
+                   pd.Parameters, g=9.98, ma=1, m=(2, 2), l1=1, l2=1, l3=1)
+
+
+def test_a_span_that_would_take_years_fails_at_once_with_the_estimate():
+    # The rate of the first steps (x 1e12 s of span) projects far past the 60 s budget: it says so
+    # within seconds instead of running the whole budget.
+    start = time.perf_counter()
+    with time_limit(10.0), pytest.raises(pd.IntegrationError, match=r"would take about .* years of wall clock "
+                                                                       r"at the rate of its first steps"):
+        pd.simulate(Y, (0.0, 1e12))
+    assert time.perf_counter() - start < 10.0
+
+
+def test_integrate_guards_any_right_hand_side():
+    # The guarded core on its own: a harmonic oscillator (exact solution cos t), a NaN at t0, the estimate.
+    from pendulum.simulation import integrate
+
+    sol = integrate(lambda t, y: [y[1], -y[0]], [1.0, 0.0], (0.0, 1.0), t_eval=[1.0])
+    assert sol.y[0, -1] == pytest.approx(math.cos(1.0), abs=1e-9)
+    raises_quickly(pd.IntegrationError, "not finite at t0", integrate, lambda t, y: [math.nan], [1.0], (0, 1))
+    raises_quickly(TypeError, "fun must be a callable", integrate, None, [1.0], (0, 1))
+    with time_limit(10.0), pytest.raises(pd.IntegrationError, match="would take about"):
+        integrate(lambda t, y: [y[1], -y[0]], [1.0, 0.0], (0.0, 1e12))
+
+
+@pytest.mark.parametrize("n", [11, 20])
+def test_more_bars_than_the_maximum_are_refused_before_any_derivation(n):
+    from pendulum.generated import load
+
+    raises_quickly(ValueError, rf"must be at most MAX_BARS = 10, got {n}", pd.rhs, 0.0, pd.hanging(n),
+                   pd.paper_bars(n))
+    raises_quickly(ValueError, rf"must be at most MAX_BARS = 10, got {n}", pd.model_for, n)
+    raises_quickly(ValueError, rf"must be at most MAX_BARS = 10, got {n}", load, n)
+
+
+def test_tracking_takes_params_before_loads():
+    from pendulum.analysis import tracking as tr
+
+    traj = tr.CircleTrajectory(tr.SIMULATION_1)
+    run = tr.track(traj, pd.PAPER, tr.FeedForward(traj).loads(), t_max=0.05, dt=0.01)
+    assert run.error.max() < 1e-6  # the feed-forward makes the reference a solution (tests/analysis)
+    raises_quickly(TypeError, "params must be a Parameters object", tr.track, traj, tr.FeedForward(traj).loads())

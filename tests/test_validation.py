@@ -104,8 +104,8 @@ def test_simulate_t_span(t_span, match):
 
 
 @pytest.mark.parametrize("kw, match", [({"method": "Euler"}, "method must be one of"),
-                                       ({"rtol": 0.0}, "rtol must be > 0"),
-                                       ({"atol": -1.0}, "atol must be > 0"),
+                                       ({"rtol": 0.0}, r"rtol must be a finite number in \[2.22045e-14, 0.1\]"),
+                                       ({"atol": -1.0}, r"atol must be a finite number in \(0, 1\]"),
                                        ({"t_eval": [0, 2]}, "t_eval must lie within")])
 def test_simulate_options(kw, match):
     with pytest.raises(ValueError, match=match):

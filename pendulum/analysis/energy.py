@@ -7,7 +7,9 @@ The energy balance
 energy the joint dampers have dissipated, both integrals of
 :func:`pendulum.power` along the trajectory (:func:`energy_balance`):
 
-    W(t) = int_0^t P_loads dt,    D(t) = int_0^t (b1 g1dot^2 + b2 (g2dot - g1dot)^2) dt.
+    W(t) = int_0^t P_loads dt,    D(t) = int_0^t sum_i b_i (gidot - g(i-1)dot)^2 dt
+
+(``g0dot = 0``: joint 1 turns relative to the cart), for any number of bars.
 
 The integrals are taken by quadrature of the power on the solver's dense
 output, not by adding ``W`` and ``D`` to the integrated state:
@@ -51,14 +53,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pendulum.checks import check_number
-from pendulum.model import model_for
+from pendulum.checks import check_choice, check_integer, check_number, check_state, check_time_span
+from pendulum.model import model_of
 from pendulum.parameters import PAPER
-from pendulum.simulation import DEFAULT_ATOL, DEFAULT_METHOD, DEFAULT_RTOL, IntegrationError
+from pendulum.simulation import METHODS, IntegrationError
 
 __all__ = [
-    "EnergyBalance", "energy_balance", "Setting", "Run", "DEFAULT_SETTINGS", "FREE_STATE",
-    "work_precision", "runs_table", "plot_work_precision",
+    "EnergyBalance", "energy_balance", "Setting", "WorkPrecisionRun", "DEFAULT_SETTINGS", "FREE_STATE",
+    "work_precision", "runs_table",
 ]
 
 
@@ -134,12 +136,11 @@ def energy_balance(sol, params=PAPER, loads=None, *, nodes=8):
     if dense is None or not hasattr(dense, "ts"):
         raise ValueError("sol must come from pendulum.simulate(..., dense_output=True): "
                          "the work integrals are taken on the dense output")
-    model = model_for(2)
+    model = model_of(params)
     if dense(dense.ts[0]).shape != (2 * model.d,):
         raise ValueError(f"sol must be a single motion with a state of shape ({2 * model.d},), "
                          "not a batch")
-    if isinstance(nodes, bool) or not isinstance(nodes, int) or not 1 <= nodes <= 30:
-        raise ValueError(f"nodes must be an integer with 1 <= nodes <= 30, got {nodes!r}")
+    nodes = check_integer("nodes", nodes, low=1, high=30)
 
     ts = np.asarray(dense.ts, dtype=float)
     if ts[-1] < ts[0]:
@@ -172,9 +173,6 @@ def energy_balance(sol, params=PAPER, loads=None, *, nodes=8):
 #: uses it for the damped case too.
 FREE_STATE = (1.0, math.pi - 0.2, math.pi, 0.0, 0.0, 0.0)
 
-_METHODS = ("RK45", "RK23", "DOP853", "Radau", "BDF", "LSODA")
-
-
 @dataclass(frozen=True)
 class Setting:
     """One integrator setting to compare.
@@ -195,8 +193,7 @@ class Setting:
     label: str = ""
 
     def __post_init__(self):
-        if self.method not in _METHODS:
-            raise ValueError(f"Setting.method must be one of {_METHODS}, got {self.method!r}")
+        check_choice("Setting.method", self.method, METHODS)
         for name in ("rtol", "atol"):
             object.__setattr__(self, name, check_number(f"Setting.{name}", getattr(self, name),
                                                                low=0, strict=True))
@@ -205,7 +202,7 @@ class Setting:
 
 
 @dataclass(frozen=True)
-class Run:
+class WorkPrecisionRun:
     """The outcome of one setting.
 
     Attributes
@@ -260,7 +257,7 @@ DEFAULT_SETTINGS = (
 
 
 def _energy_scale(y0, params, model):
-    rest = np.zeros(2 * model.d)
+    rest = model.hanging()
     scale = float(model.energy(np.asarray(y0, float), params)) - float(model.energy(rest, params))
     if not scale > 0:
         raise ValueError("y0 must hold energy above rest (hanging still); the drift is measured "
@@ -288,23 +285,18 @@ def work_precision(y0=FREE_STATE, t_span=(0.0, 20.0), params=PAPER, settings=DEF
 
     Returns
     -------
-    list of Run
+    list of WorkPrecisionRun
         In the order of ``settings``.
     """
     from scipy.integrate import solve_ivp
 
-    model = model_for(2)
-    if params.b1 != 0 or params.b2 != 0:
-        raise ValueError("params must be conservative for an energy-drift comparison: "
-                         f"b1 = b2 = 0 required, got b1={params.b1}, b2={params.b2}")
-    y0 = model._state(y0, "y0")
-    if y0.ndim != 1:
-        raise ValueError(f"y0 must have shape (6,), got {y0.shape}")
-    t0, t1 = (check_number(f"t_span[{i}]", v) for i, v in enumerate(t_span))
-    if not t1 > t0:
-        raise ValueError(f"t_span must have t_span[1] > t_span[0], got {t_span!r}")
-    if isinstance(repeats, bool) or not isinstance(repeats, int) or repeats < 1:
-        raise ValueError(f"repeats must be an integer >= 1, got {repeats!r}")
+    model = model_of(params)
+    if any(params.b):
+        raise ValueError("params must be conservative for an energy-drift comparison: every damper "
+                         f"b_i = 0 required, got b = {params.b}")
+    y0 = check_state("y0", y0, 2 * model.d, batch=False)
+    t0, t1 = check_time_span(t_span)
+    repeats = check_integer("repeats", repeats, low=1)
     settings = list(settings)
     if not all(isinstance(s, Setting) for s in settings):
         raise ValueError("settings must be a sequence of Setting")
@@ -328,7 +320,7 @@ def work_precision(y0=FREE_STATE, t_span=(0.0, 20.0), params=PAPER, settings=DEF
         if sol.status != 0:
             raise IntegrationError(f"{s.label} failed: {sol.message}")
         err = np.abs(model.energy(sol.y, params) - E0) / scale
-        runs.append(Run(s, count[0], sol.t.size - 1, best, float(err.max()), float(err[-1])))
+        runs.append(WorkPrecisionRun(s, count[0], sol.t.size - 1, best, float(err.max()), float(err[-1])))
     return runs
 
 
@@ -337,7 +329,7 @@ def runs_table(runs, *, times=False):
 
     Parameters
     ----------
-    runs : sequence of Run
+    runs : sequence of WorkPrecisionRun
     times : bool, optional
         Include the wall time (print such a table in a cell whose output
         nbval ignores: it changes from run to run).
@@ -356,48 +348,3 @@ def runs_table(runs, *, times=False):
             line += f"  {1e3 * r.seconds:>5.0f} ms"
         lines.append(line)
     return "\n".join(lines)
-
-
-def plot_work_precision(runs, *, highlight=None):
-    """Energy drift against right-hand-side evaluations and against wall time.
-
-    One line per method, through its tolerances; the default settings of
-    :func:`pendulum.simulate` (or ``highlight``, a :class:`Setting`) ringed.
-
-    Parameters
-    ----------
-    runs : sequence of Run
-    highlight : Setting, optional
-
-    Returns
-    -------
-    Figure
-    """
-    import matplotlib.pyplot as plt
-
-    if highlight is None:
-        highlight = Setting(DEFAULT_METHOD, DEFAULT_RTOL, DEFAULT_ATOL)
-    fig, axes = plt.subplots(1, 2, figsize=(9, 3.6), sharey=True)
-    methods = list(dict.fromkeys(r.setting.method for r in runs))
-    floor = 1e-16
-    for k, method in enumerate(methods):
-        mine = [r for r in runs if r.setting.method == method]
-        for ax, xs in zip(axes, ([r.nfev for r in mine], [r.seconds for r in mine])):
-            ax.loglog(xs, [max(r.drift, floor) for r in mine], "o-", color=f"C{k}", label=method)
-    for r in runs:
-        s = r.setting
-        if (s.method, s.rtol, s.atol) == (highlight.method, highlight.rtol, highlight.atol):
-            for ax, xv in zip(axes, (r.nfev, r.seconds)):
-                ax.loglog([xv], [max(r.drift, floor)], "o", ms=14, mfc="none", mec="k",
-                          label="package default")
-    axes[0].set_xlabel("right-hand-side evaluations")
-    axes[1].set_xlabel("wall time [s]")
-    axes[0].set_ylabel(r"max $|E(t) - E(0)|\,/\,(E(0) - E_{rest})$")
-    from matplotlib.ticker import NullFormatter
-
-    for ax in axes:
-        ax.grid(True, which="both", alpha=0.3)
-        ax.xaxis.set_minor_formatter(NullFormatter())  # minor labels collide on a short log axis
-    axes[0].legend(fontsize="small")
-    fig.tight_layout()
-    return fig

@@ -27,7 +27,7 @@ eq. (21) as printed (``reading="paper"``, two bars only) the tip force has the
 arm ``l2`` about CM2 instead of ``l2/2``, which adds the couple
 ``(l2/2)(Fey sin g2 + Fex cos g2)`` on bar 2, i.e. the term
 ``-(l2/2)(Fex sin g2 - Fey cos g2)`` in ``U``
-(see :func:`pendulum.symbolic.paper.paper_eq21_loads`).
+(see :func:`pendulum.analysis.printed_loads.paper_eq21_loads`).
 
 An equilibrium is stable for bars on a cart of *prescribed* acceleration
 ``a`` when the Hessian of ``U`` is positive definite; the simulation of the

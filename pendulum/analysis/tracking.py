@@ -41,10 +41,11 @@ Following it
   ``e'' + Kd e' + Kp e = 0`` when the controller's model is the plant.
 * :func:`random_force`: a smooth random disturbance with a fixed seed.
 
-The loads are evaluated in the integrator's inner loop, so they use the
-model's generated straight-line code on Python floats (a few microseconds)
-rather than :func:`pendulum.inverse_dynamics` (tens of microseconds, for
-batches); the two agree to rounding (tests/analysis/test_tracking.py).
+The loads are evaluated in the integrator's inner loop, so they use
+:meth:`pendulum.Model.inverse_dynamics_function` (the generated straight-line
+code on Python floats, a few microseconds) rather than
+:func:`pendulum.inverse_dynamics` (tens of microseconds, for batches); the two
+agree to rounding (tests/analysis/test_tracking.py).
 """
 from __future__ import annotations
 

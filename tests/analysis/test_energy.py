@@ -12,7 +12,7 @@ import pendulum as pd
 from pendulum.analysis import energy as wp
 from pendulum.analysis.energy import energy_balance
 from pendulum.simulation import DEFAULT_ATOL, DEFAULT_METHOD, DEFAULT_RTOL
-from pendulum.symbolic.paper import paper_eq21_loads
+from pendulum.analysis.printed_loads import paper_eq21_loads
 
 ALL_PARAMS = pd.PAPER.replace(b1=5, b2=5, k1=40, k2=20)
 ALL_LOADS = pd.Loads(M1=-15, M2=15, Me=15, Fex=10, Fey=-30)
@@ -190,7 +190,7 @@ def test_work_precision_bad_input():
         wp.Setting("Euler", 1e-3, 1e-6)
     with pytest.raises(ValueError, match="Setting.rtol"):
         wp.Setting("RK45", 0.0, 1e-6)
-    with pytest.raises(ValueError, match="b1 = b2 = 0"):
+    with pytest.raises(ValueError, match=r"every damper b_i = 0 required, got b = \(0.1, 0.0\)"):
         wp.work_precision(params=pd.PAPER.replace(b1=0.1))
     with pytest.raises(ValueError, match="energy above rest"):
         wp.work_precision(y0=np.zeros(6))
@@ -202,3 +202,14 @@ def test_work_precision_bad_input():
         wp.work_precision(settings=[("RK45", 1e-3, 1e-6)])
     with pytest.raises(ValueError, match="y0"):
         wp.work_precision(y0=[0.0, math.pi])
+
+
+def test_energy_balance_for_three_bars_with_every_load():
+    # The balance E - E(0) = W - D is a conservation law for any n: three bars with springs,
+    # dampers on every joint and a callable cart force, an end-effector force and a motor.
+    p = pd.paper_bars(3).replace(k=(5.0, 3.0, 1.0), b=(0.5, 0.3, 0.2))
+    loads = pd.Loads(Fk=lambda t, y: math.sin(2 * t), M=(0.0, 0.4, 0.0), Me=0.2, Fex=1.0, Fey=-0.5)
+    sol = pd.simulate(pd.upright(3) + 0.1, (0.0, 3.0), p, loads, dense_output=True)
+    bal = energy_balance(sol, p, loads)
+    assert bal.dissipated[-1] > 0 and abs(bal.work[-1]) > 0
+    assert bal.relative_residual < 1e-7

@@ -17,7 +17,7 @@ from hypothesis import strategies as st
 from scipy.linalg import expm, solve_continuous_lyapunov
 
 import pendulum as pd
-from pendulum.analysis import lqr
+from pendulum.analysis import basins, lqr
 from pendulum.symbolic.paper import erratum
 
 # The paper's target Xd = [1, pi, pi, 0, 0, 0]: the regions of attraction and the
@@ -282,7 +282,7 @@ def test_target_and_small_starts_converge_large_ones_fall(K):
     # At Xd nothing moves (an equilibrium, zero force); 0.05 rad is the linear
     # regime of a stable closed loop; both bars horizontal (pi/2) is beyond
     # the pi/2 fall threshold from the start.
-    b = lqr.basin(_starts([(0, 0), (0.05, 0.05), (-0.05, 0.02), (1.6, 1.6)]), K, y_eq=XD, t_end=20.0)
+    b = basins.basin(_starts([(0, 0), (0.05, 0.05), (-0.05, 0.02), (1.6, 1.6)]), K, y_eq=XD, t_end=20.0)
     assert b.converged.tolist() == [True, True, True, False]
     assert b.fell.tolist() == [False, False, False, True]
     assert b.t_fell[3] == 0.0 and np.isnan(b.t_fell[:3]).all()
@@ -300,7 +300,7 @@ def test_mirror_symmetry(rng, K):
     dev[1:3] = rng.uniform(-0.7, 0.7, size=(2, 12))
     dev[0] = rng.uniform(-5, 5, size=12)
     y0 = np.hstack([XD[:, None] + dev, XD[:, None] + MIRROR @ dev])
-    b = lqr.basin(y0, K, y_eq=XD, t_end=30.0)
+    b = basins.basin(y0, K, y_eq=XD, t_end=30.0)
     assert b.converged[:12].any() and b.fell[:12].any()   # the sample straddles the edge
     assert np.array_equal(b.converged[:12], b.converged[12:])
     assert np.array_equal(b.fell[:12], b.fell[12:])
@@ -312,7 +312,7 @@ def test_batch_verdicts_match_tight_single_runs(K):
     # The batch's error control is the RMS over all 6 N components; starts near
     # the edge of the region, re-run one by one at 1e-10, must get the same verdict.
     offsets = np.linspace(-0.75, 0.75, 12)
-    m = lqr.attraction_map(K, offsets, offsets, y_eq=XD, t_end=30.0)
+    m = basins.attraction_map(K, offsets, offsets, y_eq=XD, t_end=30.0)
     conv = m.grid("converged")
     edge = np.zeros_like(conv)
     edge[1:] |= conv[1:] != conv[:-1]
@@ -320,7 +320,7 @@ def test_batch_verdicts_match_tight_single_runs(K):
     idx = np.flatnonzero(edge.ravel())[::3][:5]
     assert 0 < m.basin.converged[idx].sum() < idx.size
     for i in idx:
-        one = lqr.basin(m.basin.y0[:, [i]], K, y_eq=XD, t_end=30.0, method="DOP853", rtol=1e-10,
+        one = basins.basin(m.basin.y0[:, [i]], K, y_eq=XD, t_end=30.0, method="DOP853", rtol=1e-10,
                         atol=1e-10)
         assert one.converged[0] == m.basin.converged[i]
         if one.converged[0]:
@@ -331,8 +331,8 @@ def test_fall_threshold_does_not_decide_the_verdict(K):
     # A start counted as fallen at pi/2 would not have recovered had it been
     # followed until a bar passed the hanging position (pi).
     offsets = np.linspace(-0.75, 0.75, 9)
-    a = lqr.attraction_map(K, offsets, offsets, y_eq=XD, t_end=30.0)
-    b = lqr.attraction_map(K, offsets, offsets, y_eq=XD, t_end=30.0, fall_angle=math.pi)
+    a = basins.attraction_map(K, offsets, offsets, y_eq=XD, t_end=30.0)
+    b = basins.attraction_map(K, offsets, offsets, y_eq=XD, t_end=30.0, fall_angle=math.pi)
     assert a.basin.fell.sum() > 10
     assert np.array_equal(a.basin.converged, b.basin.converged)
 
@@ -342,8 +342,8 @@ def test_saturation_leaves_unsaturated_trajectories_alone(K):
     # the same trajectory with the limit: same verdict, same peak force.
     offsets = np.linspace(-0.6, 0.6, 10)
     limit = 40.0
-    free = lqr.attraction_map(K, offsets, offsets, y_eq=XD, t_end=30.0).basin
-    lim = lqr.attraction_map(K, offsets, offsets, y_eq=XD, t_end=30.0, limit=limit).basin
+    free = basins.attraction_map(K, offsets, offsets, y_eq=XD, t_end=30.0).basin
+    lim = basins.attraction_map(K, offsets, offsets, y_eq=XD, t_end=30.0, limit=limit).basin
     never = free.converged & (free.peak_force < 0.95 * limit)   # margin: peaks between samples
     assert never.sum() >= 5
     assert lim.converged[never].all()
@@ -356,7 +356,7 @@ def test_small_start_peak_force_matches_linear_theory(K):
     # 1e-3 from Xd the closed loop is linear: F(t) = -K exp((A - BK) t) dy0,
     # whose largest |F| on the same 20 ms samples is the basin's peak force.
     dy0 = np.array([0.0, 1e-3, -2e-3, 0.0, 0.0, 0.0])
-    b = lqr.basin((XD + dy0)[:, None], K, y_eq=XD, t_end=10.0)
+    b = basins.basin((XD + dy0)[:, None], K, y_eq=XD, t_end=10.0)
     w, V = np.linalg.eig(lqr.closed_loop_matrix(K))
     ts = np.arange(501) * 0.02
     Y = np.real(V @ (np.exp(np.outer(w, ts)) * np.linalg.solve(V, dy0)[:, None]))
@@ -367,7 +367,7 @@ def test_small_start_peak_force_matches_linear_theory(K):
 
 def test_attraction_map_layout(K):
     rows, cols = np.array([-0.1, 0.0, 0.1]), np.array([0.0, 0.2])
-    m = lqr.attraction_map(K, rows, cols, ("x", "gamma2"), y_eq=XD, t_end=1.0)
+    m = basins.attraction_map(K, rows, cols, ("x", "gamma2"), y_eq=XD, t_end=1.0)
     assert m.grid("converged").shape == (3, 2)
     # Row-major: start (i, j) has x offset rows[i] and gamma2 offset cols[j].
     y0 = m.basin.y0.reshape(6, 3, 2)
@@ -427,20 +427,20 @@ def test_mass_error_design_still_stabilises():
 ])
 def test_basin_rejects_bad_input(kwargs, match, K):
     with pytest.raises(ValueError, match=match):
-        lqr.basin(_starts([(0.0, 0.0)]), K, **kwargs)
+        basins.basin(_starts([(0.0, 0.0)]), K, **kwargs)
 
 
 def test_bad_grids_and_states(K):
     with pytest.raises(ValueError, match=r"y0 must have shape \(6, N\)"):
-        lqr.basin(XD, K)
+        basins.basin(XD, K)
     with pytest.raises(ValueError, match="y0 must be finite"):
-        lqr.basin(np.full((6, 1), np.nan), K)
+        basins.basin(np.full((6, 1), np.nan), K)
     with pytest.raises(ValueError, match="names must be two different names"):
-        lqr.attraction_map(K, [0.0], [0.0], ("gamma1", "gamma1"))
+        basins.attraction_map(K, [0.0], [0.0], ("gamma1", "gamma1"))
     with pytest.raises(ValueError, match="names must be two different names"):
-        lqr.attraction_map(K, [0.0], [0.0], ("gamma1", "theta"))
+        basins.attraction_map(K, [0.0], [0.0], ("gamma1", "theta"))
     with pytest.raises(ValueError, match="rows must be a non-empty 1-D array"):
-        lqr.attraction_map(K, [], [0.0])
+        basins.attraction_map(K, [], [0.0])
     with pytest.raises(ValueError, match="error must be > -1"):
         lqr.with_mass_error(pd.PAPER, -1.0)
 
@@ -527,9 +527,9 @@ def test_basin_and_map_for_three_bars():
     y0 = np.repeat(y_eq[:, None], 2, axis=1)
     y0[1, 0] += 0.02
     y0[3, 1] += 0.5
-    b = lqr.basin(y0, K, p3, y_eq=y_eq, t_end=10.0)
+    b = basins.basin(y0, K, p3, y_eq=y_eq, t_end=10.0)
     assert b.converged.tolist() == [True, False] and b.fell.tolist() == [False, True]
-    m = lqr.attraction_map(K, [0.0], [-0.02, 0.0, 0.02], ("gamma1", "gamma3"), p3, y_eq=y_eq, t_end=10.0)
+    m = basins.attraction_map(K, [0.0], [-0.02, 0.0, 0.02], ("gamma1", "gamma3"), p3, y_eq=y_eq, t_end=10.0)
     assert m.grid("converged").all()
     with pytest.raises(ValueError, match="gamma3"):
-        lqr.attraction_map(K, [0.0], [0.0], ("gamma1", "gamma3"), pd.PAPER, t_end=1.0)
+        basins.attraction_map(K, [0.0], [0.0], ("gamma1", "gamma3"), pd.PAPER, t_end=1.0)

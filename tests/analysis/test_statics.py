@@ -8,7 +8,7 @@ from hypothesis import strategies as st
 
 import pendulum as pd
 from pendulum.analysis import statics as eqm
-from pendulum.symbolic.paper import paper_eq21_loads
+from pendulum.analysis.printed_loads import paper_eq21_loads
 
 ALL_PARAMS = pd.PAPER.replace(b1=5, b2=5, k1=40, k2=20)
 ALL_LOADS = pd.Loads(M1=-15, M2=15, Me=15, Fex=10, Fey=-30)

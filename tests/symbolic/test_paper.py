@@ -15,7 +15,8 @@ from hypothesis import strategies as st
 
 import pendulum as pd
 from pendulum.symbolic import paper as P
-from pendulum.symbolic.paper import ERRATA, erratum, errata_table, paper_eq21_loads
+from pendulum.analysis.printed_loads import paper_eq21_loads
+from pendulum.symbolic.paper import ERRATA, erratum, errata_table
 from pendulum.symbolic.gibbs_appell import equations_of_motion, generalized_active_forces, partial_velocities
 from pendulum.viz.tables import errata_markdown, markdown_table, vector_latex
 
@@ -361,3 +362,14 @@ def test_difference_rejects_a_vector_against_a_scalar():
         P.derived("v_Q")
     with pytest.raises(ValueError, match="no printed equation"):
         P.equation("v_Q")
+
+
+def test_paper_eq21_loads_needs_no_motor_torque():
+    # Loads(Fex=1) gives no M: the printed reading is built from Me, Fex, Fey by name.
+    y = np.array([0.0, 0.3, 0.7, 0.0, 0.0, 0.0])
+    printed = paper_eq21_loads(pd.Loads(Fex=1.0), pd.PAPER)
+    extra = pd.forcing(0.0, y, pd.PAPER, printed) - pd.forcing(0.0, y, pd.PAPER, pd.Loads(Fex=1.0))
+    # The extra couple (l2/2) Fex cos(g2) acts on gamma2 alone (the derivation of the test above).
+    np.testing.assert_allclose(extra, [0.0, 0.0, pd.PAPER.l2 / 2 * math.cos(0.7)], atol=1e-12)
+    with pytest.raises(ValueError, match="n = 3"):
+        paper_eq21_loads(pd.Loads(Fex=1.0), pd.paper_bars(3))

@@ -11,6 +11,7 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
 import pendulum as pd  # noqa: E402
+from pendulum.analysis import basins  # noqa: E402
 from pendulum.viz import widgets  # noqa: E402
 
 EXPLORERS = [(widgets.free_motion_explorer, widgets.free_motion_figure),
@@ -174,7 +175,7 @@ def test_lqr_figure_verdict_turns_where_the_batch_does():
     tilt = np.arange(0.0, 41.0)
     starts = np.repeat(lqr.PAPER_XD[:, None], tilt.size, axis=1)
     starts[1] += np.radians(tilt)
-    sweep = lqr.basin(starts, K, pd.PAPER, y_eq=lqr.PAPER_XD, t_end=30.0)
+    sweep = basins.basin(starts, K, pd.PAPER, y_eq=lqr.PAPER_XD, t_end=30.0)
     n_ok = int(sweep.converged.sum())
     assert sweep.converged[:n_ok].all() and sweep.fell[n_ok:].all()
     edge = tilt[n_ok - 1]
