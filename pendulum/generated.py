@@ -227,18 +227,63 @@ def write_shipped(ns=SHIPPED_NS, directory=None):
     return paths
 
 
+class _Progress:
+    """A progress bar on stderr while a long derivation runs: the seconds gone against the expected.
+
+    Redrawn every two seconds from a daemon thread (the derivation is one SymPy
+    call that reports nothing), so a wait of a minute reads as work, not a hang.
+    """
+
+    def __init__(self, n, expected, stream=None):
+        import sys
+
+        self.n, self.expected, self.stream = n, expected, sys.stderr if stream is None else stream
+
+    def _draw(self, elapsed, end="\r"):
+        done = min(1.0, elapsed / self.expected)
+        bar = "#" * int(20 * done) + "-" * (20 - int(20 * done))
+        print(f"pendulum: deriving the {self.n}-bar model [{bar}] {elapsed:4.0f} s of about "
+              f"{self.expected:.0f} s", end=end, file=self.stream, flush=True)
+
+    def __enter__(self):
+        import threading
+        import time
+
+        self._start, self._stop = time.perf_counter(), threading.Event()
+        print(f"pendulum: the {self.n}-bar model is derived with SymPy on first use, about {self.expected:.0f} s "
+              f"(then cached in {cache_dir()})", file=self.stream, flush=True)
+
+        def run():
+            while not self._stop.wait(2.0):
+                self._draw(time.perf_counter() - self._start)
+
+        self._thread = threading.Thread(target=run, daemon=True)
+        self._thread.start()
+        return self
+
+    def __exit__(self, *exc):
+        import time
+
+        self._stop.set()
+        self._thread.join()
+        self._draw(time.perf_counter() - self._start, end="\n")
+        return False
+
+
 def _generate(n, use_cache):
     """Generate the module for ``n``, write it (cache directory, else a temporary one) and import it."""
-    import sys
-    import tempfile
-    import time
+    import contextlib
 
     expected = DERIVATION_SECONDS.get(n)
-    if expected is not None:  # a wait of seconds is announced, not left to look like a hang
-        print(f"pendulum: deriving the {n}-bar model with SymPy, about {expected:.0f} s "
-              f"(once: the code is cached in {cache_dir()})", file=sys.stderr, flush=True)
-    start = time.perf_counter()
-    text = module_text(n)
+    with _Progress(n, expected) if expected is not None else contextlib.nullcontext():
+        text = module_text(n)
+    return _write_and_import(n, text, use_cache)
+
+
+def _write_and_import(n, text, use_cache):
+    """Write generated ``text`` to the cache directory (else a temporary one) and import it from there."""
+    import tempfile
+
     path = cache_dir() / f"chain{n}-{key(n)}.py" if use_cache else None
     if path is not None:
         try:
@@ -253,8 +298,6 @@ def _generate(n, use_cache):
     module = _import_file(path, n)
     if module is None:
         raise RuntimeError(f"generated {path} but could not read it back as current code")
-    if expected is not None:
-        print(f"pendulum: the {n}-bar model took {time.perf_counter() - start:.1f} s", file=sys.stderr, flush=True)
     return module, tmp
 
 

@@ -203,3 +203,21 @@ def test_numpy_and_math_backends_agree(n, rng):
         batch = np.broadcast_arrays(*code.numpy[name](*args), np.empty(5))[:-1]
         single = np.array([code.math[name](*[a[k] for a in args]) for k in range(5)]).T
         np.testing.assert_allclose(batch, single, rtol=1e-13, atol=1e-13, err_msg=name)
+
+
+def test_a_long_derivation_is_announced_with_its_expected_time():
+    # Every n the package derives on first use (6..MAX_BARS) has an expected time, shown before
+    # the derivation starts and as a bar while it runs; above MAX_BARS nothing starts.
+    import io
+
+    from pendulum import generated
+
+    assert set(generated.DERIVATION_SECONDS) == set(range(generated.SHIPPED_NS[-1] + 1, generated.MAX_BARS + 1))
+    out = io.StringIO()
+    with generated._Progress(7, generated.DERIVATION_SECONDS[7], out):
+        pass
+    text = out.getvalue()
+    assert text.startswith("pendulum: the 7-bar model is derived with SymPy on first use, about 30 s")
+    assert text.rstrip().endswith("0 s of about 30 s") and "[" in text
+    with pytest.raises(ValueError, match="MAX_BARS = 10"):
+        generated.load(generated.MAX_BARS + 1)

@@ -19,6 +19,7 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 import pendulum as pd
+from pendulum.analysis import statics as eqm
 from pendulum.model import NotAnEquilibriumWarning
 
 Y = np.array([0.0, 2.0, 1.0, 0.0, 0.0, 0.0])
@@ -371,6 +372,13 @@ def _public_calls():
         "linearize": (pd.linearize, dict(y_eq=pd.upright(), params=p, loads=L, inputs=("Fk",),
                                          equilibrium="ignore")),
         "model_for": (pd.model_for, dict(n=2)),
+        "model_of": (pd.model_of, dict(params=p)),
+        "integrate": (lambda **kw: pd.integrate(**{**fast, **kw}),
+                      dict(fun=lambda t, y: -y, y0=[1.0, 0.5], t_span=(0.0, 0.05), method="RK45", rtol=1e-6,
+                           atol=1e-9, t_eval=[0.0, 0.05], dense_output=False, max_step=1.0, time_limit=2.0)),
+        "equilibria": (lambda **kw: eqm.equilibria(**kw), dict(params=p, loads=L, reading="derived",
+                                                              around=[0.0, 0.0], spacing=1.0)),
+        "settled": (lambda **kw: eqm.settled(**kw), dict(params=p, loads=L, reading="derived", start=[0.0, 0.0])),
         "upright": (pd.upright, dict(n=2, x=0.0)),
         "hanging": (pd.hanging, dict(n=2, x=0.0)),
         "state_names": (pd.state_names, dict(n=2)),

@@ -32,7 +32,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from pendulum.analysis.lqr import _check_K, feedback_force, feedback_loads
-from pendulum.checks import check_number, check_state
+from pendulum.checks import check_names, check_number, check_state, real_array
 from pendulum.model import model_of
 from pendulum.parameters import PAPER
 from pendulum.simulation import integrate_until
@@ -260,17 +260,18 @@ def attraction_map(K, rows, cols, names=("gamma1", "gamma2"), params=PAPER, *, y
     yq = _target(y_eq, params)
     b = yq if base is None else check_state("base", base, yq.size, batch=False)
     allowed = model_of(params).state_names
-    names = tuple(names)
-    if len(names) != 2 or any(nm not in allowed for nm in names) or names[0] == names[1]:
+    index = check_names("names", names, allowed)
+    if len(index) != 2 or index[0] == index[1]:
         raise ValueError(f"names must be two different names among {allowed}, got {names!r}")
-    rows = np.asarray(rows, dtype=float)
-    cols = np.asarray(cols, dtype=float)
+    names = tuple(names)
+    rows, cols = (real_array(label, v, "finite offsets (a non-empty 1-D array)") for label, v in
+                  (("rows", rows), ("cols", cols)))
     for label, v in (("rows", rows), ("cols", cols)):
         if v.ndim != 1 or v.size < 1 or not np.all(np.isfinite(v)):
             raise ValueError(f"{label} must be a non-empty 1-D array of finite offsets")
     R, C = np.meshgrid(rows, cols, indexing="ij")
     y0 = np.repeat(b[:, None], R.size, axis=1)
-    y0[allowed.index(names[0])] += R.ravel()
-    y0[allowed.index(names[1])] += C.ravel()
+    y0[index[0]] += R.ravel()
+    y0[index[1]] += C.ravel()
     return AttractionMap(names=names, rows=rows, cols=cols,
                          basin=basin(y0, K, params, y_eq=yq, **kwargs))

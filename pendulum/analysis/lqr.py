@@ -359,13 +359,14 @@ def pbh_margins(A, B, modes="unstable"):
     eigenvalues : ndarray of complex, shape (k,)
     margins : ndarray, shape (k,)
     """
-    A = np.asarray(A, dtype=float)
-    B = np.asarray(B, dtype=float)
-    n = A.shape[0]
+    A = real_array("A", A, "real numbers (an (n, n) matrix)")
+    B = real_array("B", B, "real numbers (an (n, m) matrix)")
+    n = A.shape[0] if A.ndim else 0
     if A.shape != (n, n) or B.ndim != 2 or B.shape[0] != n:
         raise ValueError(f"A must be square (n, n) and B (n, m), got {A.shape} and {B.shape}")
-    if modes not in ("unstable", "all"):
-        raise ValueError(f"modes must be 'unstable' or 'all', got {modes!r}")
+    if not (np.all(np.isfinite(A)) and np.all(np.isfinite(B))):
+        raise ValueError("A and B must be finite")
+    check_choice("modes", modes, ("unstable", "all"))
     lam = np.linalg.eigvals(A)
     if modes == "unstable":
         # A repeated zero eigenvalue (the cart's free translation) comes back

@@ -55,7 +55,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from pendulum.checks import check_number
+from pendulum.checks import check_integer, check_number, check_state
 from pendulum.model import inverse_dynamics, linearize, model_of, positions
 from pendulum.parameters import PAPER, Loads
 from pendulum.simulation import IntegrationError, integrate_until
@@ -430,8 +430,7 @@ def track(trajectory, params=PAPER, loads=None, *, t_max=60.0, stop=math.inf, y0
     TrackingRun
     """
     t_max = check_number("t_max", t_max, low=0, strict=True)
-    if isinstance(stop, bool) or not (isinstance(stop, (int, float)) and stop > 0):
-        raise ValueError(f"stop must be a number > 0 (inf allowed), got {stop!r}")
+    stop = check_number("stop", stop, low=0, strict=True, unit="m", finite=False)
     dt = check_number("dt", dt, low=0, strict=True)
     chunk = check_number("chunk", chunk, low=dt)
     rtol = check_number("rtol", rtol, low=0, strict=True)
@@ -439,7 +438,7 @@ def track(trajectory, params=PAPER, loads=None, *, t_max=60.0, stop=math.inf, y0
     if t_max / dt > _MAX_SAMPLES:
         raise ValueError(f"t_max / dt must be at most {_MAX_SAMPLES:.0e} samples, got t_max = {t_max:g} s, "
                          f"dt = {dt:g} s")
-    y = trajectory.state(0.0) if y0 is None else np.asarray(y0, dtype=float)
+    y = trajectory.state(0.0) if y0 is None else check_state("y0", y0, 2 * model_of(params).d, batch=False)
     # Pieces of chunk seconds (the last one shorter), each sampled every dt or a little less.
     edges = [0.0]
     while edges[-1] < t_max:  # at most t_max / chunk <= t_max / dt pieces
@@ -594,8 +593,7 @@ def random_force(seed, rms, f_max=2.0, n_modes=8):
     """
     rms = check_number("rms", rms, low=0)
     f_max = check_number("f_max", f_max, low=0, strict=True)
-    if not isinstance(n_modes, int) or isinstance(n_modes, bool) or n_modes < 1:
-        raise ValueError(f"n_modes must be an integer >= 1, got {n_modes!r}")
+    n_modes = check_integer("n_modes", n_modes, low=1)
     rng = np.random.default_rng(seed)
     w = (2 * np.pi * rng.uniform(f_max / 20, f_max, n_modes)).tolist()
     phase = rng.uniform(0, 2 * np.pi, n_modes).tolist()

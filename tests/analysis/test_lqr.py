@@ -437,7 +437,7 @@ def test_bad_grids_and_states(K):
         basins.basin(np.full((6, 1), np.nan), K)
     with pytest.raises(ValueError, match="names must be two different names"):
         basins.attraction_map(K, [0.0], [0.0], ("gamma1", "gamma1"))
-    with pytest.raises(ValueError, match="names must be two different names"):
+    with pytest.raises(ValueError, match=r"names must be names among \(.x., .gamma1."):
         basins.attraction_map(K, [0.0], [0.0], ("gamma1", "theta"))
     with pytest.raises(ValueError, match="rows must be a non-empty 1-D array"):
         basins.attraction_map(K, [], [0.0])
