@@ -12,7 +12,7 @@ control*. Its layers are its folders:
   equations and the code generator (imported on demand: ``import pendulum``
   does not import SymPy);
 * :mod:`pendulum.analysis`: one module per topic of the series (energy, statics,
-  tracking, LQR, swing-up);
+  tracking, LQR, basins of attraction, swing-up);
 * :mod:`pendulum.viz`: plots, animations, widgets, tables;
 * :mod:`pendulum.course`: the course tooling (exercises, student and
   instructor copies, the book), which nothing else imports.
@@ -21,8 +21,9 @@ Every function takes the number of bars from its ``params`` (a
 :class:`Parameters`), so the same calls work for the paper's two bars and for
 three; see :mod:`pendulum.model` for the argument convention.
 """
+from pendulum.iosystem import plant
 from pendulum.model import (Model, NotAnEquilibriumWarning, accelerations, energy, forcing, hanging, inverse_dynamics,
-                            linearize, mass_matrix, model_for, model_of, plant, positions, power, rhs, state_names,
+                            linearize, mass_matrix, model_for, model_of, positions, power, rhs, state_names,
                             upright)
 from pendulum.parameters import PAPER, Loads, Parameters, paper_bars
 from pendulum.simulation import IntegrationError, integrate, simulate

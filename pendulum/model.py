@@ -24,10 +24,10 @@ import numpy as np
 from pendulum.checks import (ArgumentTypeError, check_choice, check_flag, check_integer, check_names,
                              check_number, check_state, check_time)
 from pendulum.generated import MAX_BARS, check_bars, load
-from pendulum.parameters import LOAD_LIMIT, PAPER, Parameters, check_load, evaluate_loads
+from pendulum.parameters import PAPER, Parameters, check_load, evaluate_loads
 
 __all__ = ["Model", "model_for", "model_of", "MAX_BARS", "rhs", "forcing", "accelerations", "mass_matrix", "energy", "power",
-           "positions", "linearize", "inverse_dynamics", "upright", "hanging", "state_names", "plant",
+           "positions", "linearize", "inverse_dynamics", "upright", "hanging", "state_names",
            "NotAnEquilibriumWarning", "equilibrium_residual"]
 
 # A state is taken as an equilibrium when its offset estimate (equilibrium_residual) is
@@ -631,63 +631,6 @@ def inverse_dynamics(q, qd, qdd, params=PAPER):
         ``[Fk, M1, ..., Mn]``.
     """
     return model_of(params).inverse_dynamics(q, qd, qdd, params)
-
-
-def plant(params=PAPER, inputs=("Fk",), loads=None, *, name="cart"):
-    """The nonlinear plant as a python-control system, states and inputs named.
-
-    A student can then use ``control.linearize``, ``control.feedback`` or
-    ``control.input_output_response`` on it.
-
-    Parameters
-    ----------
-    params : Parameters, optional
-    inputs : sequence of str, optional
-        The loads that are the system's inputs, names among ``Fk, M1..Mn,
-        Me, Fex, Fey`` (default the cart force alone, as in the paper).
-    loads : Loads, optional
-        The other loads, held as given (numbers or callables ``(t, y)``);
-        an input named in ``inputs`` replaces its entry here.
-    name : str, optional
-        The system's name.
-
-    Returns
-    -------
-    control.NonlinearIOSystem
-        States ``x, gamma1, ..., gamma1dot, ...``; inputs as ``inputs``;
-        outputs the full state (the same names).
-    """
-    import control
-
-    model = model_of(params)
-    cols = check_names("inputs", inputs, model.input_names)
-    p = model._params(params)
-    base = list(model._loads(loads))
-    acc = model._math["accelerations"]
-    d = model.d
-    names = model.input_names
-
-    input_names = [names[c] for c in cols]
-    size = 2 * d
-
-    def update(t, x, u, _params):
-        # python-control hands any array here: checked, so a NaN input ends in an error naming
-        # it rather than in a solver whose step size turned NaN (which never returns).
-        s = np.asarray(x, dtype=float).ravel().tolist()
-        if len(s) != size or not all(map(math.isfinite, s)):
-            raise ValueError(f"the plant's state x must be {size} finite numbers ({', '.join(model.state_names)}), "
-                             f"got {s} at t = {t:.6g} s")
-        v = np.asarray(u, dtype=float).ravel().tolist()
-        if len(v) != len(cols) or not all(-LOAD_LIMIT <= vj <= LOAD_LIMIT for vj in v):
-            raise ValueError(f"the plant's input u must be {len(cols)} finite numbers within +-{LOAD_LIMIT:.0e} "
-                             f"({', '.join(input_names)}), got {v} at t = {t:.6g} s")
-        L = list(evaluate_loads(base, t, np.asarray(s), names))
-        for j, c in enumerate(cols):
-            L[c] = v[j]
-        return np.array(s[d:] + list(acc(*s, *L, *p)))
-
-    return control.nlsys(update, None, states=list(model.state_names), inputs=input_names,
-                         outputs=list(model.state_names), name=name)
 
 
 def _caller_level():

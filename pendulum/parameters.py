@@ -290,7 +290,9 @@ class Loads:
     A callable receives the time and the state; for a batch of states
     (shape ``(2(n+1), N)``) it may return a scalar or an array of shape ``(N,)``.
     What it returns is checked at each evaluation: anything but a finite
-    number (or such an array) raises ``ValueError`` naming the load and the time.
+    number within ``+-LOAD_LIMIT`` (or such an array), or an exception raised
+    by the callable, ends in a ``ValueError`` naming the load and the time.
+    A number given is held to the same range.
     """
 
     Fk: object

@@ -251,3 +251,15 @@ def test_paper_reading_is_for_two_bars_and_a_fine_grid_is_refused():
         eqm.equilibria(pd.paper_bars(3), reading="paper")
     with pytest.raises(ValueError, match="MAX_STARTS"):
         eqm.equilibria(pd.paper_bars(5), spacing=0.1)
+
+
+def test_three_damped_bars_come_to_rest_where_settled_says():
+    # The dynamic route: three damped bars under constant loads, released from upright, come to rest
+    # relative to the cart; the statics by hand (no equations of motion) must put them there.
+    p = pd.paper_bars(3).replace(k=(30.0, 20.0, 10.0), b=(10.0, 8.0, 6.0))
+    loads = pd.Loads(M=(-5.0, 5.0, 2.0), Me=3.0, Fex=4.0, Fey=-6.0)
+    end = pd.simulate(pd.upright(3, x=1.0), (0.0, 60.0), p, loads, rtol=1e-9, atol=1e-9).y[:, -1]
+    assert np.abs(end[5:]).max() < 1e-6  # at rest relative to the cart
+    e = eqm.settled(p, loads, start=[math.pi] * 3)
+    assert e.stable
+    np.testing.assert_allclose(e.gamma, end[1:4], atol=1e-6)

@@ -18,15 +18,14 @@ Each :class:`Erratum` says which equation, what is printed, what the code
 derives, and what follows. Notebooks show :data:`ERRATA` as a table and prove
 each row with a cell that would fail if the erratum were not real; tests refer
 to rows by ``key``. Where an erratum changes a simulation, the paper-as-printed
-variant is offered by an explicit function here (for example
-:func:`paper_eq21_loads`), never by a hidden switch in the model.
+variant is offered by an explicit function (for example
+:func:`pendulum.analysis.printed_loads.paper_eq21_loads`), never by a hidden switch in the model.
 
 Importing this module imports SymPy (``import pendulum`` alone does not).
 
 The package is split by concept: :mod:`.symbols`, :mod:`.tables`, :mod:`.printed`,
 :mod:`.derived`, :mod:`.compare`, :mod:`.errata`; everything is importable from
-here. The paper-as-printed eq. (21) as loads for the numerical model is
-:func:`pendulum.analysis.printed_loads.paper_eq21_loads`.
+here.
 """
 from pendulum.symbolic.paper.symbols import *  # noqa: F401,F403
 from pendulum.symbolic.paper.tables import *  # noqa: F401,F403

@@ -107,7 +107,7 @@ ERRATA = [
         derived="(l2/2) * (Fey sin g2 + Fex cos g2): the force acts at E, l2/2 from CM2",
         consequence="As printed, the generalized force of the tip load on gamma2 is 1.5 times the true "
                     "one (l2 + l2/2 instead of l2); it changes the all-parameters case (Figure 4b). "
-                    "pendulum.symbolic.paper.paper_eq21_loads gives the paper-as-printed variant.",
+                    "pendulum.analysis.printed_loads.paper_eq21_loads gives the paper-as-printed variant.",
         shown_in="02-gibbs-appell-equations (effect on Figure 4b: 04)",
         printed_tex=r"moment of the tip force about $CM_2$: $l_2 F_{ey}\sin(\pi - \gamma_2) + l_2 "
                     r"F_{ex}\sin(\pi/2 - \gamma_2)$",
@@ -115,7 +115,7 @@ ERRATA = [
                     r"$E$, $l_2/2$ from $CM_2$",
         consequence_tex=r"As printed, the generalized force of the tip load on $\gamma_2$ is 1.5 "
                         r"times the true one ($l_2 + l_2/2$ instead of $l_2$); it changes the "
-                        r"all-parameters case (Figure 4b). `pendulum.symbolic.paper.paper_eq21_loads` gives "
+                        r"all-parameters case (Figure 4b). `pendulum.analysis.printed_loads.paper_eq21_loads` gives "
                         r"the paper-as-printed variant.",
     ),
     Erratum(
