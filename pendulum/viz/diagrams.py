@@ -7,7 +7,7 @@ Two figures of notebooks 01-02, drawn over :func:`pendulum.viz.plotting.draw_mec
   :func:`mass_centre_velocities`;
 * :func:`free_body_figure`: the paper's Figures 2-3, one panel per body, with
   the applied loads of :func:`pendulum.symbolic.mechanism.cart_chain` (the ones eq. 1
-  uses, listed by :func:`free_body_loads`) and the reactions that drop out.
+  uses, listed by :func:`free_body_loads`) and the loads that do no work and drop out.
 
 :func:`free_body_loads` reads the symbolic mechanism, so it and
 :func:`free_body_figure` import SymPy; the velocity functions do not.
@@ -28,6 +28,9 @@ __all__ = ["mass_centre_velocities", "velocity_figure", "Load", "free_body_loads
 _SPEED_COLOURS = ("C2", "C9", "C4", "C5", "C8", "C7")   # not C1: draw_mechanism marks the angles in C1
 #: Colours of the velocities of A, CM1, CM2, ... (none shared with the partial velocities).
 _POINT_COLOURS = ("C0", "C3", "C6", "C9", "C7", "C5")
+#: Where the cart's velocity arrow starts, relative to A [m]: above and left of the cart drawn by
+#: draw_mechanism (0.4 m by 0.2 m, centred on A), clear of the label A written up and to the right.
+_CART_ARROW_BASE = (-0.2, 0.22)
 
 
 def mass_centre_velocities(y, params=PAPER, h=1e-6):
@@ -131,10 +134,13 @@ def velocity_figure(y, params=PAPER, *, time_scale=0.3, partial_scale=0.5):
     for j, (name, item) in enumerate(data.items()):
         r, v = item["r"], item["v"]
         label = rf"$v_{{{_point_tex(name)}}}$"
-        ax_v.quiver(*r, *v, angles="xy", scale_units="xy", scale=1 / time_scale, color=_POINT_COLOURS[j],
+        # The cart translates, so every point of it moves at v_A: its arrow starts above the cart,
+        # where the cart's box and the label A do not hide it.
+        base = r + _CART_ARROW_BASE if name == "A" else r
+        ax_v.quiver(*base, *v, angles="xy", scale_units="xy", scale=1 / time_scale, color=_POINT_COLOURS[j],
                     width=0.006, zorder=6, label=label)
-        handles_v.append(_proxy(_POINT_COLOURS[j], label))
-        tips.append(r + time_scale * v)
+        handles_v.append(_proxy(_POINT_COLOURS[j], label + (" (drawn above the cart)" if name == "A" else "")))
+        tips.append(base + time_scale * v)
         for k, vk in enumerate(item["partial"]):
             if np.hypot(*vk) < 1e-9:
                 continue
@@ -184,8 +190,9 @@ class Load:
         LaTeX of the load's magnitude along ``direction``.
     works : bool
         ``True`` for the applied loads of the mechanism (they enter eq. 1);
-        ``False`` for the reactions, drawn to complete the diagram, which do
-        no work along any partial velocity and drop out.
+        ``False`` for the loads drawn to complete the diagram that do no work
+        along any partial velocity and drop out: the reactions, and the cart's
+        weight (vertical, while the cart moves along the rail).
     offset : tuple
         Where the arrow starts relative to ``site`` [m] (the rail's forces act
         at the wheels, not at ``A``).
@@ -230,9 +237,9 @@ def free_body_loads(mech=None):
     uses), each force split into its ``x0`` and ``y0`` components, the
     spring-damper torques written as the paper's ``M_l1``, ``M_l2``. A torque
     is drawn at the joint of its motor (``M_e`` at the end effector). The
-    reactions are added with ``works=False``: the cart's weight and the rail's
-    normal force, and the pin force of each joint on the two bodies it joins
-    (equal and opposite).
+    loads that do no work are added with ``works=False``: the cart's weight,
+    the rail's normal force, and the pin force of each joint on the two bodies
+    it joins (equal and opposite).
 
     Parameters
     ----------
@@ -265,7 +272,7 @@ def free_body_loads(mech=None):
         site = joints[motors[0]] if motors else "E"
         sign, text = _signed(c, reading)
         loads.append(Load(frames[frame], site, "torque", (sign,), text))
-    # The reactions: no work in eq. 1 (the cart moves along the rail only; pin forces are internal).
+    # No work in eq. 1: the cart moves along the rail only (its weight, the rail's forces); pin forces are internal.
     loads.append(Load(0, "A", "force", (0.0, -1.0), r"m_{a} g", works=False))
     for side in (-0.2, 0.2):
         loads.append(Load(0, "A", "force", (0.0, 1.0), r"N_{\mathrm{rail}}/2", works=False,
@@ -294,7 +301,8 @@ def free_body_figure(q=(0.0, 2.4, 1.9), params=PAPER, mech=None, *, length=0.45)
     """The paper's Figures 2-3: each body isolated, with its loads.
 
     Applied loads (the mechanism's, which enter eq. 1) are solid and coloured,
-    force by force; reactions (which do no work and drop out) are dashed grey.
+    force by force; the loads that do no work and drop out (the cart's weight, the
+    reactions) are dashed grey.
     Arrows have a nominal length: a free-body diagram shows where and in
     which sense each load acts, not its size.
 
@@ -321,7 +329,7 @@ def free_body_figure(q=(0.0, 2.4, 1.9), params=PAPER, mech=None, *, length=0.45)
     q = np.asarray(q, dtype=float)
     pts = {k: np.asarray(v, dtype=float) for k, v in model.positions(q, params).items()}
     pts["E"] = pts["P2"]
-    fig, axes = plt.subplots(1, 3, figsize=(12, 4.6))
+    fig, axes = plt.subplots(1, 3, figsize=(11, 6.4))
     titles = ["cart (Figure 2, eq. 19)", "bar 1 (Figure 3a, eq. 20)", "bar 2 (Figure 3b, eq. 21)"]
     ends = [None, ("A", "P1"), ("P1", "P2")]
     for body, (ax, title) in enumerate(zip(axes, titles)):
@@ -337,7 +345,7 @@ def free_body_figure(q=(0.0, 2.4, 1.9), params=PAPER, mech=None, *, length=0.45)
             ax.plot(*cm, "s", color="w", mec="k", ms=6, zorder=4)
             shown = [a, b]
         handles, torques_at = [], {}
-        colours = iter(f"C{i}" for i in (0, 1, 2, 3, 4, 5, 6, 8, 9))   # C7 is grey, kept for the reactions
+        colours = iter(f"C{i}" for i in (0, 1, 2, 3, 4, 5, 6, 8, 9))   # C7 is grey, kept for the loads without work
         for ld in (item for item in loads if item.body == body):
             base = pts[ld.site] + np.asarray(ld.offset)
             colour = next(colours) if ld.works else "0.45"
@@ -367,7 +375,7 @@ def free_body_figure(q=(0.0, 2.4, 1.9), params=PAPER, mech=None, *, length=0.45)
         ax.set_title(title)
         ax.set_xlabel("$x_0$ [m]")
         ax.set_ylabel("$y_0$ [m]")
-        ax.legend(handles=handles, handler_map=_arrow_legend_handler(), loc="center left",
-                  bbox_to_anchor=(0.0, -0.42), fontsize="small", ncol=2, frameon=False)
+        ax.legend(handles=handles, handler_map=_arrow_legend_handler(), loc="upper center",
+                  bbox_to_anchor=(0.5, -0.2), fontsize="medium", ncol=1, frameon=False)
     fig.tight_layout()
     return fig

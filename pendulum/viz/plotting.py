@@ -228,9 +228,15 @@ def draw_mechanism(y, params=PAPER, *, ax=None, cart_width=0.4, cart_height=0.2,
 
 
 def use_course_style():
-    """Matplotlib settings shared by the notebooks: small, readable PNGs (keeps
-    committed notebooks small) and no figure titles cut off."""
+    """Matplotlib settings shared by the notebooks: figures readable on a laptop and a projector.
+
+    110 dpi, so a figure 9 in wide is about 1000 px, the width of a notebook column; 12 pt text
+    (about 18 px at that dpi) and lines thick enough to see from the back of a room. Titles are
+    never cut off: the figures lay themselves out with ``tight_layout``.
+    """
     import matplotlib as mpl
 
-    mpl.rcParams.update({"figure.dpi": 72, "savefig.dpi": 72, "figure.figsize": (8, 4),
-                         "axes.titlesize": "medium", "figure.autolayout": False})
+    mpl.rcParams.update({"figure.dpi": 110, "savefig.dpi": 110, "figure.figsize": (8, 4),
+                         "font.size": 12, "axes.titlesize": "medium", "axes.labelsize": "medium",
+                         "legend.fontsize": "small", "xtick.labelsize": "small", "ytick.labelsize": "small",
+                         "lines.linewidth": 1.8, "figure.autolayout": False})

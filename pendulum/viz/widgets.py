@@ -112,7 +112,7 @@ def _free_motion_data(b1, b2, gamma1, gamma2, t_end, params, samples, rtol):
     t = np.linspace(0.0, t_end, int(samples))
     sol = simulate(y0, (0.0, t_end), p, t_eval=t, rtol=rtol, atol=rtol)
     E = energy(sol.y, p)
-    title = (f"free motion, b1 = {p.b1:.2f}, b2 = {p.b2:.2f} N m s/rad: "
+    title = (f"unforced motion, b1 = {p.b1:.2f}, b2 = {p.b2:.2f} N m s/rad: "
              f"E = {_fixed(E[0])} J at t = 0, {_fixed(E[-1])} J at t = {t_end:g} s")
     return sol.t, sol.y, title
 

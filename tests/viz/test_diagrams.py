@@ -56,7 +56,12 @@ def test_velocity_figure_arrows_point_along_the_velocities_and_are_labelled():
     arrows = {q.get_label(): q for ax in (ax_v, ax_p) for q in ax.collections if isinstance(q, Quiver)}
     for point, tex in (("A", "A"), ("CM1", "CM{1}"), ("CM2", "CM{2}")):
         q = arrows[f"$v_{{{tex}}}$"]
-        np.testing.assert_allclose([q.X[0], q.Y[0]], data[point]["r"])
+        # The cart translates, so v_A may start anywhere on it: it starts above the cart's box
+        # (0.2 m tall, centred on the rail), where the box does not hide it; the others at their points.
+        base = data[point]["r"] + (diagrams._CART_ARROW_BASE if point == "A" else 0.0)
+        np.testing.assert_allclose([q.X[0], q.Y[0]], base)
+        if point == "A":
+            assert q.Y[0] > 0.1 + 0.05
         np.testing.assert_allclose([q.U[0], q.V[0]], data[point]["v"])
         assert q.scale == pytest.approx(1 / 0.3)
     # the partial velocities: the non-zero entries of Table 2, 1 + 2 + 3 arrows
@@ -65,7 +70,7 @@ def test_velocity_figure_arrows_point_along_the_velocities_and_are_labelled():
     np.testing.assert_allclose([arrows["$v_{CM{2}}^{2}$"].U[0], arrows["$v_{CM{2}}^{2}$"].V[0]],
                                _xy(P.TABLE2["v_CM2"][1]), atol=1e-8)
     # every arrow is named in its legend: the velocities by point, the partial velocities by speed
-    assert {f"$v_{{{t}}}$" for t in ("A", "CM{1}", "CM{2}")} <= _legend_texts(ax_v)
+    assert {f"$v_{{{t}}}$" for t in ("CM{1}", "CM{2}")} | {"$v_{A}$ (drawn above the cart)"} <= _legend_texts(ax_v)
     assert len([t for t in _legend_texts(ax_p) if t.startswith("$v^")]) == 3
     for ax in fig.axes:
         assert "[m]" in ax.get_xlabel() and "[m]" in ax.get_ylabel()
