@@ -79,8 +79,9 @@ def test_the_bank_has_one_module_per_notebook():
 
 def test_registered_values_against_independent_sources():
     p = pd.PAPER
-    # 00.1: hanging at rest under M1 alone, q'' = M^-1 Q with M by hand from Table 2 (as for 02.1 below)
-    # and Q = (0, -M1, 0) (bar 1 receives -M1, eq. 20; the couple on the cart does no work).
+    # 00.1: hanging at rest under M1 alone, q'' = M^-1 Q with M by hand from Table 2's partial velocities
+    # (rods about their ends, bar 2's mass at B) and Q = (0, -M1, 0) (bar 1 receives -M1, eq. 20; the
+    # couple on the cart does no work).
     M_hang = np.array([[p.ma + p.m1 + p.m2, (p.m1 / 2 + p.m2) * p.l1, p.m2 * p.l2 / 2],
                        [(p.m1 / 2 + p.m2) * p.l1, (p.m1 / 3 + p.m2) * p.l1 ** 2, p.m2 * p.l1 * p.l2 / 2],
                        [p.m2 * p.l2 / 2, p.m2 * p.l1 * p.l2 / 2, p.m2 * p.l2 ** 2 / 3]])
@@ -92,17 +93,21 @@ def test_registered_values_against_independent_sources():
     one_bar = pd.Parameters(p.g, p.ma, m=(p.m1,), l=(p.l1,))
     M1 = pd.mass_matrix(np.array([0.0, 0.3]), one_bar)
     assert ex.expected("00.2") == pytest.approx(M1[1, 1], rel=1e-12)
-    # 01.1: E = A + l1 (sin g1, -cos g1) + l2 (sin g2, -cos g2) (mechanism.py's conventions).
-    x, g1, g2 = nb01._Q01
-    E = [x + p.l1 * math.sin(g1) + p.l2 * math.sin(g2), -p.l1 * math.cos(g1) - p.l2 * math.cos(g2)]
-    assert ex.expected("01.1") == pytest.approx(E, abs=1e-12)
+    # 01.1: by hand, v_B = (xdot + l1 cos(g1) g1dot, l1 sin(g1) g1dot) (eq. 4); its x0 part vanishes for
+    # g1dot = -xdot / (l1 cos g1) = -0.5 / (1 * 1/2) = -1 rad/s.
+    assert ex.expected("01.1") == pytest.approx(-nb01._XD01 / (p.l1 * math.cos(nb01._G01)), rel=1e-8)
+    assert ex.expected("01.1") == pytest.approx(-1.0, rel=1e-8)
     # 01.2: both bars horizontal, turning at 1 rad/s: v_E = (0, l1 + l2) (eq. 4 carried to the tip).
     assert ex.expected("01.2") == pytest.approx(p.l1 + p.l2, rel=1e-8)
-    # 02.1: hanging, Table 2's partial velocities give M by hand.
-    M = [[p.ma + p.m1 + p.m2, (p.m1 / 2 + p.m2) * p.l1, p.m2 * p.l2 / 2],
-         [(p.m1 / 2 + p.m2) * p.l1, (p.m1 / 3 + p.m2) * p.l1 ** 2, p.m2 * p.l1 * p.l2 / 2],
-         [p.m2 * p.l2 / 2, p.m2 * p.l1 * p.l2 / 2, p.m2 * p.l2 ** 2 / 3]]
-    assert ex.expected("02.1") == pytest.approx(np.array(M), abs=1e-12)
+    # 02.2: bar 1 horizontal, bar 2 hanging, at rest. By hand, M there is [[ma+m1+m2, 0, m2 l2/2],
+    # [0, (m1/3+m2) l1^2, 0], [m2 l2/2, 0, m2 l2^2/3]] (cos g1 = cos(g1-g2) = 0) and f = (0, -(m1/2+m2) g l1, 0):
+    # the x and gamma2 rows give xdd = g2dd = 0, the gamma1 row a rod about A with bar 2's mass at B.
+    M = np.array([[p.ma + p.m1 + p.m2, 0.0, p.m2 * p.l2 / 2], [0.0, (p.m1 / 3 + p.m2) * p.l1 ** 2, 0.0],
+                  [p.m2 * p.l2 / 2, 0.0, p.m2 * p.l2 ** 2 / 3]])
+    xdd, g1dd, g2dd = np.linalg.solve(M, [0.0, -(p.m1 / 2 + p.m2) * p.g * p.l1, 0.0])
+    assert xdd == pytest.approx(0.0, abs=1e-12) and g2dd == pytest.approx(0.0, abs=1e-12)
+    assert ex.expected("02.2") == pytest.approx(g1dd, rel=1e-12)
+    assert ex.expected("02.2") == pytest.approx(-3 * 9.98 / (8 / 3), rel=1e-12)   # Table 1: m1 = m2 = 2, l1 = 1
     # 03.1: CM1 at the rail's height, CM2 l2/2 below it: E = V = -m2 g l2 / 2.
     assert ex.expected("03.1") == pytest.approx(-p.m2 * p.g * p.l2 / 2, rel=1e-12)
     # 04.1: Newton for the total mass holds at every instant for the mass centre, so the
@@ -128,14 +133,14 @@ def test_registered_values_against_independent_sources():
 
 
 def test_expression_exercise_accepts_the_hand_form(capsys):
-    # 02.2 by hand: m2 v_CM2^(gamma1) . v_CM2^(gamma2) + J2 w^1 . w^2 (= 0)
+    # 02.1 by hand: m2 v_CM2^(gamma1) . v_CM2^(gamma2) + J2 w^1 . w^2 (= 0)
     #             = m2 (l1 cos g1, l1 sin g1) . (l2/2 cos g2, l2/2 sin g2).
     m2, l1, l2, g1, g2 = sm.symbols("m_2 l_1 l_2 gamma_1 gamma_2", positive=True)
-    ok, out = _check(capsys, "02.2", m2 * l1 * l2 * sm.cos(g1 - g2) / 2)
+    ok, out = _check(capsys, "02.1", m2 * l1 * l2 * sm.cos(g1 - g2) / 2)
     assert ok, out
-    ok, out = _check(capsys, "02.2", "m_2*l_1*l_2*cos(gamma_1 - gamma_2)/2")
+    ok, out = _check(capsys, "02.1", "m_2*l_1*l_2*cos(gamma_1 - gamma_2)/2")
     assert ok, out
-    ok, out = _check(capsys, "02.2", m2 * l1 * sm.cos(g1 - g2) / 2)
+    ok, out = _check(capsys, "02.1", m2 * l1 * sm.cos(g1 - g2) / 2)
     assert not ok and "l_2" in out
 
 
@@ -205,6 +210,27 @@ def test_number_accepts_numpy_and_sympy_scalars(capsys):
     assert ok, out
 
 
+def _hanging_mass_matrix():
+    # Hanging, by hand from Table 2's partial velocities (rods about their ends, bar 2's mass at B).
+    p = pd.PAPER
+    return np.array([[p.ma + p.m1 + p.m2, (p.m1 / 2 + p.m2) * p.l1, p.m2 * p.l2 / 2],
+                     [(p.m1 / 2 + p.m2) * p.l1, (p.m1 / 3 + p.m2) * p.l1 ** 2, p.m2 * p.l1 * p.l2 / 2],
+                     [p.m2 * p.l2 / 2, p.m2 * p.l1 * p.l2 / 2, p.m2 * p.l2 ** 2 / 3]])
+
+
+@pytest.fixture
+def array_exercises():
+    # Array exercises of their own (the engine's array kind, whatever the notebooks ask): the
+    # hanging mass matrix, and the position of E at x = 0.5, gamma = (pi/3, pi/2).
+    ex.register("99.8", lambda: np.asarray(pd.mass_matrix(np.zeros(3), pd.PAPER), dtype=float), "array",
+                shape=(3, 3), rtol=1e-6, atol=1e-9)
+    ex.register("99.9", lambda: np.asarray(pd.positions(np.array([0.5, math.pi / 3, math.pi / 2]), pd.PAPER)["P2"]),
+                "array", shape=(2,), unit="m", rtol=1e-6, atol=1e-9)
+    yield
+    ex.REGISTRY.pop("99.8", None)
+    ex.REGISTRY.pop("99.9", None)
+
+
 @pytest.mark.parametrize("answer, words", [
     ([1.0, 2.0, 3.0], "expected shape (2,), got shape (3,)"),
     ([[1.0, 2.0]], "arranged differently"),
@@ -212,18 +238,19 @@ def test_number_accepts_numpy_and_sympy_scalars(capsys):
     ([1.0, "a"], "not numbers"),
     ([[1.0, 2.0], [3.0]], "different lengths"),
 ])
-def test_array_rejects_wrong_shape_and_type(answer, words, capsys):
-    ok, out = _check(capsys, "01.1", answer)
-    assert ok is False and out.startswith("[01.1] not yet") and words in out
+def test_array_rejects_wrong_shape_and_type(answer, words, capsys, array_exercises):
+    ok, out = _check(capsys, "99.9", answer)
+    assert ok is False and out.startswith("[99.9] not yet") and words in out
 
 
-def test_array_reports_the_worst_entry(capsys):
-    right = ex.expected("02.1")
+def test_array_reports_the_worst_entry(capsys, array_exercises):
+    right = _hanging_mass_matrix()
+    assert ex.expected("99.8") == pytest.approx(right, abs=1e-12)   # the package's M is the hand one
     wrong = right.copy()
     wrong[1, 2] += 0.5
-    ok, out = _check(capsys, "02.1", wrong)
+    ok, out = _check(capsys, "99.8", wrong)
     assert not ok and "1 of 9 entries" in out and "(1, 2)" in out and "off by 0.5" in out
-    ok, out = _check(capsys, "02.1", right.tolist())
+    ok, out = _check(capsys, "99.8", right.tolist())
     assert ok, out
 
 
@@ -246,7 +273,7 @@ def test_unordered_array_accepts_any_order(capsys):
 @pytest.mark.parametrize("id_, answer, words", [
     ("06.1", 2.5, "whole number"), ("06.1", "2", "text"), ("06.1", True, "boolean"),
     ("06.1", 3, "too many"), ("06.2", 1, "True or False"), ("06.2", "True", "True or False"),
-    ("02.2", 3, "should also contain"), ("02.2", "m_2*(", "could not read"), ("02.2", [1], "SymPy expression"),
+    ("02.1", 3, "should also contain"), ("02.1", "m_2*(", "could not read"), ("02.1", [1], "SymPy expression"),
 ])
 def test_other_kinds_reject_with_a_reason(id_, answer, words, capsys):
     ok, out = _check(capsys, id_, answer)

@@ -13,29 +13,48 @@ from pendulum.course.exercises import exercise
 
 # 01 -- kinematics (paper: eqs. 2-13, Table 2)
 
-_Q01 = (0.5, math.pi / 3, math.pi / 2)
+_XD01, _G01 = 0.5, math.pi / 3   # the cart's speed [m/s] and bar 1's angle [rad] of exercise 01.1
 
 
-@exercise("01.1", "array", shape=(2,), unit="m", rtol=1e-6, atol=1e-9,
-          hint="walk A -> B -> E: each bar adds l (sin gamma, -cos gamma); gamma = 0 hangs down.",
-          mistakes=((lambda: np.array([_Q01[0] + _paper().l1 * np.cos(_Q01[1]) + _paper().l2 * np.cos(_Q01[2]),
-                                       _paper().l1 * np.sin(_Q01[1]) + _paper().l2 * np.sin(_Q01[2])]),
-                     "sine and cosine are swapped: the angles are measured from the downward vertical"),),
-          explanation=("Walk from the cart A to B and on to E: each bar adds l (sin gamma, -cos "
-                       "gamma), with gamma measured from the downward vertical."),
+def _rate_for_vertical_b(xdot, gamma1, l1):
+    # v_B . i = xdot + l1 cos(gamma1) gamma1dot = 0 (the hand route a mistake table can vary).
+    return -xdot / (l1 * math.cos(gamma1))
+
+
+@exercise("01.1", "number", unit="rad/s", rtol=1e-6, atol=1e-9,
+          hint="B moves with the cart and, as bar 1 turns, on a circle about A: v_B = v_A + gamma1dot k x r_AB. "
+               "Write its x0 component and set it to zero.",
+          mistakes=((lambda: -_rate_for_vertical_b(_XD01, _G01, _paper().l1),
+                     "the sign: with bar 1 below the rail, a counter-clockwise turn (gamma1dot > 0) carries B "
+                     "towards +x, the way the cart already goes"),
+                    (lambda: -_XD01 / (_paper().l1 * math.sin(_G01)),
+                     "sine for cosine: B's velocity from the turn is l1 gamma1dot (cos gamma1, sin gamma1), "
+                     "perpendicular to the bar"),
+                    (lambda: -_XD01 / _paper().l1,
+                     "only the x0 part of B's circular motion, l1 cos(gamma1) gamma1dot, can cancel the cart's speed")),
+          explanation=("B moves with the cart, xdot along x0, and from bar 1's turn at l1 gamma1dot along "
+                       "(cos gamma1, sin gamma1), perpendicular to the bar. The x0 parts cancel when gamma1dot = "
+                       "-xdot / (l1 cos gamma1) = -1 rad/s: bar 1 turns clockwise and B moves straight down."),
           solution="""
-# The mechanism's position vector of E, evaluated at the given coordinates.
-r_E = point["E"].pos_from(O)
-at_01_1 = {x: 0.5, g1: sm.pi / 3, g2: sm.pi / 2, l1: 1, l2: 1}  # Table 1: l1 = l2 = 1 m
-answer_01_1 = [float(r_E.dot(N.x).subs(at_01_1)), float(r_E.dot(N.y).subs(at_01_1))]
+# B's velocity is the time derivative of its position (the next section does it for every point).
+v_B_x_01 = r["B"].dt(N).dot(N.x)                  # xdot + l1 cos(gamma1) gamma1dot
+rate_01 = sm.Symbol("rate")
+v_B_x_01 = v_B_x_01.subs({x.diff(t): 0.5, g1.diff(t): rate_01}).subs({g1: sm.pi / 3, l1: pd.PAPER.l1})
+answer_01_1 = float(sm.solve(v_B_x_01, rate_01)[0])
 """)
-def _end_effector_position():
-    """Position (x0, y0) of the end effector E at x = 0.5 m, gamma1 = pi/3, gamma2 = pi/2 (Table 1 lengths)."""
+def _rate_for_joint_b_straight_down():
+    """The rate gamma1dot that stops B moving along x0 while the cart runs at xdot = 0.5 m/s, gamma1 = pi/3."""
     import pendulum as pd
 
-    # The package's positions; tests/course/test_exercises.py holds them against the hand formula
-    # E = A + l1 (sin g1, -cos g1) + l2 (sin g2, -cos g2).
-    return np.asarray(pd.positions(np.array(_Q01), pd.PAPER)["P2"], dtype=float)
+    # B's velocity is linear in the speeds: v_B . i = xdot dxB/dx + gamma1dot dxB/dgamma1, the
+    # derivatives by central differences of the package's positions (error ~ h^2 ~ 1e-12);
+    # tests/course/test_exercises.py holds it against the hand value -xdot / (l1 cos gamma1).
+    h = 1e-6
+    def x_B(x, g1):
+        return float(pd.positions(np.array([x, g1, 0.0]), pd.PAPER)["P1"][0])
+    along_x = (x_B(h, _G01) - x_B(-h, _G01)) / (2 * h)
+    along_g1 = (x_B(0.0, _G01 + h) - x_B(0.0, _G01 - h)) / (2 * h)
+    return float(-_XD01 * along_x / along_g1)
 
 
 _Y01 = (0.0, math.pi / 2, math.pi / 2, 0.0, 1.0, 1.0)

@@ -13,39 +13,64 @@ from pendulum.course.exercises import exercise
 
 # 02 -- Gibbs-Appell equations (paper: eqs. 1, 14-21)
 
-@exercise("02.1", "array", shape=(3, 3), rtol=1e-6, atol=1e-9,
-          hint="M_kj = sum over bodies of m v^k . v^j + J w^k . w^j with the partial velocities of Table 2.",
-          explanation=("Hanging, every partial velocity is horizontal; M_kj sums m v^k . v^j + J w^k "
-                       ". w^j over the bodies (Table 2)."),
-          solution="""
-# Eq. (1)'s mass matrix with Table 1's values, hanging.
-table1 = dict(zip(mech.params, pd.PAPER.as_tuple()))
-answer_02_1 = np.array(M_eq1.subs(table1).subs({x: 0, g1: 0, g2: 0}), dtype=float)
-""")
-def _mass_matrix_hanging():
-    """The mass matrix M(q) of the paper's system hanging at rest (x = gamma1 = gamma2 = 0), entries in kg, kg m, kg m^2."""
-    import pendulum as pd
-
-    # The generated model; tests/course/test_exercises.py holds it against M by hand from Table 2's
-    # partial velocities (rods about their ends, bar 2's mass at B).
-    return np.asarray(pd.mass_matrix(np.zeros(3), pd.PAPER), dtype=float)
+_Y02 = (0.0, math.pi / 2, 0.0, 0.0, 0.0, 0.0)   # bar 1 horizontal, bar 2 hanging, at rest (exercise 02.2)
 
 
-@exercise("02.2", "expression",
-          hint="only bar 2 moves with both gamma1dot (through B) and gamma2dot: m2 v_CM2^2 . v_CM2^3.",
+@exercise("02.1", "expression",
+          hint="M_{gamma1 gamma2} sums m v^(gamma1) . v^(gamma2) + J w^(gamma1) . w^(gamma2) over the bodies: "
+               "which body moves with both gamma1dot (through B) and gamma2dot?",
           mistakes=((lambda: _coupling_entry() * 2, "twice too large: CM2 is at l2/2 from B"),),
           explanation=("Only bar 2 moves with both gamma1 (through B) and gamma2; its angular "
                        "velocity has no gamma1 part, so the entry is m2 v_CM2^2 . v_CM2^3."),
           solution="""
 # Only bar 2 moves with both speeds: m2 v_CM2^2 . v_CM2^3 (its w^2 . w^3 is zero), from Table 2.
-v_02_2, w_02_2 = partial_velocities(mech)
-answer_02_2 = paper.tidy(m2 * v_02_2[2][1].dot(v_02_2[2][2]))
+v_02_1, w_02_1 = partial_velocities(mech)
+answer_02_1 = paper.tidy(m2 * v_02_1[2][1].dot(v_02_1[2][2]))
 """)
 def _coupling_entry():
-    """The entry M[1, 2] of the mass matrix (coupling gamma1 and gamma2), in the symbols m_2, l_1, l_2, gamma_1, gamma_2."""
+    """The entry M_{gamma1 gamma2} of the mass matrix, in the symbols m_2, l_1, l_2, gamma_1, gamma_2."""
     from pendulum.symbolic.gibbs_appell import equations_of_motion
 
     # Eq. (1)'s mass matrix; tests/course/test_exercises.py holds it against the hand form
     # m2 (l1 cos g1, l1 sin g1) . (l2/2 cos g2, l2/2 sin g2) = m2 l1 l2 cos(g1 - g2) / 2.
     M, _ = equations_of_motion(2)
     return M[1, 2]
+
+
+def _bar_one_falling(params):
+    # Bar 1 about A with bar 2's whole mass at B, pulled by both weights (the hand route).
+    return -(params.m1 / 2 + params.m2) * params.g * params.l1 / ((params.m1 / 3 + params.m2) * params.l1 ** 2)
+
+
+@exercise("02.2", "number", unit="rad/s^2", rtol=1e-6,
+          hint="at gamma1 = pi/2, gamma2 = 0 some entries of M vanish (cos gamma1 = 0, cos(gamma1 - gamma2) = 0); "
+               "at rest f is gravity alone. Which rows decouple, and what do they say about xddot and gamma2ddot?",
+          mistakes=((lambda: -1.5 * _paper().g / _paper().l1,
+                     "that is bar 1 alone about its end: bar 2 hangs at B, adds its weight and must be accelerated too"),
+                    (lambda: -_bar_one_falling(_paper()),
+                     "the sign: bar 1 points along +x0 and falls clockwise, so gamma1 decreases"),
+                    (lambda: -(_paper().m1 / 2 + _paper().m2) * _paper().g * _paper().l1
+                     / ((_paper().m1 / 3 + _paper().m2) * _paper().l1 ** 2 + _paper().m2 * _paper().l2 ** 2 / 3),
+                     "bar 2 does not turn at first (its row gives gamma2ddot = 0): its own rotary inertia does not count")),
+          explanation=("At gamma1 = pi/2, gamma2 = 0 the entries M_{x gamma1} = (m1/2 + m2) l1 cos gamma1 and "
+                       "M_{gamma1 gamma2} = m2 l1 l2 cos(gamma1 - gamma2) / 2 vanish, and at rest nothing pushes "
+                       "along x or turns bar 2, so the x and gamma2 rows give xddot = gamma2ddot = 0: the cart "
+                       "stays, bar 2 starts by translating. The gamma1 row is (m1 l1^2/3 + m2 l1^2) gamma1ddot = "
+                       "-(m1/2 + m2) g l1: bar 1 falls like a rod with bar 2's mass at its tip, about -11.23 rad/s^2."),
+          solution="""
+# M and f above at the pose, at rest, no loads; solve M qdd = f.
+at_02_2 = dict(zip(mech.params, pd.PAPER.as_tuple())) | {s: 0 for s in mech.inputs}
+rest_02_2 = {u: 0 for u in mech.qd}
+pose_02_2 = {x: 0, g1: sm.pi / 2, g2: 0}
+qdd_02_2 = M.subs(pose_02_2).subs(at_02_2).LUsolve(f.subs(rest_02_2).subs(pose_02_2).subs(at_02_2))
+answer_02_2 = float(qdd_02_2[1])
+# Check by running: the package's accelerations at that state.
+assert np.isclose(answer_02_2, pd.rhs(0.0, np.array([0.0, np.pi / 2, 0.0, 0.0, 0.0, 0.0]), pd.PAPER)[4])
+""")
+def _bar_one_released_horizontal():
+    """gamma1ddot [rad/s^2] at the instant bar 1 is let go horizontal (gamma1 = pi/2), bar 2 hanging, at rest."""
+    import pendulum as pd
+
+    # The package's equations of motion; tests/course/test_exercises.py holds it against the hand value
+    # -(m1/2 + m2) g l1 / ((m1/3 + m2) l1^2) and xddot = gamma2ddot = 0.
+    return float(pd.rhs(0.0, np.array(_Y02), pd.PAPER)[4])
