@@ -232,11 +232,12 @@ def use_course_style():
 
     110 dpi, so a figure 9 in wide is about 1000 px, the width of a notebook column; 12 pt text
     (about 18 px at that dpi) and lines thick enough to see from the back of a room. Titles are
-    never cut off: the figures lay themselves out with ``tight_layout``.
+    never cut off: the figures lay themselves out with ``tight_layout``. Saved images take their
+    figure's own dpi, so an animation made at a low dpi (small, for the notebook's size) stays so.
     """
     import matplotlib as mpl
 
-    mpl.rcParams.update({"figure.dpi": 110, "savefig.dpi": 110, "figure.figsize": (8, 4),
+    mpl.rcParams.update({"figure.dpi": 110, "savefig.dpi": "figure", "figure.figsize": (8, 4),
                          "font.size": 12, "axes.titlesize": "medium", "axes.labelsize": "medium",
                          "legend.fontsize": "small", "xtick.labelsize": "small", "ytick.labelsize": "small",
                          "lines.linewidth": 1.8, "figure.autolayout": False})
