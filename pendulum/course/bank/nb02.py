@@ -17,8 +17,8 @@ _Y02 = (0.0, math.pi / 2, 0.0, 0.0, 0.0, 0.0)   # bar 1 horizontal, bar 2 hangin
 
 
 @exercise("02.1", "expression",
-          hint="M_{gamma1 gamma2} sums m v^(gamma1) . v^(gamma2) + J w^(gamma1) . w^(gamma2) over the bodies: "
-               "which body moves with both gamma1dot (through B) and gamma2dot?",
+          hint="M_{gamma1 gamma2} sums m v^(gamma1) . v^(gamma2) + J w^(gamma1) . w^(gamma2) over the bodies; "
+               "only one body moves with both gamma1dot (through B) and gamma2dot",
           mistakes=((lambda: _coupling_entry() * 2, "twice too large: CM2 is at l2/2 from B"),),
           explanation=("Only bar 2 moves with both gamma1 (through B) and gamma2; its angular "
                        "velocity has no gamma1 part, so the entry is m2 v_CM2^2 . v_CM2^3."),
@@ -44,7 +44,7 @@ def _bar_one_falling(params):
 
 @exercise("02.2", "number", unit="rad/s^2", rtol=1e-6,
           hint="at gamma1 = pi/2, gamma2 = 0 some entries of M vanish (cos gamma1 = 0, cos(gamma1 - gamma2) = 0); "
-               "at rest f is gravity alone. Which rows decouple, and what do they say about xddot and gamma2ddot?",
+               "at rest f is gravity alone. Read off which rows decouple and what they say about xddot and gamma2ddot",
           mistakes=((lambda: -1.5 * _paper().g / _paper().l1,
                      "that is bar 1 alone about its end: bar 2 hangs at B, adds its weight and must be accelerated too"),
                     (lambda: -_bar_one_falling(_paper()),
