@@ -1,0 +1,508 @@
+"""The Gibbs-Appell method for any mechanism: :class:`GibbsAppellMethod`, in the language of SymPy's ``KanesMethod``.
+
+The speeds ``u`` may be any quasi-velocities, related to the coordinates by
+kinematic differential equations; non-holonomic constraints are velocity
+constraints solved for the dependent speeds, so no multipliers appear. For each
+independent speed ``u_r`` the method writes::
+
+    dS/d(udot_r) = Q_r,
+
+where ``S = sum over bodies of 1/2 m a.a + 1/2 alpha.I.alpha + alpha.(omega x I.omega)``
+is the Gibbs function, ``Q_r`` the generalized active force, and the dependent
+accelerations follow the independent ones through the differentiated
+constraints, ``d(udot_dep)/d(udot_ind) = A_rs`` (SymPy's ``Ars``), so that::
+
+    dS/d(udot_r) = dS/d(udot_r)|_all + sum_s A_sr dS/d(udot_s)|_all.
+
+Two routes give the same equations:
+
+``"gibbs"``
+    build ``S`` and differentiate it (the textbook route; ``S`` grows with the
+    square of the bodies' acceleration terms, so keep it for small systems);
+``"partial"``
+    the chain rule through the partial velocities, ``dS/d(udot_r) = sum m a.v_r +
+    (I.alpha + omega x I.omega).w_r``, never forming ``S`` (it scales).
+"""
+from __future__ import annotations
+
+import random
+
+import sympy as sm
+import sympy.physics.mechanics as me
+
+__all__ = ["GibbsAppellMethod", "ROUTES"]
+
+#: The ways :meth:`GibbsAppellMethod.form_equations` can derive ``dS/d(udot)``.
+ROUTES = ("partial", "gibbs")
+
+_t = me.dynamicsymbols._t
+
+
+def _derivatives(expr, frame):
+    """The derivatives of dynamic symbols in ``expr`` (a scalar, Matrix or Vector)."""
+    if isinstance(expr, me.Vector):
+        found = me.find_dynamicsymbols(expr, reference_frame=frame) if expr != 0 else set()
+    else:
+        found = me.find_dynamicsymbols(expr)
+    return {d for d in found if isinstance(d, sm.Derivative)}
+
+
+def _sub_vector(vec, mapping):
+    return me.msubs(vec, mapping) if vec != 0 else me.Vector(0)
+
+
+def _numerically_singular(matrix):
+    """Whether ``matrix`` is singular at a generic point (random values for every symbol).
+
+    A symbolic determinant of a few trigonometric entries can take longer to
+    simplify than the whole derivation; a rank at random arguments cannot be
+    fooled except on a set of measure zero, and is drawn again once to be sure.
+    """
+    import numpy as np
+
+    free = sorted(me.find_dynamicsymbols(matrix), key=str)
+    free += sorted(matrix.free_symbols - {_t}, key=str)
+    for attempt in range(2):
+        rng = random.Random(20 + attempt)
+        values = {s: rng.uniform(0.3, 1.3) for s in free}
+        number = me.msubs(matrix, values).subs(_t, rng.uniform(0.3, 1.3))
+        try:
+            a = np.array(number.evalf(), dtype=float)
+        except TypeError:
+            return True
+        if np.linalg.matrix_rank(a) == min(a.shape):
+            return False
+    return True
+
+
+class GibbsAppellMethod:
+    """Equations of motion by the Gibbs-Appell method, for bodies and loads as ``KanesMethod`` takes them.
+
+    Parameters
+    ----------
+    frame : sympy.physics.vector.ReferenceFrame
+        The inertial frame.
+    q_ind : sequence of dynamic symbols
+        Generalized coordinates.
+    u_ind : sequence of dynamic symbols
+        Independent generalized speeds (any quasi-velocities).
+    kd_eqs : sequence of expressions
+        Kinematic differential equations, one per coordinate, each ``= 0`` and
+        linear in ``q'`` and ``u``.
+    u_dependent : sequence of dynamic symbols, optional
+        Dependent speeds, one per velocity constraint.
+    velocity_constraints : sequence of expressions, optional
+        Non-holonomic (or differentiated holonomic) constraints, each ``= 0`` and
+        linear in the speeds, solvable for ``u_dependent``.
+    bodies : sequence of RigidBody or Particle
+    loads : sequence of (Point, Vector) or (ReferenceFrame, Vector)
+        Forces on points and torques on frames.
+
+    Raises
+    ------
+    TypeError
+        A body that is neither a ``RigidBody`` nor a ``Particle``, a load that is
+        not a ``(Point or ReferenceFrame, Vector)`` pair.
+    ValueError
+        Mismatched lengths (``kd_eqs`` and ``q_ind``, ``velocity_constraints`` and
+        ``u_dependent``), a speed without a kinematic equation, kinematic equations
+        that cannot be solved for ``q'``, constraints that cannot be solved for the
+        dependent speeds, a body listed twice, a load on a point or frame that is
+        not part of the system (no velocity in ``frame``), velocities that depend
+        on a rate that is neither a speed nor a coordinate's.
+
+    Examples
+    --------
+    A particle on a rail pushed by ``F``:
+
+    >>> import sympy as sm, sympy.physics.mechanics as me
+    >>> x, u = me.dynamicsymbols("x u")
+    >>> m, F = sm.symbols("m F")
+    >>> N = me.ReferenceFrame("N"); O = me.Point("O"); O.set_vel(N, 0)
+    >>> P = O.locatenew("P", x * N.x); P.set_vel(N, u * N.x)
+    >>> ga = GibbsAppellMethod(N, [x], [u], [x.diff() - u], bodies=[me.Particle("p", P, m)],
+    ...                        loads=[(P, F * N.x)])
+    >>> ga.form_equations()
+    Matrix([[m*Derivative(u(t), t) - F]])
+    >>> ga.rhs()
+    Matrix([
+    [u(t)],
+    [ F/m]])
+    """
+
+    def __init__(self, frame, q_ind, u_ind, kd_eqs, *, u_dependent=(), velocity_constraints=(), bodies, loads):
+        if not isinstance(frame, me.ReferenceFrame):
+            raise TypeError(f"frame must be a sympy.physics.mechanics ReferenceFrame, got {type(frame).__name__}")
+        self._frame = frame
+        self._q = self._symbols("q_ind", q_ind)
+        self._u_ind = self._symbols("u_ind", u_ind)
+        self._u_dep = self._symbols("u_dependent", u_dependent, allow_empty=True)
+        if not self._q:
+            raise ValueError("q_ind must name at least one generalized coordinate")
+        if not self._u_ind:
+            raise ValueError("u_ind must name at least one independent speed")
+        everything = self._q + self._u_ind + self._u_dep
+        twice = sorted({str(s) for s in everything if everything.count(s) > 1})
+        if twice:
+            raise ValueError(f"q_ind, u_ind and u_dependent must not repeat a symbol: {', '.join(twice)} "
+                             "appear more than once")
+        self._bodies = self._check_bodies(bodies)
+        self._kinematics(list(kd_eqs))
+        self._constraints(list(velocity_constraints))
+        self._velocities = [self._body_velocities(b) for b in self._bodies]
+        self._loads = self._check_loads(loads)
+        self._formed = None
+
+    # -- the inputs --------------------------------------------------------
+    @staticmethod
+    def _symbols(name, seq, allow_empty=False):
+        try:
+            out = list(seq)
+        except TypeError:
+            raise TypeError(f"{name} must be a sequence of dynamic symbols, got {type(seq).__name__}") from None
+        for s in out:
+            if not (isinstance(s, sm.Function) and s.args == (_t,)):
+                raise TypeError(f"{name} must hold dynamic symbols (functions of t made by "
+                                f"sympy.physics.mechanics.dynamicsymbols), got {s!r}")
+        return out
+
+    @staticmethod
+    def _check_bodies(bodies):
+        out = list(bodies)
+        if not out:
+            raise ValueError("bodies must hold at least one RigidBody or Particle")
+        for i, b in enumerate(out):
+            if not isinstance(b, (me.RigidBody, me.Particle)):
+                raise TypeError(f"bodies[{i}] must be a sympy.physics.mechanics RigidBody or Particle, "
+                                f"got {type(b).__name__}")
+            for j in range(i):
+                if out[j] is b:
+                    raise ValueError(f"bodies lists body {b.name!r} twice (positions {j} and {i})")
+        return out
+
+    def _kinematics(self, kd_eqs):
+        q, u = self._q, self._u_ind + self._u_dep
+        if len(kd_eqs) != len(q):
+            raise ValueError(f"kd_eqs must hold one kinematic differential equation per coordinate: "
+                             f"got {len(kd_eqs)} for {len(q)} coordinates in q_ind")
+        qdot = [qi.diff(_t) for qi in q]
+        kd = sm.Matrix(kd_eqs)
+        k_kqdot, k_ku = kd.jacobian(qdot), kd.jacobian(u)
+        f_k = kd.xreplace({**dict.fromkeys(qdot, 0), **dict.fromkeys(u, 0)})
+        nonlinear = [s for s in qdot + u if s in me.find_dynamicsymbols(k_kqdot.row_join(k_ku).row_join(f_k))]
+        if nonlinear:
+            raise ValueError(f"kd_eqs must be linear in the speeds and in q', but are nonlinear in {nonlinear}")
+        for j, uj in enumerate(u):
+            if k_ku[:, j].is_zero_matrix:
+                raise ValueError(f"speed {uj} has no kinematic equation: it appears in none of kd_eqs "
+                                 "(every speed must relate to the coordinates' rates)")
+        for i, qi in enumerate(q):
+            if k_kqdot[:, i].is_zero_matrix:
+                raise ValueError(f"coordinate {qi} has no kinematic equation: its rate {qdot[i]} appears "
+                                 "in none of kd_eqs")
+        if _numerically_singular(k_kqdot):
+            raise ValueError("kd_eqs cannot be solved for the coordinates' rates q' (their Jacobian "
+                             "with respect to q' is singular)")
+        solved = k_kqdot.LUsolve(-(k_ku * sm.Matrix(u) + f_k))
+        self._qdot_map = dict(zip(qdot, solved))
+        # q'' in u' and u, for accelerations built by differentiating velocities in q'.
+        self._qddot_map = {qd.diff(_t): me.msubs(v.diff(_t), self._qdot_map) for qd, v in self._qdot_map.items()}
+        self._qddot_map.update(self._qdot_map)
+
+    def _constraints(self, constraints):
+        m, p = len(self._u_dep), len(self._u_ind)
+        if len(constraints) != m:
+            raise ValueError(f"velocity_constraints must hold one constraint per dependent speed: "
+                             f"got {len(constraints)} for {m} speeds in u_dependent")
+        u = self._u_ind + self._u_dep
+        if not m:
+            self._k_nh, self._f_nh = sm.zeros(0, len(u)), sm.zeros(0, 1)
+            self._Ars = sm.zeros(0, p)
+            self._f_dnh = sm.zeros(0, 1)
+            self._dependent = sm.zeros(0, 1)
+            return
+        vel = me.msubs(sm.Matrix(constraints), self._qdot_map)
+        k_nh = vel.jacobian(u)
+        f_nh = vel.xreplace(dict.fromkeys(u, 0))
+        nonlinear = [s for s in u if s in me.find_dynamicsymbols(k_nh)]
+        if nonlinear:
+            raise ValueError(f"velocity_constraints must be linear in the speeds, but are nonlinear in {nonlinear}")
+        B_ind, B_dep = k_nh[:, :p], k_nh[:, p:]
+        if _numerically_singular(B_dep):
+            raise ValueError(f"velocity_constraints cannot be solved for the dependent speeds "
+                             f"{self._u_dep}: their Jacobian with respect to u_dependent is singular")
+        self._k_nh, self._f_nh = k_nh, f_nh
+        self._Ars = -B_dep.LUsolve(B_ind)
+        self._dependent = self._Ars * sm.Matrix(self._u_ind) - B_dep.LUsolve(f_nh)
+        f_dnh = k_nh.diff(_t) * sm.Matrix(u) + f_nh.diff(_t)
+        self._f_dnh = me.msubs(f_dnh, self._qdot_map)
+
+    def _in_speeds(self, vec, what):
+        """``vec`` with q' replaced by the speeds; raise if another rate remains."""
+        out = _sub_vector(vec, self._qdot_map)
+        stray = _derivatives(out, self._frame) - set(self._u_ind + self._u_dep)
+        if stray:
+            raise ValueError(f"{what} depends on {sorted(map(str, stray))}, neither a speed nor the rate of a "
+                             "coordinate in q_ind: add the coordinate and its kinematic equation")
+        return out
+
+    def _body_velocities(self, body):
+        N = self._frame
+        if isinstance(body, me.RigidBody):
+            try:
+                v = body.masscenter.vel(N)
+                w = body.frame.ang_vel_in(N)
+            except ValueError as exc:
+                raise ValueError(f"body {body.name!r} is not part of the system: {exc}") from None
+            return (self._in_speeds(v, f"the velocity of body {body.name!r}"),
+                    self._in_speeds(w, f"the angular velocity of body {body.name!r}"))
+        try:
+            v = body.point.vel(N)
+        except ValueError as exc:
+            raise ValueError(f"body {body.name!r} is not part of the system: {exc}") from None
+        return (self._in_speeds(v, f"the velocity of particle {body.name!r}"), None)
+
+    def _check_loads(self, loads):
+        N = self._frame
+        out = []
+        for i, load in enumerate(loads):
+            if not (isinstance(load, tuple) and len(load) == 2 and isinstance(load[1], me.Vector)
+                    and isinstance(load[0], (me.Point, me.ReferenceFrame))):
+                raise TypeError(f"loads[{i}] must be a (Point, Vector) or (ReferenceFrame, Vector) pair, "
+                                f"got {load!r}")
+            where, vec = load
+            try:
+                vel = where.vel(N) if isinstance(where, me.Point) else where.ang_vel_in(N)
+            except ValueError:
+                kind = "point" if isinstance(where, me.Point) else "frame"
+                raise ValueError(f"loads[{i}] acts on {kind} {where.name}, which is not part of the system: "
+                                 f"its {'velocity' if kind == 'point' else 'angular velocity'} in {N.name} "
+                                 "is not defined") from None
+            vel = self._in_speeds(vel, f"loads[{i}]'s {where.name}")
+            out.append((where, vec, vel))
+        return out
+
+    # -- the method ---------------------------------------------------------
+    def _partials(self, vec):
+        """Partial velocities with respect to every speed (independent then dependent)."""
+        if vec is None:
+            return None
+        return me.partial_velocity([vec], self.u, self._frame)[0]
+
+    def _accelerations(self, body):
+        """``(a, alpha, omega, I)`` of a body in the speeds and their rates."""
+        N = self._frame
+        if isinstance(body, me.RigidBody):
+            a = _sub_vector(body.masscenter.acc(N), self._qddot_map)
+            alpha = _sub_vector(body.frame.ang_acc_in(N), self._qddot_map)
+            omega = _sub_vector(body.frame.ang_vel_in(N), self._qdot_map)
+            return a, alpha, omega, body.central_inertia
+        return _sub_vector(body.point.acc(N), self._qddot_map), None, None, None
+
+    def gibbs_terms(self):
+        """The Gibbs function body by body: ``[(body, 1/2 m a.a, 1/2 alpha.I.alpha + alpha.(omega x I.omega))]``.
+
+        The rotational term is zero for a particle. Everything is in the
+        coordinates, the speeds and their rates (``q'`` replaced by ``kd_eqs``).
+        """
+        out = []
+        for body in self._bodies:
+            a, alpha, omega, I = self._accelerations(body)
+            translational = body.mass * a.dot(a) / 2
+            if alpha is None:
+                rotational = sm.S.Zero
+            else:
+                rotational = alpha.dot(I.dot(alpha)) / 2 + alpha.dot(omega.cross(I.dot(omega)))
+            out.append((body, translational, rotational))
+        return out
+
+    def gibbs_function(self, accelerations_only=False):
+        """The Gibbs function ("acceleration energy") ``S``, for display.
+
+        Parameters
+        ----------
+        accelerations_only : bool, optional
+            Keep only the terms that hold an acceleration ``u'`` (the rest does not
+            enter the equations).
+
+        Returns
+        -------
+        sympy.Expr
+            The sum over bodies of ``1/2 m a.a + 1/2 alpha.I.alpha +
+            alpha.(omega x I.omega)`` in the rates of all speeds; the dependent
+            ones follow from the constraints (``d(u_dep')/d(u_ind') = Ars``).
+        """
+        S = sm.S.Zero
+        udot = self.udot
+        for _, translational, rotational in self.gibbs_terms():
+            for term in (translational, rotational):
+                if accelerations_only:
+                    term = sm.Add(*[a for a in sm.Add.make_args(sm.expand(term)) if a.has(*udot)])
+                S += term
+        return S
+
+    def _inertia_partial(self):
+        """``dS/d(u'_k)`` for every speed by the chain rule: ``sum m a.v_k + (I.alpha + omega x I.omega).w_k``."""
+        Z = [sm.S.Zero] * len(self.u)
+        for body, (v, w) in zip(self._bodies, self._velocities):
+            a, alpha, omega, I = self._accelerations(body)
+            vk, wk = self._partials(v), self._partials(w)
+            ma = body.mass * a
+            Hd = None if alpha is None else I.dot(alpha) + omega.cross(I.dot(omega))
+            for k in range(len(Z)):
+                Z[k] += vk[k].dot(ma)
+                if Hd is not None:
+                    Z[k] += wk[k].dot(Hd)
+        return sm.Matrix(Z)
+
+    def _inertia_gibbs(self):
+        """``dS/d(u'_k)`` for every speed by differentiating ``S`` itself."""
+        S = self.gibbs_function()
+        return sm.Matrix([S.diff(a) for a in self.udot])
+
+    def generalized_active_forces(self):
+        """``Q_k = sum over loads of (partial velocity) . load``, for every speed (not yet constrained)."""
+        Q = [sm.S.Zero] * len(self.u)
+        for where, vec, vel in self._loads:
+            parts = self._partials(vel)
+            vec = _sub_vector(vec, self._qdot_map)
+            for k in range(len(Q)):
+                Q[k] += parts[k].dot(vec)
+        return sm.Matrix(Q)
+
+    def _constrained(self, column):
+        """Rows for the independent speeds: ``X_ind + Ars^T X_dep``."""
+        p = len(self._u_ind)
+        if not self._u_dep:
+            return column
+        return column[:p, :] + self._Ars.T * column[p:, :]
+
+    def form_equations(self, route="partial"):
+        """Derive ``dS/d(u'_r) - Q_r = 0`` for the independent speeds.
+
+        Parameters
+        ----------
+        route : {"partial", "gibbs"}, optional
+            ``"partial"``: the chain rule through the partial velocities (scales);
+            ``"gibbs"``: differentiate the Gibbs function (the textbook route).
+            Both give the same equations.
+
+        Returns
+        -------
+        sympy.Matrix, shape (len(u_ind), 1)
+            The residuals ``dS/d(u'_r) - Q_r`` (zero along a motion).
+        """
+        if route not in ROUTES:
+            raise ValueError(f"route must be one of {ROUTES}, got {route!r}")
+        Z = self._inertia_partial() if route == "partial" else self._inertia_gibbs()
+        Z = self._constrained(Z)
+        Q = self._constrained(self.generalized_active_forces())
+        udot = self.udot
+        MM = Z.jacobian(udot)
+        nonMM = Z.xreplace(dict.fromkeys(udot, 0))
+        self._k_d, self._f_d = MM, Q - nonMM
+        self._formed = route
+        return Z - Q
+
+    # -- results, with KanesMethod's names and meaning -----------------------
+    def _need(self):
+        if self._formed is None:
+            raise ValueError("call form_equations() first")
+
+    @property
+    def frame(self):
+        return self._frame
+
+    @property
+    def q(self):
+        """The coordinates, as a column."""
+        return sm.Matrix(self._q)
+
+    @property
+    def u(self):
+        """The speeds, independent then dependent, as a column."""
+        return sm.Matrix(self._u_ind + self._u_dep)
+
+    @property
+    def u_ind(self):
+        return sm.Matrix(self._u_ind)
+
+    @property
+    def u_dependent(self):
+        return sm.Matrix(self._u_dep)
+
+    @property
+    def udot(self):
+        """The rates of the speeds, in the order of :attr:`u`."""
+        return [ui.diff(_t) for ui in self._u_ind + self._u_dep]
+
+    @property
+    def bodies(self):
+        return list(self._bodies)
+
+    @property
+    def loads(self):
+        return [(where, vec) for where, vec, _ in self._loads]
+
+    @property
+    def route(self):
+        """The route :meth:`form_equations` took (``None`` before it ran)."""
+        return self._formed
+
+    def kindiffdict(self):
+        """``{q': its expression in the speeds}``, from ``kd_eqs``."""
+        return dict(self._qdot_map)
+
+    @property
+    def Ars(self):
+        """``d(u_dep)/d(u_ind)``: the dependent speeds are ``Ars u_ind + (a part free of speeds)``."""
+        return self._Ars
+
+    @property
+    def dependent_speeds(self):
+        """The dependent speeds solved from the constraints, in ``q`` and ``u_ind`` (a column)."""
+        return self._dependent
+
+    @property
+    def velocity_constraints(self):
+        """The constraints with ``q'`` replaced: ``k_nh u + f_nh`` (a column, zero along a motion)."""
+        return self._k_nh * self.u + self._f_nh if self._u_dep else sm.zeros(0, 1)
+
+    @property
+    def mass_matrix(self):
+        """Rows: ``dS/d(u'_r) - Q_r = 0`` for the independent speeds, then the differentiated constraints."""
+        self._need()
+        return sm.Matrix.vstack(self._k_d, self._k_nh)
+
+    @property
+    def forcing(self):
+        """Right-hand side of ``mass_matrix u' = forcing``."""
+        self._need()
+        return sm.Matrix.vstack(self._f_d, -self._f_dnh)
+
+    @property
+    def mass_matrix_kin(self):
+        return sm.eye(len(self._q))
+
+    @property
+    def forcing_kin(self):
+        return sm.Matrix([self._qdot_map[qi.diff(_t)] for qi in self._q])
+
+    @property
+    def mass_matrix_full(self):
+        """``diag(I, mass_matrix)`` for the states ``q``, ``u_ind``, ``u_dependent``."""
+        n, o = len(self._q), len(self.u)
+        return sm.diag(sm.eye(n), self.mass_matrix) if o else sm.eye(n)
+
+    @property
+    def forcing_full(self):
+        return sm.Matrix.vstack(self.forcing_kin, self.forcing)
+
+    def rhs(self, inv_method=None):
+        """``[q'; u']`` solved symbolically (small systems; a numerical model solves numerically)."""
+        self._need()
+        if inv_method is None:
+            ud = self.mass_matrix.LUsolve(self.forcing)
+        else:
+            ud = self.mass_matrix.inv(inv_method) * self.forcing
+        return sm.Matrix.vstack(self.forcing_kin, ud)
