@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "7ecbb4a8a12cc5507e2c"
-EXACT_KEY = "bf518a33dbab6357b414"
+KEY = "daeaa964b6d0d4ced55a"
+EXACT_KEY = "bcf3e64771745e79532a"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'CM1')
 

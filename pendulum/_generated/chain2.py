@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "6ec918f0e9535a663a8f"
-EXACT_KEY = "183d1d7a476363be7a7f"
+KEY = "f7c5b28cf198943560eb"
+EXACT_KEY = "e3666a9a5ab6a3b7708b"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'CM1', 'CM2')
 

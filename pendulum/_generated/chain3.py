@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "20a7601b94ca5e5f38b1"
-EXACT_KEY = "3b61ac1d11949dd4c0e4"
+KEY = "9a46cd9703fcf805d1f8"
+EXACT_KEY = "eb7bb1d567916137e002"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'P3', 'CM1', 'CM2', 'CM3')
 

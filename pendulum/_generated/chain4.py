@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "bd2823885c4822ff795a"
-EXACT_KEY = "967ee1336d18e23173a6"
+KEY = "1582ca0448b0c7426f14"
+EXACT_KEY = "a0dea578905d661f8809"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'P3', 'P4', 'CM1', 'CM2', 'CM3', 'CM4')
 

@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "a3a27ecdd13f6eb8d3d4"
-EXACT_KEY = "f1e667d4a9aecafc8384"
+KEY = "cd0fa4ad6ec12b04d762"
+EXACT_KEY = "6e1253175484a7561016"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'P3', 'P4', 'P5', 'CM1', 'CM2', 'CM3', 'CM4', 'CM5')
 

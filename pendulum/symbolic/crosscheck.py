@@ -16,16 +16,6 @@ from pendulum.symbolic.mechanism import cart_chain
 __all__ = ["kane_equations", "lagrange_equations"]
 
 
-def _rigid_bodies(mech):
-    out = []
-    for b in mech.bodies:
-        if b.name == "cart":
-            out.append(me.Particle("cart", b.masscenter, b.mass))
-        else:
-            out.append(me.RigidBody(b.name, b.masscenter, b.frame, b.mass, (b.inertia, b.masscenter)))
-    return out
-
-
 @lru_cache(maxsize=None)
 def kane_equations(n: int = 2):
     """``(M, f)`` from ``sympy.physics.mechanics.KanesMethod``, in terms of ``qdd``.
@@ -43,7 +33,7 @@ def kane_equations(n: int = 2):
     # replaces qdot by u itself.
     kane = me.KanesMethod(N, q_ind=mech.q, u_ind=u, kd_eqs=[qd - ui for qd, ui in zip(mech.qd, u)])
     loads = [(p, F.subs(to_u)) for p, F in mech.forces] + [(fr, T.subs(to_u)) for fr, T in mech.torques]
-    kane.kanes_equations(_rigid_bodies(mech), loads)
+    kane.kanes_equations(mech.rigid_bodies, loads)
     back = {ui: qd for qd, ui in zip(mech.qd, u)}
     back.update({ui.diff(me.dynamicsymbols._t): qdd for qdd, ui in zip(mech.qdd, u)})
     M = kane.mass_matrix.subs(back)

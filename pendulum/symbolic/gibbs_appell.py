@@ -1,7 +1,9 @@
 """Equations of motion of a :class:`~pendulum.symbolic.mechanism.Mechanism` by the Gibbs-Appell method.
 
-Two readings of the method, written as loops over bodies so nothing here is
-specific to two bars:
+The cart chain is handed to the general :class:`~pendulum.symbolic.method.GibbsAppellMethod`
+as its ``sympy.physics.mechanics`` bodies and loads, with speeds ``u = q'``;
+the results are written back in ``q', q''``. Two readings of the method, loops
+over bodies so nothing here is specific to two bars:
 
 ``"eq1"``
     the paper's eq. (1): for each generalized speed ``u_k``,
@@ -21,8 +23,10 @@ import sympy as sm
 import sympy.physics.mechanics as me
 
 from pendulum.symbolic.mechanism import Mechanism, cart_chain
+from pendulum.symbolic.method import GibbsAppellMethod
 
 __all__ = [
+    "gibbs_appell_method",
     "partial_velocities",
     "generalized_active_forces",
     "generalized_inertia_forces",
@@ -55,6 +59,25 @@ def angular_momentum_derivative(body, N):
     return body.inertia.dot(alpha) + omega.cross(body.inertia.dot(omega))
 
 
+def gibbs_appell_method(mech: Mechanism):
+    """The mechanism as a :class:`~pendulum.symbolic.method.GibbsAppellMethod`, speeds ``u_k = q_k'``.
+
+    Returns
+    -------
+    method : GibbsAppellMethod
+        Equations not yet formed.
+    to_rates : dict
+        ``{u_k: q_k', u_k': q_k''}``: ``expr.xreplace(to_rates)`` writes a result
+        of the method in the mechanism's own symbols.
+    """
+    u = list(me.dynamicsymbols(" ".join(f"u_{q.name}" for q in mech.q)))
+    t = me.dynamicsymbols._t
+    method = GibbsAppellMethod(mech.N, mech.q, u, [qd - uk for qd, uk in zip(mech.qd, u)],
+                               bodies=mech.rigid_bodies, loads=mech.loads)
+    to_rates = dict(zip(u, mech.qd)) | {uk.diff(t): qdd for uk, qdd in zip(u, mech.qdd)}
+    return method, to_rates
+
+
 def generalized_active_forces(mech: Mechanism):
     """``F_k = sum over loads of (partial velocity) . load``, one per speed.
 
@@ -63,30 +86,14 @@ def generalized_active_forces(mech: Mechanism):
     through ``E``'s own partial velocities and its moment arm is never typed by
     hand (compare the paper's eq. 21 in the errata).
     """
-    N = mech.N
-    Fr = [sm.S.Zero] * len(mech.qd)
-    for point, force in mech.forces:
-        vk = me.partial_velocity([point.vel(N)], mech.qd, N)[0]
-        for k in range(len(Fr)):
-            Fr[k] += vk[k].dot(force)
-    for frame, torque in mech.torques:
-        wk = me.partial_velocity([frame.ang_vel_in(N)], mech.qd, N)[0]
-        for k in range(len(Fr)):
-            Fr[k] += wk[k].dot(torque)
-    return sm.Matrix(Fr)
+    method, to_rates = gibbs_appell_method(mech)
+    return method.generalized_active_forces().xreplace(to_rates)
 
 
 def generalized_inertia_forces(mech: Mechanism):
     """Left-hand side of the paper's eq. (1): ``sum_i v^k . m a + w^k . H'``."""
-    N = mech.N
-    v, w = partial_velocities(mech)
-    lhs = [sm.S.Zero] * len(mech.qd)
-    for i, body in enumerate(mech.bodies):
-        ma = body.mass * body.masscenter.acc(N)
-        Hd = angular_momentum_derivative(body, N)
-        for k in range(len(lhs)):
-            lhs[k] += v[i][k].dot(ma) + w[i][k].dot(Hd)
-    return sm.Matrix(lhs)
+    method, to_rates = gibbs_appell_method(mech)
+    return method.generalized_inertia_forces("partial").xreplace(to_rates)
 
 
 def gibbs_function(mech: Mechanism, drop_linear_terms: bool = False):
@@ -102,15 +109,8 @@ def gibbs_function(mech: Mechanism, drop_linear_terms: bool = False):
         equations it gives are wrong. Offered so a test and a notebook can
         show that the cross-checks catch it.
     """
-    N = mech.N
-    S = sm.S.Zero
-    for body in mech.bodies:
-        a = body.masscenter.acc(N)
-        omega = body.frame.ang_vel_in(N)
-        alpha = body.frame.ang_acc_in(N)
-        I = body.inertia
-        S += body.mass * a.dot(a) / 2 + alpha.dot(I.dot(alpha)) / 2
-        S += alpha.dot(omega.cross(I.dot(omega)))
+    method, to_rates = gibbs_appell_method(mech)
+    S = method.gibbs_function().xreplace(to_rates)
     S = sm.expand(S)
     if drop_linear_terms:
         qdd = mech.qdd
@@ -147,15 +147,18 @@ def equations_of_motion(n: int = 2, method: str = "eq1", drop_linear_terms: bool
         In the dynamic symbols of :func:`pendulum.symbolic.mechanism.cart_chain`,
         not simplified (call ``sm.trigsimp`` on an entry to display it).
     """
-    mech = cart_chain(n)
-    if method == "eq1":
-        if drop_linear_terms:
-            raise ValueError("drop_linear_terms only applies to method='gibbs'")
-        residual = generalized_inertia_forces(mech) - generalized_active_forces(mech)
-    elif method == "gibbs":
-        S = gibbs_function(mech, drop_linear_terms=drop_linear_terms)
-        residual = sm.Matrix([S.diff(a) for a in mech.qdd]) - generalized_active_forces(mech)
-    else:
+    if method not in ("eq1", "gibbs"):
         raise ValueError(f"method must be 'eq1' or 'gibbs', got {method!r}")
-    M, f = _split(sm.expand(residual), mech.qdd)
+    mech = cart_chain(n)
+    if drop_linear_terms:
+        if method != "gibbs":
+            raise ValueError("drop_linear_terms only applies to method='gibbs'")
+        S = gibbs_function(mech, drop_linear_terms=True)
+        residual = sm.Matrix([S.diff(a) for a in mech.qdd]) - generalized_active_forces(mech)
+        M, f = _split(sm.expand(residual), mech.qdd)
+        return sm.ImmutableMatrix(M), sm.ImmutableMatrix(f)
+    ga, to_rates = gibbs_appell_method(mech)
+    ga.form_equations("partial" if method == "eq1" else "gibbs")
+    M = ga.mass_matrix.xreplace(to_rates).applyfunc(sm.expand)
+    f = ga.forcing.xreplace(to_rates).applyfunc(sm.expand)
     return sm.ImmutableMatrix(M), sm.ImmutableMatrix(f)

@@ -2,8 +2,8 @@
 
 This module only *describes* the mechanism (frames, points, bodies, loads and
 parameter symbols); :mod:`pendulum.symbolic.gibbs_appell` turns the description into
-equations of motion and :mod:`pendulum.symbolic.crosscheck` does the same with Kane's and
-Lagrange's methods.
+equations of motion with :class:`pendulum.symbolic.method.GibbsAppellMethod` and
+:mod:`pendulum.symbolic.crosscheck` does the same with Kane's and Lagrange's methods.
 
 Conventions (paper Table 2, eqs. 2-7, 19-21):
 
@@ -66,6 +66,10 @@ class Mechanism:
         derivatives. ``qd`` are also the generalized speeds.
     bodies : list of Body
         The cart, then bar 1 ... bar n.
+    rigid_bodies : list of Particle and RigidBody
+        The same bodies as ``sympy.physics.mechanics`` objects (the cart a
+        particle, each bar a rigid body), as ``KanesMethod`` and
+        ``GibbsAppellMethod`` take them.
     points : dict
         Named points: ``A`` (cart), ``CM1..CMn``, ``P1..Pn`` (bar tips, ``P1``
         is the paper's joint B), ``E`` (end effector, same as ``Pn``).
@@ -90,7 +94,13 @@ class Mechanism:
     torques: list
     params: list
     inputs: list
+    rigid_bodies: list
     symbols: dict = field(default_factory=dict)
+
+    @property
+    def loads(self):
+        """``forces`` then ``torques``: the load list ``KanesMethod`` and ``GibbsAppellMethod`` take."""
+        return list(self.forces) + list(self.torques)
 
     @property
     def t(self):
@@ -193,6 +203,7 @@ def cart_chain(n: int = 2) -> Mechanism:
     A.set_vel(N, qd[0] * N.x)
 
     bodies = [Body("cart", s["ma"], A, N, me.Dyadic(0))]
+    rigid_bodies = [me.Particle("cart", A, s["ma"])]
     points = {"O": O, "A": A}
     forces = [(A, s["Fk"] * N.x)]
     torques = []
@@ -210,6 +221,7 @@ def cart_chain(n: int = 2) -> Mechanism:
         tip.v2pt_theory(joint, N, Bi)
         inertia = me.inertia(Bi, 0, 0, m * l**2 / 12)
         bodies.append(Body(f"bar{i}", m, cm, Bi, inertia))
+        rigid_bodies.append(me.RigidBody(f"bar{i}", cm, Bi, m, (inertia, cm)))
         points[f"CM{i}"] = cm
         points[f"P{i}"] = tip
         forces.append((cm, -m * s["g"] * N.y))
@@ -227,4 +239,4 @@ def cart_chain(n: int = 2) -> Mechanism:
     points["E"] = joint
     forces.append((joint, s["Fex"] * N.x + s["Fey"] * N.y))
     torques.append((frames[-1], s["Me"] * N.z))
-    return Mechanism(n, N, q, qd, qdd, bodies, points, forces, torques, params, inputs, s)
+    return Mechanism(n, N, q, qd, qdd, bodies, points, forces, torques, params, inputs, rigid_bodies, s)

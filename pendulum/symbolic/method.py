@@ -342,25 +342,52 @@ class GibbsAppellMethod:
         return S
 
     def _inertia_partial(self):
-        """``dS/d(u'_k)`` for every speed by the chain rule: ``sum m a.v_k + (I.alpha + omega x I.omega).w_k``."""
-        Z = [sm.S.Zero] * len(self.u)
+        """``dS/d(u'_k)`` for every speed by the chain rule, split as ``MM u' + nonMM``.
+
+        ``dS/d(u'_k) = sum m a.v_k + (I.alpha + omega x I.omega).w_k``, and since
+        ``da/d(u'_k) = v_k`` and ``d(alpha)/d(u'_k) = w_k``, the part in ``u'`` is
+        ``MM_kj = sum m v_k.v_j + w_k.I.w_j``: ``S`` itself is never formed.
+        """
+        o = len(self.u)
+        MM, nonMM = sm.zeros(o, o), sm.zeros(o, 1)
+        rest = dict.fromkeys(self.udot, 0)
         for body, (v, w) in zip(self._bodies, self._velocities):
             a, alpha, omega, I = self._accelerations(body)
             vk, wk = self._partials(v), self._partials(w)
-            ma = body.mass * a
-            Hd = None if alpha is None else I.dot(alpha) + omega.cross(I.dot(omega))
-            for k in range(len(Z)):
-                Z[k] += vk[k].dot(ma)
-                if Hd is not None:
-                    Z[k] += wk[k].dot(Hd)
-        return sm.Matrix(Z)
+            ma_rest = body.mass * _sub_vector(a, rest)
+            if alpha is not None:
+                Hd_rest = I.dot(_sub_vector(alpha, rest)) + omega.cross(I.dot(omega))
+                Iw = [I.dot(wj) for wj in wk]
+            for k in range(o):
+                nonMM[k] += vk[k].dot(ma_rest)
+                mv = body.mass * vk[k]
+                for j in range(k, o):
+                    MM[k, j] += mv.dot(vk[j])
+                if alpha is not None:
+                    nonMM[k] += wk[k].dot(Hd_rest)
+                    for j in range(k, o):
+                        MM[k, j] += wk[k].dot(Iw[j])
+        for k in range(o):
+            for j in range(k):
+                MM[k, j] = MM[j, k]
+        return MM, nonMM
+
+    def _plain_rates(self):
+        """``u'`` as plain symbols and back: SymPy differentiates with respect to a symbol far faster."""
+        plain = {a: sm.Dummy(f"{a.args[0].func.__name__}d") for a in self.udot}
+        return plain, {v: k for k, v in plain.items()}
 
     def _inertia_gibbs(self):
-        """``dS/d(u'_k)`` for every speed by differentiating ``S`` itself."""
-        S = self.gibbs_function()
-        return sm.Matrix([S.diff(a) for a in self.udot])
+        """``dS/d(u'_k)`` for every speed by differentiating ``S`` itself, split as ``MM u' + nonMM``."""
+        plain, back = self._plain_rates()
+        rates = [plain[a] for a in self.udot]
+        S = self.gibbs_function().xreplace(plain)
+        dS = sm.Matrix([S.diff(a) for a in rates])
+        MM = dS.jacobian(rates).xreplace(back)
+        nonMM = dS.xreplace(dict.fromkeys(rates, 0)).xreplace(back)
+        return MM, nonMM
 
-    def generalized_active_forces(self):
+    def _active_forces(self):
         """``Q_k = sum over loads of (partial velocity) . load``, for every speed (not yet constrained)."""
         Q = [sm.S.Zero] * len(self.u)
         for where, vec, vel in self._loads:
@@ -369,6 +396,39 @@ class GibbsAppellMethod:
             for k in range(len(Q)):
                 Q[k] += parts[k].dot(vec)
         return sm.Matrix(Q)
+
+    def generalized_active_forces(self):
+        """``Q_r``, one per independent speed: the loads projected on the (constrained) partial velocities.
+
+        Returns
+        -------
+        sympy.Matrix, shape (len(u_ind), 1)
+            ``Q_ind + Ars^T Q_dep`` (KanesMethod's ``Fr``).
+        """
+        return self._constrained(self._active_forces())
+
+    def generalized_inertia_forces(self, route="partial"):
+        """``dS/d(u'_r)``, one per independent speed (KanesMethod's ``-Fr*``).
+
+        Parameters
+        ----------
+        route : {"partial", "gibbs"}, optional
+            As in :meth:`form_equations`.
+
+        Returns
+        -------
+        sympy.Matrix, shape (len(u_ind), 1)
+            Linear in the rates ``u'`` of all speeds.
+        """
+        MM, nonMM = self._inertia(route)
+        return MM * sm.Matrix(self.udot) + nonMM
+
+    def _inertia(self, route):
+        """``(MM, nonMM)`` with ``dS/d(u'_r) = MM u' + nonMM`` for the independent speeds."""
+        if route not in ROUTES:
+            raise ValueError(f"route must be one of {ROUTES}, got {route!r}")
+        MM, nonMM = self._inertia_partial() if route == "partial" else self._inertia_gibbs()
+        return self._constrained(MM), self._constrained(nonMM)
 
     def _constrained(self, column):
         """Rows for the independent speeds: ``X_ind + Ars^T X_dep``."""
@@ -392,17 +452,11 @@ class GibbsAppellMethod:
         sympy.Matrix, shape (len(u_ind), 1)
             The residuals ``dS/d(u'_r) - Q_r`` (zero along a motion).
         """
-        if route not in ROUTES:
-            raise ValueError(f"route must be one of {ROUTES}, got {route!r}")
-        Z = self._inertia_partial() if route == "partial" else self._inertia_gibbs()
-        Z = self._constrained(Z)
-        Q = self._constrained(self.generalized_active_forces())
-        udot = self.udot
-        MM = Z.jacobian(udot)
-        nonMM = Z.xreplace(dict.fromkeys(udot, 0))
+        MM, nonMM = self._inertia(route)
+        Q = self.generalized_active_forces()
         self._k_d, self._f_d = MM, Q - nonMM
         self._formed = route
-        return Z - Q
+        return MM * sm.Matrix(self.udot) + nonMM - Q
 
     # -- results, with KanesMethod's names and meaning -----------------------
     def _need(self):
