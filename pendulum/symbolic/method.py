@@ -123,7 +123,7 @@ class GibbsAppellMethod:
     >>> ga = GibbsAppellMethod(N, [x], [u], [x.diff() - u], bodies=[me.Particle("p", P, m)],
     ...                        loads=[(P, F * N.x)])
     >>> ga.form_equations()
-    Matrix([[m*Derivative(u(t), t) - F]])
+    Matrix([[-F + m*Derivative(u(t), t)]])
     >>> ga.rhs()
     Matrix([
     [u(t)],
