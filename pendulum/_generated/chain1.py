@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "daeaa964b6d0d4ced55a"
-EXACT_KEY = "bcf3e64771745e79532a"
+KEY = "3b787fcc18a0fbf6ed94"
+EXACT_KEY = "ba51372c7ecf34bde45d"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'CM1')
 

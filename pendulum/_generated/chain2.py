@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "f7c5b28cf198943560eb"
-EXACT_KEY = "e3666a9a5ab6a3b7708b"
+KEY = "6f77678d73ce369cff24"
+EXACT_KEY = "bf240ccca6450d131f0a"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'CM1', 'CM2')
 

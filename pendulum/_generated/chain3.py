@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "9a46cd9703fcf805d1f8"
-EXACT_KEY = "eb7bb1d567916137e002"
+KEY = "7b5fd5c77fc768e861c9"
+EXACT_KEY = "df021c9e12b1fbfe2ff6"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'P3', 'CM1', 'CM2', 'CM3')
 

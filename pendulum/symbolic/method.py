@@ -51,6 +51,51 @@ def _sub_vector(vec, mapping):
     return me.msubs(vec, mapping) if vec != 0 else me.Vector(0)
 
 
+def _solve(A, B):
+    """``X`` with ``A X = B``: no spurious singularities from the choice of pivots.
+
+    SymPy's ``LUsolve`` pivots on the first nonzero entry of a column; a pivot such
+    as ``sin(lean)`` or ``cos(yaw)`` then divides the solution by what the system
+    does not (an upright disk, a heading of 90 degrees). Here Gauss-Jordan
+    elimination takes the numbers among the entries as pivots while there are
+    any (kinematic equations are mostly ``q' - u``), and the block that is left
+    is solved as ``adj(A) B / det(A)`` with the determinant simplified
+    (``cos^2 + sin^2`` of a rotation is 1).
+    """
+    A, B = sm.Matrix(A), sm.Matrix(B)
+    n = A.shape[0]
+    rows, cols, order = list(range(n)), list(range(n)), []
+    while rows:
+        numbers = [(abs(A[i, j]) != 1, i, j) for i in rows for j in cols if A[i, j].is_number and A[i, j] != 0]
+        if not numbers:
+            break
+        _, p, c = min(numbers)
+        rows.remove(p)
+        cols.remove(c)
+        order.append((p, c))
+        for i in range(n):
+            if i != p and A[i, c] != 0:
+                factor = A[i, c] / A[p, c]
+                A[i, :] = A[i, :] - factor * A[p, :]
+                B[i, :] = B[i, :] - factor * B[p, :]
+    X = sm.zeros(n, B.shape[1])
+    if rows:  # the rows left have zeros in the eliminated columns
+        core = A.extract(rows, cols)
+        det = core.det(method="berkowitz")
+        if sm.count_ops(det) < 400:
+            det = sm.trigsimp(det)
+        if det == 0:
+            raise ValueError("singular")
+        adj = core.adjugate(method="berkowitz")
+        Xc = (adj * B.extract(rows, list(range(B.shape[1])))) / det
+        for k, c in enumerate(cols):
+            X[c, :] = Xc[k, :]
+    for p, c in reversed(order):
+        rest = sum((A[p, j] * X[j, :] for j in range(n) if j != c and A[p, j] != 0), sm.zeros(1, B.shape[1]))
+        X[c, :] = (B[p, :] - rest) / A[p, c]
+    return X
+
+
 def _numerically_singular(matrix):
     """Whether ``matrix`` is singular at a generic point (random values for every symbol).
 
@@ -203,7 +248,7 @@ class GibbsAppellMethod:
         if _numerically_singular(k_kqdot):
             raise ValueError("kd_eqs cannot be solved for the coordinates' rates q' (their Jacobian "
                              "with respect to q' is singular)")
-        solved = k_kqdot.LUsolve(-(k_ku * sm.Matrix(u) + f_k))
+        solved = _solve(k_kqdot, -(k_ku * sm.Matrix(u) + f_k))
         self._qdot_map = dict(zip(qdot, solved))
         # q'' in u' and u, for accelerations built by differentiating velocities in q'.
         self._qddot_map = {qd.diff(_t): me.msubs(v.diff(_t), self._qdot_map) for qd, v in self._qdot_map.items()}
@@ -232,8 +277,9 @@ class GibbsAppellMethod:
             raise ValueError(f"velocity_constraints cannot be solved for the dependent speeds "
                              f"{self._u_dep}: their Jacobian with respect to u_dependent is singular")
         self._k_nh, self._f_nh = k_nh, f_nh
-        self._Ars = -B_dep.LUsolve(B_ind)
-        self._dependent = self._Ars * sm.Matrix(self._u_ind) - B_dep.LUsolve(f_nh)
+        solved = _solve(B_dep, B_ind.row_join(f_nh))
+        self._Ars = -solved[:, :p]
+        self._dependent = self._Ars * sm.Matrix(self._u_ind) - solved[:, p:]
         f_dnh = k_nh.diff(_t) * sm.Matrix(u) + f_nh.diff(_t)
         self._f_dnh = me.msubs(f_dnh, self._qdot_map)
 
