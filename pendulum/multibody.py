@@ -326,7 +326,11 @@ class MultibodyModel:
             law = inputs
 
             def fun(t, y):
-                return self._rhs(y, self._input(law(t, y)))
+                try:
+                    r = self._input(law(t, y))
+                except ValueError as exc:
+                    raise IntegrationError(f"inputs(t, y) at t = {t:.6g} s: {exc}") from None
+                return self._rhs(y, r)
         else:
             r = self._input(inputs)
 

@@ -121,3 +121,50 @@ def test_linearize_and_lqr_match_the_cart_chain_model():
     np.testing.assert_allclose(K, K_ref, rtol=1e-8)
     np.testing.assert_allclose(np.sort_complex(E), np.sort_complex(E_ref), rtol=1e-8)
     np.testing.assert_allclose(force_only.rhs(0.0, up + 0.1), pd.rhs(0.0, up + 0.1, p), rtol=1e-12, atol=1e-12)
+
+
+# -- bad input ---------------------------------------------------------------------------------
+
+def test_constants_must_be_complete_known_and_in_range():
+    system = chaplygin_sleigh()
+    ga = GibbsAppellMethod(**method_inputs(system))
+    with pytest.raises(ValueError, match="constants: no value for a"):
+        MultibodyModel(ga, {"m": 1.0, "I_zz": 0.2})
+    with pytest.raises(ValueError, match="constants: mass is not a constant of the equations"):
+        MultibodyModel(ga, {"m": 1.0, "a": 0.4, "I_zz": 0.2, "mass": 1.0})
+    # m is declared positive: zero or less is no mass.
+    with pytest.raises(ValueError, match=r"constants\[m\] must be > 0"):
+        MultibodyModel(ga, {"m": 0.0, "a": 0.4, "I_zz": 0.2})
+    with pytest.raises(ValueError, match=r"constants\[a\] must be finite"):
+        MultibodyModel(ga, {"m": 1.0, "a": float("nan"), "I_zz": 0.2})
+
+
+def test_states_inputs_and_options_are_checked(sleigh):
+    model, _ = sleigh
+    y0 = model.complete_state([0.0, 0.0, 0.3], [1.0, 2.0])
+    with pytest.raises(ValueError, match="y0"):
+        model.simulate(y0[:4], (0.0, 1.0))
+    off = y0.copy()
+    off[-1] = 0.5  # sliding sideways
+    with pytest.raises(ValueError, match="y0 violates the velocity constraints by 0.5"):
+        model.simulate(off, (0.0, 1.0))
+    with pytest.raises(ValueError, match=r"r \(inputs F, T\) must be 2 finite numbers"):
+        model.rhs(0.0, y0, [1.0])
+    with pytest.raises(ValueError, match="method"):
+        model.simulate(y0, (0.0, 1.0), method="Euler")
+    with pytest.raises(ValueError, match="states must be distinct indices"):
+        model.lqr(y0, states=[0, 0])
+    with pytest.raises(ValueError, match="Q must be 5 x 5"):
+        model.lqr(y0, Q=np.eye(2))
+
+
+def test_integration_ends_in_bounded_time_with_an_error(sleigh):
+    model, _ = sleigh
+    y0 = model.complete_state([0.0, 0.0, 0.3], [1.0, 2.0])
+    with pytest.raises(IntegrationError, match="time limit"):
+        model.simulate(y0, (0.0, 1e6), time_limit=0.2)
+    with pytest.raises(IntegrationError, match=r"inputs\(t, y\) at t = 0.5.* must be 2 finite numbers"):
+        model.simulate(y0, (0.0, 1.0), inputs=lambda t, y: [np.inf, 0.0] if t > 0.5 else [0.0, 0.0])
+    with pytest.raises(ValueError, match="lqr needs inputs"):
+        MultibodyModel(GibbsAppellMethod(**method_inputs(chaplygin_sleigh())),
+                       {"m": 1.0, "a": 0.4, "I_zz": 0.2}).lqr(y0)
