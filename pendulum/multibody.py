@@ -44,22 +44,32 @@ CONSTRAINT_TOLERANCE = 1e-9
 
 
 def _integrate(fun, y0, t_span, *, method=DEFAULT_METHOD, rtol=DEFAULT_RTOL, atol=DEFAULT_ATOL, t_eval=None,
-               time_limit=DEFAULT_TIME_LIMIT):
-    """``solve_ivp`` within a wall-clock budget; failures as :class:`~pendulum.IntegrationError`.
+               dense_output=False, max_step=math.inf, time_limit=DEFAULT_TIME_LIMIT):
+    """``solve_ivp`` within a wall-clock budget, its options checked; failures as :class:`~pendulum.IntegrationError`.
 
-    Used until :mod:`pendulum.simulation` has ``integrate`` (same signature).
+    Stands in for ``pendulum.simulation.integrate`` (same signature) where that is
+    missing, and goes once it is there.
     """
     import scipy.integrate
 
     from pendulum.simulation import _bounded, _check_start
 
-    t0, t1 = t_span
     y0 = np.asarray(y0, dtype=float)
+    t0, t1 = check_time_span(t_span)
+    method = check_choice("method", method, _METHODS)
+    rtol = check_number("rtol", rtol, low=0, strict=True)
+    atol = check_tolerance("atol", atol, y0.shape[0])
+    if t_eval is not None:
+        t_eval = check_times("t_eval", t_eval, t0, t1)
+    max_step = check_number("max_step", max_step, low=0, strict=True, unit="s", finite=False)
+    if time_limit is not None:
+        time_limit = check_number("time_limit", time_limit, low=0, strict=True, unit="s", finite=False)
     deadline = None if time_limit in (None, math.inf) else time.perf_counter() + time_limit
     solver = _bounded(getattr(scipy.integrate, method), deadline, time_limit)
     _check_start(fun, t0, y0, y0.shape)
     try:
-        sol = scipy.integrate.solve_ivp(fun, (t0, t1), y0, method=solver, rtol=rtol, atol=atol, t_eval=t_eval)
+        sol = scipy.integrate.solve_ivp(fun, (t0, t1), y0, method=solver, rtol=rtol, atol=atol, t_eval=t_eval,
+                                        dense_output=bool(dense_output), max_step=max_step)
     except (OverflowError, ZeroDivisionError, np.linalg.LinAlgError) as exc:
         raise IntegrationError(f"the state became non-finite or the mass matrix singular during "
                                f"integration ({exc}); check the constants, the inputs and y0") from None
@@ -285,7 +295,7 @@ class MultibodyModel:
 
     # -- simulation -----------------------------------------------------------------------
     def simulate(self, y0, t_span, *, inputs=None, method=DEFAULT_METHOD, rtol=DEFAULT_RTOL, atol=DEFAULT_ATOL,
-                 t_eval=None, time_limit=DEFAULT_TIME_LIMIT):
+                 t_eval=None, dense_output=False, max_step=math.inf, time_limit=DEFAULT_TIME_LIMIT):
         """Integrate from ``y0`` over ``t_span``, within a wall-clock budget.
 
         Parameters
@@ -297,7 +307,7 @@ class MultibodyModel:
         inputs : array_like or callable, optional
             The inputs ``r``: constant numbers, or ``inputs(t, y)`` returning them
             (a feedback law); default zero.
-        method, rtol, atol, t_eval, time_limit
+        method, rtol, atol, t_eval, dense_output, max_step, time_limit
             As :func:`pendulum.simulate` takes them (DOP853, ``1e-10``, a 60 s budget).
 
         Returns
@@ -314,14 +324,6 @@ class MultibodyModel:
         """
         y0 = self._state(y0, "y0")
         self._check_on_constraints(y0, "y0")
-        t0, t1 = check_time_span(t_span)
-        method = check_choice("method", method, _METHODS)
-        rtol = check_number("rtol", rtol, low=0, strict=True)
-        atol = check_tolerance("atol", atol, y0.shape[0])
-        if t_eval is not None:
-            t_eval = check_times("t_eval", t_eval, t0, t1)
-        if time_limit is not None:
-            time_limit = check_number("time_limit", time_limit, low=0, strict=True, unit="s", finite=False)
         if callable(inputs):
             law = inputs
 
@@ -337,8 +339,8 @@ class MultibodyModel:
             def fun(t, y):
                 return self._rhs(y, r)
 
-        return _integrator()(fun, y0, (t0, t1), method=method, rtol=rtol, atol=atol, t_eval=t_eval,
-                             time_limit=time_limit)
+        return _integrator()(fun, y0, t_span, method=method, rtol=rtol, atol=atol, t_eval=t_eval,
+                             dense_output=dense_output, max_step=max_step, time_limit=time_limit)
 
     # -- linearization and LQR ------------------------------------------------------------
     def _jacobian_functions(self):
