@@ -158,12 +158,14 @@ class MultibodyModel:
         self.constants = self._check_constants(constants, needed)
         ps = sorted(self.constants, key=str)
         self._p = np.array([self.constants[s] for s in ps], dtype=float)
+        self._pl = self._p.tolist()
         args = (ys, rs, ps)
 
         self._sm = sm
         self._args = args
         self._exprs = {"M": M, "F": F, "kin": kin, "dependent": dependent, "constraint": constraint}
-        self._eqs = sm.lambdify(args, [M, F, kin], modules="numpy", cse=True)
+        # One state at a time: math's functions on Python floats beat NumPy's on scalars.
+        self._eqs = sm.lambdify(args, [M, F, kin], modules=["math", "numpy"], cse=True)
         self._dependent_fn = sm.lambdify(args, dependent, modules="numpy", cse=True) if u_dep else None
         self._constraint_fn = sm.lambdify(args, list(constraint), modules="numpy", cse=True) if u_dep else None
         self._outputs = {name: sm.lambdify(args, [e], modules="numpy", cse=True) for name, e in out_exprs.items()}
@@ -215,7 +217,7 @@ class MultibodyModel:
         return r
 
     def _rhs(self, y, r):
-        M, F, kin = self._eqs(y, r, self._p)
+        M, F, kin = self._eqs(y.tolist(), r.tolist(), self._pl)
         ud = np.linalg.solve(np.asarray(M, dtype=float), np.asarray(F, dtype=float).reshape(-1))
         return np.concatenate([np.asarray(kin, dtype=float).reshape(-1), ud])
 

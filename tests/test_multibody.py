@@ -168,3 +168,18 @@ def test_integration_ends_in_bounded_time_with_an_error(sleigh):
     with pytest.raises(ValueError, match="lqr needs inputs"):
         MultibodyModel(GibbsAppellMethod(**method_inputs(chaplygin_sleigh())),
                        {"m": 1.0, "a": 0.4, "I_zz": 0.2}).lqr(y0)
+
+
+def test_a_kanes_method_gives_the_same_model(sleigh):
+    # KanesMethod on the same inputs is an independent derivation of the same equations.
+    model, system = sleigh
+    from_kane = MultibodyModel(kanes_method(system), {"m": 1.5, "a": 0.4, "I_zz": 0.2},
+                               inputs=[system["symbols"]["F"], system["symbols"]["T"]])
+    y = model.complete_state([0.3, -0.2, 0.7], [1.1, -0.4])
+    np.testing.assert_allclose(from_kane.complete_state([0.3, -0.2, 0.7], [1.1, -0.4]), y, atol=1e-14)
+    np.testing.assert_allclose(from_kane.rhs(0.0, y, [0.3, -0.5]), model.rhs(0.0, y, [0.3, -0.5]),
+                               rtol=1e-12, atol=1e-12)
+    A, B = model.linearize(y, [0.3, -0.5])
+    A_k, B_k = from_kane.linearize(y, [0.3, -0.5])
+    np.testing.assert_allclose(A, A_k, rtol=1e-10, atol=1e-10)
+    np.testing.assert_allclose(B, B_k, rtol=1e-10, atol=1e-10)
