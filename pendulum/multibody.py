@@ -344,6 +344,27 @@ class MultibodyModel:
         return _integrator()(fun, y0, t_span, method=method, rtol=rtol, atol=atol, t_eval=t_eval,
                              dense_output=dense_output, max_step=max_step, time_limit=time_limit)
 
+    def plant(self, *, name="mechanism"):
+        """The nonlinear system as a python-control system, states and inputs named.
+
+        For ``control.input_output_response``, ``control.feedback`` and the like.
+        The state is the full ``[q, u_ind, u_dependent]``; start it on the
+        constraints (:meth:`complete_state`).
+
+        Returns
+        -------
+        control.NonlinearIOSystem
+            States :attr:`state_names`, inputs named after :attr:`inputs`, outputs the state.
+        """
+        import control
+
+        def update(t, x, r, _params):
+            return self._rhs(np.asarray(x, dtype=float), np.asarray(r, dtype=float).reshape(-1))
+
+        states = list(self.state_names)
+        return control.nlsys(update, None, states=states, inputs=[str(r) for r in self.inputs] or 0,
+                             outputs=states, name=name)
+
     # -- linearization and LQR ------------------------------------------------------------
     def _jacobian_functions(self):
         """``d f_full/dy``, ``d(M a)/dy`` (``a`` held), ``d f_full/dr`` and ``d u_dep/dy``, lambdified once."""

@@ -183,3 +183,29 @@ def test_a_kanes_method_gives_the_same_model(sleigh):
     A_k, B_k = from_kane.linearize(y, [0.3, -0.5])
     np.testing.assert_allclose(A, A_k, rtol=1e-10, atol=1e-10)
     np.testing.assert_allclose(B, B_k, rtol=1e-10, atol=1e-10)
+
+
+def test_plant_is_the_model_for_python_control(sleigh):
+    import control
+
+    model, _ = sleigh
+    plant = model.plant()
+    y = model.complete_state([0.3, -0.2, 0.7], [1.1, -0.4])
+    np.testing.assert_allclose(plant.dynamics(0.0, y, [0.3, -0.5]), model.rhs(0.0, y, [0.3, -0.5]), rtol=1e-14)
+    assert plant.state_labels == list(model.state_names) and plant.input_labels == ["F", "T"]
+    # python-control's numerical Jacobian of the plant against the model's symbolic one (full state).
+    lin = control.linearize(plant, y, [0.3, -0.5])
+    A, B = model.linearize(y, [0.3, -0.5])
+    np.testing.assert_allclose(lin.A[:5, :5] + lin.A[:5, 5:] @ model_dep_jacobian(model, y), A, atol=1e-5)
+    np.testing.assert_allclose(lin.B[:5], B, atol=1e-6)
+
+
+def model_dep_jacobian(model, y, h=1e-6):
+    """d(u_dependent)/d[q, u_ind] by central differences (to reduce the full Jacobian independently)."""
+    k = model.n_q + model.n_independent
+    cols = []
+    for j in range(k):
+        e = np.zeros(model.n_q + model.n_u)
+        e[j] = h
+        cols.append((model.dependent_speeds(y + e) - model.dependent_speeds(y - e)) / (2 * h))
+    return np.array(cols).T

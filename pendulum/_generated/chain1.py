@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "3b787fcc18a0fbf6ed94"
-EXACT_KEY = "ba51372c7ecf34bde45d"
+KEY = "80949452bc72ac854fbe"
+EXACT_KEY = "025d09c495401d07bed0"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'CM1')
 

@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "6f77678d73ce369cff24"
-EXACT_KEY = "bf240ccca6450d131f0a"
+KEY = "c009c3480b958b10f07f"
+EXACT_KEY = "baa961f1dcbb107c0748"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'CM1', 'CM2')
 

@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "7b5fd5c77fc768e861c9"
-EXACT_KEY = "df021c9e12b1fbfe2ff6"
+KEY = "d5b7efed8e785d116958"
+EXACT_KEY = "c59666254129dd9b3d96"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'P3', 'CM1', 'CM2', 'CM3')
 

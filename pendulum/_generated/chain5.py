@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "57c2f2f1efb2e3b06f8c"
-EXACT_KEY = "bfdc45fbdba5f0cf4f53"
+KEY = "804b6c37e9c74a52373c"
+EXACT_KEY = "030b04cd94bc38a21f06"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'P3', 'P4', 'P5', 'CM1', 'CM2', 'CM3', 'CM4', 'CM5')
 

@@ -85,7 +85,7 @@ def _solve(A, B):
         if sm.count_ops(det) < 400:
             det = sm.trigsimp(det)
         if det == 0:
-            raise ValueError("singular")
+            raise ValueError("the matrix is singular")
         adj = core.adjugate(method="berkowitz")
         Xc = (adj * B.extract(rows, list(range(B.shape[1])))) / det
         for k, c in enumerate(cols):
