@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "80949452bc72ac854fbe"
-EXACT_KEY = "025d09c495401d07bed0"
+KEY = "e60b5cc000122c886abd"
+EXACT_KEY = "dcb8ffaf9bc5ba8ffdf0"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'CM1')
 

@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "c009c3480b958b10f07f"
-EXACT_KEY = "baa961f1dcbb107c0748"
+KEY = "4cd4bbab26021b329cdf"
+EXACT_KEY = "dfe384ee2bd80cd334f3"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'CM1', 'CM2')
 

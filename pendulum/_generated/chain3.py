@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "d5b7efed8e785d116958"
-EXACT_KEY = "c59666254129dd9b3d96"
+KEY = "4e19e0057d2d2db7e656"
+EXACT_KEY = "13859761b98704b26c44"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'P3', 'CM1', 'CM2', 'CM3')
 

@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "c579d420476214fb9284"
-EXACT_KEY = "f214b1a4a0ede19fd8f2"
+KEY = "151ca2fd12a4823f007e"
+EXACT_KEY = "57c0e522199d1fe7d072"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'P3', 'P4', 'CM1', 'CM2', 'CM3', 'CM4')
 

@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "804b6c37e9c74a52373c"
-EXACT_KEY = "030b04cd94bc38a21f06"
+KEY = "f8916b71f8405cd1008b"
+EXACT_KEY = "1f7ee5b0e9d225f13a15"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'P3', 'P4', 'P5', 'CM1', 'CM2', 'CM3', 'CM4', 'CM5')
 

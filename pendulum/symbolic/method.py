@@ -38,13 +38,14 @@ ROUTES = ("partial", "gibbs")
 _t = me.dynamicsymbols._t
 
 
-def _derivatives(expr, frame):
-    """The derivatives of dynamic symbols in ``expr`` (a scalar, Matrix or Vector)."""
-    if isinstance(expr, me.Vector):
-        found = me.find_dynamicsymbols(expr, reference_frame=frame) if expr != 0 else set()
-    else:
-        found = me.find_dynamicsymbols(expr)
-    return {d for d in found if isinstance(d, sm.Derivative)}
+def _derivatives(expr):
+    """The time derivatives in ``expr`` (a scalar, Matrix or Vector), read off its measure numbers as they are.
+
+    (``find_dynamicsymbols`` would first express a vector in one frame, which
+    costs more than the check is worth.)
+    """
+    parts = [m for m, _ in expr.args] if isinstance(expr, me.Vector) else [sm.sympify(expr)]
+    return {d for p in parts for d in p.atoms(sm.Derivative)}
 
 
 def _sub_vector(vec, mapping):
@@ -286,7 +287,7 @@ class GibbsAppellMethod:
     def _in_speeds(self, vec, what):
         """``vec`` with q' replaced by the speeds; raise if another rate remains."""
         out = _sub_vector(vec, self._qdot_map)
-        stray = _derivatives(out, self._frame) - set(self._u_ind + self._u_dep)
+        stray = _derivatives(out) - set(self._u_ind + self._u_dep)
         if stray:
             raise ValueError(f"{what} depends on {sorted(map(str, stray))}, neither a speed nor the rate of a "
                              "coordinate in q_ind: add the coordinate and its kinematic equation")
