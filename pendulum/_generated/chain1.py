@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "e2c77dda9967fc1bea9f"
-EXACT_KEY = "ac9556677cf71dc0d824"
+KEY = "cca856d6d1ae4de7db1d"
+EXACT_KEY = "c63657eed5284f97916f"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'CM1')
 

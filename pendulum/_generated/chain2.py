@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "9676f7dcf0456d918419"
-EXACT_KEY = "ce82655594a422b0f3a7"
+KEY = "85d0710521d9b7c32e43"
+EXACT_KEY = "d16a5a09aa7af25a7ee7"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'CM1', 'CM2')
 

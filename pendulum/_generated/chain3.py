@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "26dce9852f95ccd5cad3"
-EXACT_KEY = "cff7ea3688c63bbcdbf5"
+KEY = "f0ddb124f4ee479e678c"
+EXACT_KEY = "ec2096da08e4cc73338e"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'P3', 'CM1', 'CM2', 'CM3')
 
