@@ -1,0 +1,373 @@
+"""The Whipple bicycle of the benchmark (Meijaard, Papadopoulos, Ruina and Schwab 2007), linearized.
+
+Four rigid bodies, the rear wheel ``R``, the rear frame ``B`` (with the rider), the front frame ``H``
+(fork and handlebar) and the front wheel ``F``; knife-edge wheels rolling without slip on a flat floor.
+:func:`whipple` describes it in ``sympy.physics.mechanics`` terms, the inputs both ``KanesMethod`` and
+:class:`pendulum.symbolic.GibbsAppellMethod` take; :func:`benchmark_matrices` derives its equations of
+motion with either and linearizes them about upright straight running, in the paper's form
+
+    M q'' + v C1 q' + (g K0 + v**2 K2) q = f,    q = (roll phi, steer delta).
+
+Conventions are the paper's: x forward, y to the right, z down, the origin at the rear contact; the
+parameters are its Table 1 under its names (:data:`BENCHMARK`).
+
+Coordinates: yaw, roll, pitch (of the rear frame), the rear wheel's angle, steer (about the steer
+axis, pointing down), the front wheel's angle. Speeds are their rates; roll, steer and the rear
+wheel's rates are independent, yaw, pitch and the front wheel's rates depend on them through the
+front wheel's rolling (three velocity constraints: the front contact point of the wheel has zero
+velocity; its vertical component is the time derivative of the holonomic constraint that the front
+wheel touches the floor). The rear wheel's rolling is built into the kinematics: the rear contact
+point of the wheel has zero velocity, and every velocity is carried from it. So the pitch is kept as a
+coordinate whose rate the constraints fix, and the holonomic constraint itself is used only at the
+linearization point: it holds there with zero pitch (the paper's reference configuration), and its
+gradient there gives the pitch to first order in roll and steer (zero, by the bicycle's symmetry).
+
+Why the kinematics are expanded: the linear equations need the velocities only to first order in the
+small angles (roll, pitch, steer; yaw and the wheels' angles never appear). Every velocity is
+``V(q) u`` and every acceleration ``dV/dq q' u + V u'``; the only large speeds are the wheels'
+spin rates, whose angles do not enter ``V``, so ``dV/dq`` is multiplied by a small rate and its own
+first-order error drops out. Expanding the point velocities, the angular velocities and the
+constraints to first order before the equations are formed therefore changes nothing in the linear
+equations and keeps the expressions small (the exact nonlinear kinematics make them about a hundred
+times larger). The test holds the result to the paper's matrices to eight digits.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import sympy as sm
+import sympy.physics.mechanics as me
+
+from pendulum.checks import check_number
+
+__all__ = ["BENCHMARK", "NAMES", "Whipple", "whipple", "benchmark_matrices"]
+
+#: The benchmark's parameters (the paper's Table 1), SI units, under the paper's names.
+BENCHMARK = {"w": 1.02, "c": 0.08, "lam": math.pi / 10, "g": 9.81,
+             "rR": 0.3, "mR": 2.0, "IRxx": 0.0603, "IRyy": 0.12,
+             "xB": 0.3, "zB": -0.9, "mB": 85.0, "IBxx": 9.2, "IByy": 11.0, "IBzz": 2.8, "IBxz": 2.4,
+             "xH": 0.9, "zH": -0.7, "mH": 4.0, "IHxx": 0.05892, "IHyy": 0.06, "IHzz": 0.00708,
+             "IHxz": -0.00756,
+             "rF": 0.35, "mF": 3.0, "IFxx": 0.1405, "IFyy": 0.28}
+
+#: The parameters' names, in the paper's order.
+NAMES = tuple(BENCHMARK)
+
+_POSITIVE = ("w", "g", "rR", "mR", "IRxx", "IRyy", "mB", "IBxx", "IByy", "IBzz", "mH", "IHxx", "IHyy", "IHzz",
+             "rF", "mF", "IFxx", "IFyy")
+
+
+def _parameters(par):
+    """``par`` checked and completed: a dict of floats under :data:`NAMES`."""
+    if par is None:
+        return dict(BENCHMARK)
+    if not isinstance(par, dict):
+        raise TypeError(f"par must be a dict of the benchmark's parameters {NAMES}, got {type(par).__name__}")
+    unknown = sorted(set(par) - set(NAMES), key=str)
+    if unknown:
+        raise ValueError(f"par has unknown names {unknown}; the parameters are {NAMES}")
+    missing = [k for k in NAMES if k not in par]
+    if missing:
+        raise ValueError(f"par is missing {missing}")
+    out = {k: check_number(f"par[{k!r}]", par[k]) for k in NAMES}
+    bad = [k for k in _POSITIVE if out[k] <= 0]
+    if bad:
+        raise ValueError(f"par: {bad} must be > 0 (masses, radii, the wheelbase, g and the principal "
+                         f"inertias), got {[out[k] for k in bad]}")
+    if not -math.pi / 2 < out["lam"] < math.pi / 2:
+        raise ValueError(f"par['lam'] (steer axis tilt) must be in (-pi/2, pi/2) rad, got {out['lam']!r}")
+    return out
+
+
+def _first_order(expr, small):
+    """``expr`` expanded to first order in the symbols ``small`` about zero."""
+    zero = {x: 0 for x in small}
+    expr = sm.sympify(expr)
+    return expr.xreplace(zero) + sum(expr.diff(x).xreplace(zero) * x for x in small)
+
+
+def _first_order_vector(vec, frame, small):
+    """``vec`` with each component in ``frame`` expanded to first order in ``small``."""
+    m = vec.to_matrix(frame)
+    return sum((_first_order(m[i], small) * e for i, e in enumerate((frame.x, frame.y, frame.z))),
+               me.Vector(0))
+
+
+@dataclass(frozen=True)
+class Whipple:
+    """The bicycle as ``sympy.physics.mechanics`` objects: what ``KanesMethod`` and
+    ``GibbsAppellMethod`` take, and what the linearization needs.
+
+    Attributes
+    ----------
+    frame : ReferenceFrame
+        The floor (inertial; z down).
+    q : tuple
+        Coordinates: yaw, roll, pitch, rear wheel angle, steer, front wheel angle.
+    u_ind, u_dependent : tuple
+        Independent speeds (roll, steer, rear wheel rates) and dependent ones (yaw, pitch, front
+        wheel rates); the speed of each coordinate is its rate.
+    kd_eqs : tuple
+        ``q' - u`` for each coordinate.
+    velocity_constraints : tuple
+        The front wheel's contact point at rest: its lateral, vertical and forward velocity, each zero.
+    holonomic : Expr
+        The front contact's height above the floor (zero), exact in the coordinates.
+    bodies, loads : tuple
+        The four rigid bodies (rear wheel, rear frame, front frame, front wheel) and gravity on each.
+    par : dict
+        The parameters used (floats, the paper's names).
+    """
+
+    frame: me.ReferenceFrame
+    q: tuple
+    u_ind: tuple
+    u_dependent: tuple
+    kd_eqs: tuple
+    velocity_constraints: tuple
+    holonomic: sm.Expr
+    bodies: tuple
+    loads: tuple
+    par: dict
+
+    @property
+    def u(self):
+        """All speeds: independent, then dependent."""
+        return self.u_ind + self.u_dependent
+
+    def operating_point(self, v):
+        """Upright straight running at forward speed ``v``: ``{q: 0, u: ...}`` (wheels spinning)."""
+        point = {x: 0 for x in self.q + self.u}
+        point[self.u_ind[2]] = -v / self.par["rR"]
+        point[self.u_dependent[2]] = -v / self.par["rF"]
+        return point
+
+
+def whipple(par=None):
+    """The benchmark bicycle's bodies, loads, kinematics and constraints, numbers substituted.
+
+    Parameters
+    ----------
+    par : dict, optional
+        All of :data:`NAMES` (the paper's Table 1 names, SI units); default :data:`BENCHMARK`.
+
+    Returns
+    -------
+    Whipple
+        The inputs of ``KanesMethod`` / ``GibbsAppellMethod``; the kinematics expanded to first order
+        in roll, pitch and steer about upright (see the module's docstring: exact for the linear
+        equations).
+
+    Raises
+    ------
+    ValueError
+        Unknown or missing names, a non-positive mass, radius, wheelbase, ``g`` or principal inertia,
+        a steer axis tilt outside (-pi/2, pi/2).
+    """
+    p = _parameters(par)
+    n = {k: sm.Float(v) for k, v in p.items()}
+    q = tuple(me.dynamicsymbols("yaw roll pitch theta_R steer theta_F"))
+    u = tuple(me.dynamicsymbols("u_yaw u_roll u_pitch u_R u_steer u_F"))
+    yaw, roll, pitch, theta_r, steer, theta_f = q
+    u_yaw, u_roll, u_pitch, u_r, u_steer, u_f = u
+    small = (roll, pitch, steer)
+
+    N = me.ReferenceFrame("N")
+    A = N.orientnew("A", "Axis", (yaw, N.z))  # yawed: heading, floor axes
+    L = A.orientnew("L", "Axis", (roll, A.x))  # rolled: the rear wheel's plane
+    B = L.orientnew("B", "Axis", (pitch, L.y))  # rear frame: the paper's axes at zero pitch
+    axis = sm.sin(n["lam"]) * B.x + sm.cos(n["lam"]) * B.z  # steer axis, pointing down
+    H = B.orientnew("H", "Axis", (steer, axis))  # front frame: the paper's axes at zero steer
+    R = B.orientnew("R", "Axis", (theta_r, B.y))
+    F = H.orientnew("F", "Axis", (theta_f, H.y))
+    A.set_ang_vel(N, u_yaw * N.z)
+    L.set_ang_vel(A, u_roll * A.x)
+    B.set_ang_vel(L, u_pitch * L.y)
+    H.set_ang_vel(B, u_steer * axis)
+    R.set_ang_vel(B, u_r * B.y)
+    F.set_ang_vel(H, u_f * H.y)
+
+    # Every point is carried from the rear wheel's contact point, at rest (rolling).
+    rear_contact = me.Point("rear_contact")
+    rear_contact.set_vel(N, 0)
+    Ro = rear_contact.locatenew("Ro", -n["rR"] * L.z)
+    Ro.v2pt_theory(rear_contact, N, R)
+    Bo = Ro.locatenew("Bo", n["xB"] * B.x + (n["zB"] + n["rR"]) * B.z)
+    Bo.v2pt_theory(Ro, N, B)
+    # where the steer axis meets the floor in the reference configuration: fixed in B and in H
+    S = Ro.locatenew("S", (n["w"] + n["c"]) * B.x + n["rR"] * B.z)
+    S.v2pt_theory(Ro, N, B)
+    Ho = S.locatenew("Ho", (n["xH"] - n["w"] - n["c"]) * H.x + n["zH"] * H.z)
+    Ho.v2pt_theory(S, N, H)
+    Fo = S.locatenew("Fo", -n["c"] * H.x - n["rF"] * H.z)
+    Fo.v2pt_theory(S, N, H)
+    # from the front wheel's centre down its plane to the floor: the unit vector of H.y x (A.z x H.y)
+    down = A.z - A.z.dot(H.y) * H.y
+    down_unit = _first_order_vector(down / sm.sqrt(1 - A.z.dot(H.y) ** 2), A, small)
+    holonomic = (Fo.pos_from(rear_contact) + n["rF"] * down / sm.sqrt(1 - A.z.dot(H.y) ** 2)).dot(A.z)
+
+    for point in (Ro, Bo, Ho, Fo):
+        point.set_vel(N, _first_order_vector(point.vel(N), A, small))
+    omega = {B: _first_order_vector(B.ang_vel_in(N), B, small),
+             H: _first_order_vector(H.ang_vel_in(N), H, small)}
+    omega[R] = omega[B] + u_r * B.y
+    omega[F] = omega[H] + u_f * H.y
+    for frame, w in omega.items():
+        frame.set_ang_vel(N, w)
+    v_contact = Fo.vel(N) + omega[F].cross(n["rF"] * down_unit)
+    constraints = tuple(_first_order(v_contact.dot(e), small) for e in (A.y, A.z, A.x))
+
+    bodies = (me.RigidBody("rear_wheel", Ro, R, n["mR"], (me.inertia(B, n["IRxx"], n["IRyy"], n["IRxx"]), Ro)),
+              me.RigidBody("rear_frame", Bo, B, n["mB"],
+                           (me.inertia(B, n["IBxx"], n["IByy"], n["IBzz"], 0, 0, n["IBxz"]), Bo)),
+              me.RigidBody("front_frame", Ho, H, n["mH"],
+                           (me.inertia(H, n["IHxx"], n["IHyy"], n["IHzz"], 0, 0, n["IHxz"]), Ho)),
+              me.RigidBody("front_wheel", Fo, F, n["mF"], (me.inertia(H, n["IFxx"], n["IFyy"], n["IFxx"]), Fo)))
+    loads = tuple((b.masscenter, b.mass * n["g"] * A.z) for b in bodies)
+    return Whipple(frame=N, q=q, u_ind=(u_roll, u_steer, u_r), u_dependent=(u_yaw, u_pitch, u_f),
+                   kd_eqs=tuple(qi.diff(me.dynamicsymbols._t) - ui for qi, ui in zip(q, u)),
+                   velocity_constraints=constraints, holonomic=holonomic, bodies=bodies, loads=loads, par=p)
+
+
+METHODS = ("gibbs-appell", "kane")
+
+
+def equations_of_motion(model, method="gibbs-appell"):
+    """``(mass_matrix, forcing)`` of ``model`` in ``KanesMethod``'s form and order.
+
+    Rows: the dynamical equations of the independent speeds, then the derivatives of the velocity
+    constraints; columns: ``model.u`` (independent, then dependent speeds).
+
+    Parameters
+    ----------
+    model : Whipple
+    method : {"gibbs-appell", "kane"}
+        ``pendulum.symbolic.GibbsAppellMethod`` (its partial-velocity route) or SymPy's ``KanesMethod``.
+    """
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {METHODS}, got {method!r}")
+    common = dict(u_dependent=list(model.u_dependent), velocity_constraints=list(model.velocity_constraints))
+    if method == "kane":
+        kane = me.KanesMethod(model.frame, q_ind=list(model.q), u_ind=list(model.u_ind),
+                              kd_eqs=list(model.kd_eqs), **common)
+        kane.kanes_equations(list(model.bodies), list(model.loads))
+        return kane.mass_matrix, kane.forcing
+    from pendulum.symbolic.gibbs_appell import GibbsAppellMethod
+
+    ga = GibbsAppellMethod(model.frame, list(model.q), list(model.u_ind), list(model.kd_eqs),
+                           bodies=list(model.bodies), loads=list(model.loads), **common)
+    ga.form_equations(route="partial")
+    return ga.mass_matrix, ga.forcing
+
+
+def _jacobian_at(expr, variables, point):
+    """``d expr / d variables`` at ``point``: each column with the other variables put in first, which
+    keeps the expressions differentiated small."""
+    cols = []
+    for x in variables:
+        others = {k: v for k, v in point.items() if k != x}
+        cols.append(expr.xreplace(others).diff(x).xreplace({x: point[x]}))
+    return sm.Matrix.hstack(*cols)
+
+
+def linear_coefficients(model, mass_matrix, forcing):
+    """The benchmark's ``M, C1, K0, K2`` from the equations of motion (see :func:`equations_of_motion`).
+
+    Linearized about upright straight running at a symbolic forward speed ``v``: the equations and
+    the velocity constraints are differentiated at the operating point, the dependent speeds and
+    their rates eliminated with the linearized constraints, the pitch with the gradient of the
+    holonomic constraint there. Every coefficient is then a polynomial in ``v``, whose ``v**0``,
+    ``v**1`` and ``v**2`` parts are read off exactly.
+
+    Returns
+    -------
+    M, C1, K0, K2 : ndarray, shape (2, 2)
+        Rows and columns: roll, steer.
+
+    Raises
+    ------
+    RuntimeError
+        If the equations do not have the benchmark's structure (the rear wheel's speed coupled to roll
+        or steer, a damping term not proportional to ``v``, a stiffness with a ``v`` term): a sign
+        that they are wrong.
+    """
+    v = sm.Symbol("v")
+    point = model.operating_point(v)
+    yaw, roll, pitch, _, steer, _ = model.q
+    small = [roll, pitch, steer]
+    u = list(model.u)
+    nu = len(model.u_ind)
+    absent = (mass_matrix.free_symbols | forcing.free_symbols) - {me.dynamicsymbols._t}
+    if absent:
+        raise RuntimeError(f"the equations of motion contain parameters {absent}")
+    M0 = mass_matrix.xreplace(point)
+    Fq = _jacobian_at(forcing, small, point)
+    Fu = _jacobian_at(forcing, u, point)
+    con = sm.Matrix(model.velocity_constraints)
+    if any(abs(float(c)) > 1e-12 for c in con.xreplace(point).subs(v, 1)):
+        raise RuntimeError("the operating point violates the velocity constraints")
+    B0 = _jacobian_at(con, u, point)
+    Cq = _jacobian_at(con, small, point)
+    hq = _jacobian_at(sm.Matrix([model.holonomic]), small, point)
+    # the small coordinates (roll, pitch, steer) in terms of roll and steer
+    Tq = sm.Matrix([[1, 0], [-hq[0] / hq[1], -hq[2] / hq[1]], [0, 1]])
+    solve_dep = B0[:, nu:].inv()
+    Tu_u = sm.Matrix.vstack(sm.eye(nu), -solve_dep * B0[:, :nu])
+    Tu_q = sm.Matrix.vstack(sm.zeros(nu, 2), -solve_dep * Cq * Tq)
+    # the dynamical rows with the dependent accelerations eliminated by the constraint rows
+    D = M0[nu:, nu:].inv()
+
+    def reduce(X):
+        return X[:nu, :] - M0[:nu, nu:] * D * X[nu:, :]
+
+    Mi = reduce(M0[:, :nu])
+    Kq = reduce(Fq) * Tq + reduce(Fu) * Tu_q
+    Ku = reduce(Fu) * Tu_u
+
+    def part(X, k):
+        return np.array([[float(sm.expand(x).coeff(v, k)) for x in row] for row in X.tolist()])
+
+    M = np.array(Mi.tolist(), dtype=float)
+    stiff = [-part(Kq, k) for k in range(3)]
+    damp = [-part(Ku, k) for k in range(3)]
+    scale = np.abs(M).max()
+    leftover = max(np.abs(M[:2, 2]).max(), np.abs(M[2, :2]).max(), np.abs(stiff[1]).max(),
+                   np.abs(damp[0]).max(), np.abs(damp[2]).max(), np.abs(damp[1][:2, 2]).max())
+    if leftover > 1e-9 * scale:
+        raise RuntimeError(f"the linear equations do not have the benchmark's form (a term of {leftover:.3g})")
+    return M[:2, :2], damp[1][:2, :2], stiff[0][:2, :] / model.par["g"], stiff[2][:2, :]
+
+
+def benchmark_matrices(par=None, *, method="gibbs-appell"):
+    """The benchmark's ``M, C1, K0, K2`` (roll, steer) for the paper's parameters ``par``.
+
+    Derives the Whipple bicycle's equations of motion (:func:`whipple`, :func:`equations_of_motion`) and
+    linearizes them about upright straight running (:func:`linear_coefficients`), so that
+    ``M q'' + v C1 q' + (g K0 + v**2 K2) q = f`` with ``q = (roll, steer)``.
+
+    Parameters
+    ----------
+    par : dict, optional
+        Every name of :data:`NAMES` (SI units, the paper's Table 1); default :data:`BENCHMARK`.
+    method : {"gibbs-appell", "kane"}, optional
+        How the equations are derived: ``pendulum.symbolic.GibbsAppellMethod`` or SymPy's ``KanesMethod``.
+
+    Returns
+    -------
+    M, C1, K0, K2 : ndarray, shape (2, 2)
+
+    Raises
+    ------
+    ValueError
+        Unknown or missing names in ``par``, a non-positive mass, radius or inertia (named).
+
+    Examples
+    --------
+    >>> M, C1, K0, K2 = benchmark_matrices()  # doctest: +SKIP
+    >>> round(M[0, 0], 5)  # doctest: +SKIP
+    80.81722
+    """
+    model = whipple(par)
+    return linear_coefficients(model, *equations_of_motion(model, method))
