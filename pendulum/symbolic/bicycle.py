@@ -83,9 +83,12 @@ def _parameters(par):
 
 def _first_order(expr, small):
     """``expr`` expanded to first order in the symbols ``small`` about zero."""
-    zero = {x: 0 for x in small}
-    expr = sm.sympify(expr)
-    return expr.xreplace(zero) + sum(expr.diff(x).xreplace(zero) * x for x in small)
+    # Plain symbols differentiate much faster than functions of time; the other small symbols are
+    # put to zero first, so that the expression differentiated collapses.
+    plain = [sm.Dummy() for _ in small]
+    expr = sm.sympify(expr).xreplace(dict(zip(small, plain)))
+    slopes = (expr.xreplace({y: 0 for y in plain if y != x}).diff(x).xreplace({x: 0}) for x in plain)
+    return expr.xreplace({x: 0 for x in plain}) + sum(d * x for d, x in zip(slopes, small))
 
 
 def _first_order_vector(vec, frame, small):
@@ -203,10 +206,12 @@ def whipple(par=None):
     Ho.v2pt_theory(S, N, H)
     Fo = S.locatenew("Fo", -n["c"] * H.x - n["rF"] * H.z)
     Fo.v2pt_theory(S, N, H)
-    # from the front wheel's centre down its plane to the floor: the unit vector of H.y x (A.z x H.y)
-    down = A.z - A.z.dot(H.y) * H.y
-    down_unit = _first_order_vector(down / sm.sqrt(1 - A.z.dot(H.y) ** 2), A, small)
-    holonomic = (Fo.pos_from(rear_contact) + n["rF"] * down / sm.sqrt(1 - A.z.dot(H.y) ** 2)).dot(A.z)
+    # From the front wheel's centre down its plane to the floor: A.z - (A.z.H.y) H.y, normalized.
+    # A.z.H.y vanishes upright, so the norm is 1 to second order and H.y is needed only upright (A.y).
+    tilt = A.z.dot(H.y)
+    down = A.z - tilt * H.y
+    down_unit = A.z - _first_order(tilt, small) * A.y
+    holonomic = (Fo.pos_from(rear_contact) + n["rF"] * down / sm.sqrt(1 - tilt ** 2)).dot(A.z)
 
     for point in (Ro, Bo, Ho, Fo):
         point.set_vel(N, _first_order_vector(point.vel(N), A, small))
