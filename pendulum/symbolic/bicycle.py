@@ -41,6 +41,7 @@ import sympy as sm
 import sympy.physics.mechanics as me
 
 from pendulum.checks import check_number
+from pendulum.symbolic.method import GibbsAppellMethod
 
 __all__ = ["BENCHMARK", "NAMES", "Whipple", "whipple", "benchmark_matrices"]
 
@@ -259,8 +260,6 @@ def equations_of_motion(model, method="gibbs-appell"):
                               kd_eqs=list(model.kd_eqs), **common)
         kane.kanes_equations(list(model.bodies), list(model.loads))
         return kane.mass_matrix, kane.forcing
-    from pendulum.symbolic.gibbs_appell import GibbsAppellMethod
-
     ga = GibbsAppellMethod(model.frame, list(model.q), list(model.u_ind), list(model.kd_eqs),
                            bodies=list(model.bodies), loads=list(model.loads), **common)
     ga.form_equations(route="partial")

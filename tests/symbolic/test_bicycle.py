@@ -20,7 +20,7 @@ PUBLISHED = {
     "K0": [[-80.95, -2.59951685], [-2.59951685, -0.80329488]],
     "K2": [[0.0, 76.5973459], [0.0, 2.65431524]],
 }
-WEAVE_SPEED, CAPSIZE_SPEED = 4.292382, 6.024262  # m/s, the paper's 7 digits
+WEAVE_SPEED, CAPSIZE_SPEED = 4.292382, 6.024262  # m/s, to the six decimals copied (the weave one cut, not rounded)
 EIGENVALUES_AT_5 = [-14.078390, -0.775342 - 4.464868j, -0.775342 + 4.464868j, -0.322866]  # 1/s
 
 # A second bicycle, every parameter moved off the benchmark's, for the closed-form check.
@@ -150,7 +150,7 @@ def test_weave_and_capsize_speeds_and_eigenvalues(derived):
     matrices = derived["gibbs-appell"]
     g = bicycle.BENCHMARK["g"]
     weave, capsize = weave_and_capsize_speeds(matrices, g)
-    assert abs(weave - WEAVE_SPEED) < 5e-7 and abs(capsize - CAPSIZE_SPEED) < 5e-7, (weave, capsize)
+    assert abs(weave - WEAVE_SPEED) < 1e-6 and abs(capsize - CAPSIZE_SPEED) < 1e-6, (weave, capsize)
     eig = np.linalg.eigvals(state_matrix(matrices, 5.0, g))
     eig = eig[np.lexsort((eig.imag, eig.real))]
     np.testing.assert_allclose(eig, EIGENVALUES_AT_5, atol=1e-6)
