@@ -1,0 +1,42 @@
+"""Cost of deriving the Whipple bicycle's equations: GibbsAppellMethod against KanesMethod, same inputs.
+
+Run: ``python benchmarks/bicycle.py``. Each method gets a freshly built model (:func:`whipple`, timed
+on its own) and SymPy's cache cleared, so neither profits from the other's work; the linearization
+(:func:`linear_coefficients`, the same code for both) is timed after each derivation. The times
+depend on the machine and its load: compare the two methods within one run.
+"""
+import time
+
+import numpy as np
+from sympy.core.cache import clear_cache
+
+from pendulum.symbolic import bicycle
+
+
+def _timed(fn, *args):
+    start = time.perf_counter()
+    out = fn(*args)
+    return out, time.perf_counter() - start
+
+
+def main(repeat=2):
+    results = {}
+    for method in bicycle.METHODS:
+        build, derive, linearize = [], [], []
+        for _ in range(repeat):
+            clear_cache()
+            model, t_build = _timed(bicycle.whipple)
+            (mass_matrix, forcing), t_derive = _timed(bicycle.equations_of_motion, model, method)
+            matrices, t_lin = _timed(bicycle.linear_coefficients, model, mass_matrix, forcing)
+            build.append(t_build)
+            derive.append(t_derive)
+            linearize.append(t_lin)
+        results[method] = matrices
+        print(f"{method:13s} derivation {min(derive):6.2f} s   (model built in {min(build):5.2f} s, "
+              f"linearized in {min(linearize):5.2f} s; best of {repeat})")
+    gap = max(np.abs(a - b).max() for a, b in zip(*results.values()))
+    print(f"largest difference between the two methods' M, C1, K0, K2: {gap:.1e}")
+
+
+if __name__ == "__main__":
+    main()
