@@ -83,13 +83,25 @@ def _parameters(par):
 
 
 def _first_order(expr, small):
-    """``expr`` expanded to first order in the symbols ``small`` about zero."""
-    # Plain symbols differentiate much faster than functions of time; the other small symbols are
-    # put to zero first, so that the expression differentiated collapses.
+    """``expr``, a polynomial in the symbols ``small``, their sines and cosines (and the speeds),
+    expanded to first order in ``small`` about zero.
+
+    ``sin x = x`` and ``cos x = 1`` to first order, so the expansion is the polynomial's part of
+    degree at most one once they are put in (much faster than differentiating). Anything else of a
+    small symbol (``sin(2 x)``, ``1/cos x``) is refused by ``Poly``, not expanded wrongly.
+    """
     plain = [sm.Dummy() for _ in small]
-    expr = sm.sympify(expr).xreplace(dict(zip(small, plain)))
-    slopes = (expr.xreplace({y: 0 for y in plain if y != x}).diff(x).xreplace({x: 0}) for x in plain)
-    return expr.xreplace({x: 0 for x in plain}) + sum(d * x for d, x in zip(slopes, small))
+    replace = {}
+    for x, d in zip(small, plain):
+        replace.update({sm.sin(x): d, sm.cos(x): sm.S.One, x: d})
+    expr = sm.sympify(expr).xreplace(replace)
+    others = sorted(me.find_dynamicsymbols(expr), key=str)
+    stand_ins = [sm.Dummy() for _ in others]
+    poly = sm.Poly(expr.xreplace(dict(zip(others, stand_ins))), *plain, *stand_ins)
+    k = len(plain)
+    kept = sm.Add(*[c * sm.Mul(*[g ** e for g, e in zip(poly.gens, powers)])
+                    for powers, c in poly.terms() if sum(powers[:k]) <= 1])
+    return kept.xreplace({**dict(zip(plain, small)), **dict(zip(stand_ins, others))})
 
 
 def _first_order_vector(vec, frame, small):
