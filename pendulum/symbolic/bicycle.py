@@ -23,27 +23,32 @@ linearization point: it holds there with zero pitch (the paper's reference confi
 gradient there gives the pitch to first order in roll and steer (zero, by the bicycle's symmetry).
 
 Why the kinematics are expanded: the linear equations need the velocities only to first order in the
-small angles (roll, pitch, steer; yaw and the wheels' angles never appear). Every velocity is
-``V(q) u`` and every acceleration ``dV/dq q' u + V u'``; the only large speeds are the wheels'
-spin rates, whose angles do not enter ``V``, so ``dV/dq`` is multiplied by a small rate and its own
-first-order error drops out. Expanding the point velocities, the angular velocities and the
-constraints to first order before the equations are formed therefore changes nothing in the linear
-equations and keeps the expressions small (the exact nonlinear kinematics make them about a hundred
-times larger). The test holds the result to the paper's matrices to eight digits.
+small angles (roll, pitch, steer). Yaw and the wheels' angles never appear: every vector is written
+in the yawed frame or a body's own, and the wheels are axisymmetric. Every velocity is ``V(q) u`` and
+every acceleration ``(dV/dq q') u + V u'``; the only large speeds are the wheels' spin rates, whose
+angles do not enter ``V``, so ``dV/dq`` is always multiplied by a small rate. ``V`` to first order is
+wrong by ``O(q**2)`` and ``dV/dq`` by ``O(q)``, so the velocities, partial velocities, accelerations
+and constraints, and every product of them the methods form, are right to first order. Expanding the
+point velocities, the angular velocities and the constraints before the equations are formed thus
+changes nothing in the linear equations and keeps the expressions small (with the exact kinematics,
+``KanesMethod``'s forcing has some 10**6 operations instead of 10**4). The tests hold the result to
+the paper's matrices to eight digits and, at another parameter set, to its closed-form expressions.
 """
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
 import sympy as sm
 import sympy.physics.mechanics as me
 
-from pendulum.checks import check_number
+from pendulum.checks import check_choice, check_number
 from pendulum.symbolic.method import GibbsAppellMethod
 
-__all__ = ["BENCHMARK", "NAMES", "Whipple", "whipple", "benchmark_matrices"]
+__all__ = ["BENCHMARK", "NAMES", "METHODS", "Whipple", "whipple", "equations_of_motion", "linear_coefficients",
+           "benchmark_matrices"]
 
 #: The benchmark's parameters (the paper's Table 1), SI units, under the paper's names.
 BENCHMARK = {"w": 1.02, "c": 0.08, "lam": math.pi / 10, "g": 9.81,
@@ -56,6 +61,9 @@ BENCHMARK = {"w": 1.02, "c": 0.08, "lam": math.pi / 10, "g": 9.81,
 #: The parameters' names, in the paper's order.
 NAMES = tuple(BENCHMARK)
 
+#: How :func:`equations_of_motion` can derive the equations.
+METHODS = ("gibbs-appell", "kane")
+
 _POSITIVE = ("w", "g", "rR", "mR", "IRxx", "IRyy", "mB", "IBxx", "IByy", "IBzz", "mH", "IHxx", "IHyy", "IHzz",
              "rF", "mF", "IFxx", "IFyy")
 
@@ -64,7 +72,7 @@ def _parameters(par):
     """``par`` checked and completed: a dict of floats under :data:`NAMES`."""
     if par is None:
         return dict(BENCHMARK)
-    if not isinstance(par, dict):
+    if not isinstance(par, Mapping):
         raise TypeError(f"par must be a dict of the benchmark's parameters {NAMES}, got {type(par).__name__}")
     unknown = sorted(set(par) - set(NAMES), key=str)
     if unknown:
@@ -249,9 +257,6 @@ def whipple(par=None):
                    velocity_constraints=constraints, holonomic=holonomic, bodies=bodies, loads=loads, par=p)
 
 
-METHODS = ("gibbs-appell", "kane")
-
-
 def equations_of_motion(model, method="gibbs-appell"):
     """``(mass_matrix, forcing)`` of ``model`` in ``KanesMethod``'s form and order.
 
@@ -264,8 +269,7 @@ def equations_of_motion(model, method="gibbs-appell"):
     method : {"gibbs-appell", "kane"}
         ``pendulum.symbolic.GibbsAppellMethod`` (its partial-velocity route) or SymPy's ``KanesMethod``.
     """
-    if method not in METHODS:
-        raise ValueError(f"method must be one of {METHODS}, got {method!r}")
+    check_choice("method", method, METHODS)
     common = dict(u_dependent=list(model.u_dependent), velocity_constraints=list(model.velocity_constraints))
     if method == "kane":
         kane = me.KanesMethod(model.frame, q_ind=list(model.q), u_ind=list(model.u_ind),
@@ -279,11 +283,12 @@ def equations_of_motion(model, method="gibbs-appell"):
 
 
 def _jacobian_at(expr, variables, point):
-    """``d expr / d variables`` at ``point``: each column with the other variables put in first, which
-    keeps the expressions differentiated small."""
+    """``d expr / d variables`` at ``point``: each column with everything else put in first, which keeps
+    the expressions differentiated small."""
+    expr = expr.xreplace({k: v for k, v in point.items() if k not in variables})
     cols = []
     for x in variables:
-        others = {k: v for k, v in point.items() if k != x}
+        others = {y: point[y] for y in variables if y != x}
         cols.append(expr.xreplace(others).diff(x).xreplace({x: point[x]}))
     return sm.Matrix.hstack(*cols)
 
@@ -311,13 +316,16 @@ def linear_coefficients(model, mass_matrix, forcing):
     """
     v = sm.Symbol("v")
     point = model.operating_point(v)
-    yaw, roll, pitch, _, steer, _ = model.q
+    yaw, roll, pitch, theta_r, steer, theta_f = model.q
     small = [roll, pitch, steer]
     u = list(model.u)
     nu = len(model.u_ind)
     absent = (mass_matrix.free_symbols | forcing.free_symbols) - {me.dynamicsymbols._t}
     if absent:
         raise RuntimeError(f"the equations of motion contain parameters {absent}")
+    ignorable = {yaw, theta_r, theta_f} & me.find_dynamicsymbols(mass_matrix.row_join(forcing))
+    if ignorable:
+        raise RuntimeError(f"the equations of motion depend on {ignorable}")
     M0 = mass_matrix.xreplace(point)
     Fq = _jacobian_at(forcing, small, point)
     Fu = _jacobian_at(forcing, u, point)
@@ -326,7 +334,10 @@ def linear_coefficients(model, mass_matrix, forcing):
         raise RuntimeError("the operating point violates the velocity constraints")
     B0 = _jacobian_at(con, u, point)
     Cq = _jacobian_at(con, small, point)
-    hq = _jacobian_at(sm.Matrix([model.holonomic]), small, point)
+    hol = sm.Matrix([model.holonomic])
+    if abs(float(hol.xreplace(point)[0])) > 1e-12:
+        raise RuntimeError("the operating point violates the holonomic constraint")
+    hq = _jacobian_at(hol, small, point)
     # the small coordinates (roll, pitch, steer) in terms of roll and steer
     Tq = sm.Matrix([[1, 0], [-hq[0] / hq[1], -hq[2] / hq[1]], [0, 1]])
     solve_dep = B0[:, nu:].inv()
@@ -381,9 +392,11 @@ def benchmark_matrices(par=None, *, method="gibbs-appell"):
 
     Examples
     --------
-    >>> M, C1, K0, K2 = benchmark_matrices()  # doctest: +SKIP
-    >>> round(M[0, 0], 5)  # doctest: +SKIP
-    80.81722
+    >>> M, C1, K0, K2 = benchmark_matrices()  # some 10-20 s
+    >>> print(M.round(8))
+    [[80.81722     2.31941332]
+     [ 2.31941332  0.29784188]]
     """
+    check_choice("method", method, METHODS)
     model = whipple(par)
     return linear_coefficients(model, *equations_of_motion(model, method))

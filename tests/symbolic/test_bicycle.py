@@ -1,9 +1,8 @@
 """The Whipple bicycle by Gibbs-Appell against the benchmark (Meijaard, Papadopoulos, Ruina and Schwab 2007).
 
 Independent references: the paper's published matrices, weave and capsize speeds and eigenvalues at
-5 m/s (its section 6 and table 2, copied in ``/work/shared/bicycle-benchmark.md``); the paper's
-closed-form expressions for the matrices (its appendix A) at a second parameter set; and SymPy's
-``KanesMethod`` on the same inputs.
+5 m/s (Proc. R. Soc. A 463, 1955-1982); the closed-form expressions the paper gives for the matrices'
+entries, at a second parameter set; and SymPy's ``KanesMethod`` on the same inputs.
 """
 import math
 
@@ -31,7 +30,7 @@ OTHER = dict(bicycle.BENCHMARK, w=1.1, c=0.1, lam=0.35, g=9.7, rR=0.32, mR=2.5, 
 
 
 def closed_form(p):
-    """The paper's appendix A: ``M, C1, K0, K2`` from the parameters by hand-derived formulas."""
+    """The paper's closed-form ``M, C1, K0, K2`` (derived there by hand), in its notation."""
     sl, cl = math.sin(p["lam"]), math.cos(p["lam"])
     w, c = p["w"], p["c"]
     mT = p["mR"] + p["mB"] + p["mH"] + p["mF"]
@@ -95,7 +94,7 @@ def assert_significant(actual, expected, digits=8):
 
 
 def test_the_closed_form_reproduces_the_published_matrices():
-    # checks the transcription of appendix A that the second parameter set relies on
+    # checks the transcription of the closed form, which the second parameter set relies on
     for name, value in zip(("M", "C1", "K0", "K2"), closed_form(bicycle.BENCHMARK)):
         assert_significant(value, PUBLISHED[name])
 
@@ -120,9 +119,11 @@ def test_bad_parameters_are_named(bad, message):
         bicycle.benchmark_matrices(par)
 
 
-def test_parameters_must_be_a_dict():
+def test_parameters_must_be_a_dict_and_the_method_known():
     with pytest.raises(TypeError, match="par must be a dict"):
         bicycle.benchmark_matrices([1.02, 0.08])
+    with pytest.raises(ValueError, match="method must be one of"):
+        bicycle.benchmark_matrices(method="lagrange")
 
 
 @pytest.fixture(scope="module")
