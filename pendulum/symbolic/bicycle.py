@@ -61,8 +61,9 @@ BENCHMARK = {"w": 1.02, "c": 0.08, "lam": math.pi / 10, "g": 9.81,
 #: The parameters' names, in the paper's order.
 NAMES = tuple(BENCHMARK)
 
-#: How :func:`equations_of_motion` can derive the equations.
-METHODS = ("gibbs-appell", "kane")
+#: How :func:`equations_of_motion` can derive the equations: ``GibbsAppellMethod`` by its
+#: partial-velocity route or by differentiating the Gibbs function itself, SymPy's ``KanesMethod``.
+METHODS = ("gibbs-appell", "gibbs-function", "kane")
 
 _POSITIVE = ("w", "g", "rR", "mR", "IRxx", "IRyy", "mB", "IBxx", "IByy", "IBzz", "mH", "IHxx", "IHyy", "IHzz",
              "rF", "mF", "IFxx", "IFyy")
@@ -266,8 +267,10 @@ def equations_of_motion(model, method="gibbs-appell"):
     Parameters
     ----------
     model : Whipple
-    method : {"gibbs-appell", "kane"}
-        ``pendulum.symbolic.GibbsAppellMethod`` (its partial-velocity route) or SymPy's ``KanesMethod``.
+    method : {"gibbs-appell", "gibbs-function", "kane"}
+        ``pendulum.symbolic.GibbsAppellMethod`` by the chain rule through the partial velocities
+        (``route="partial"``, the one that scales) or by differentiating the Gibbs function
+        (``route="gibbs"``), or SymPy's ``KanesMethod``.
     """
     check_choice("method", method, METHODS)
     common = dict(u_dependent=list(model.u_dependent), velocity_constraints=list(model.velocity_constraints))
@@ -278,7 +281,7 @@ def equations_of_motion(model, method="gibbs-appell"):
         return kane.mass_matrix, kane.forcing
     ga = GibbsAppellMethod(model.frame, list(model.q), list(model.u_ind), list(model.kd_eqs),
                            bodies=list(model.bodies), loads=list(model.loads), **common)
-    ga.form_equations(route="partial")
+    ga.form_equations(route="partial" if method == "gibbs-appell" else "gibbs")
     return ga.mass_matrix, ga.forcing
 
 
@@ -378,8 +381,9 @@ def benchmark_matrices(par=None, *, method="gibbs-appell"):
     ----------
     par : dict, optional
         Every name of :data:`NAMES` (SI units, the paper's Table 1); default :data:`BENCHMARK`.
-    method : {"gibbs-appell", "kane"}, optional
-        How the equations are derived: ``pendulum.symbolic.GibbsAppellMethod`` or SymPy's ``KanesMethod``.
+    method : {"gibbs-appell", "gibbs-function", "kane"}, optional
+        How the equations are derived (:func:`equations_of_motion`): ``GibbsAppellMethod``'s
+        partial-velocity route by default.
 
     Returns
     -------

@@ -128,7 +128,7 @@ def test_parameters_must_be_a_dict_and_the_method_known():
 
 @pytest.fixture(scope="module")
 def derived():
-    """The benchmark bicycle's matrices by Gibbs-Appell and by Kane, from one set of inputs."""
+    """The benchmark bicycle's matrices by Gibbs-Appell (both routes) and by Kane, from one set of inputs."""
     model = bicycle.whipple()
     return {method: bicycle.linear_coefficients(model, *bicycle.equations_of_motion(model, method))
             for method in bicycle.METHODS}
@@ -141,9 +141,10 @@ def test_gibbs_appell_gives_the_published_matrices(derived):
 
 
 @pytest.mark.slow
-def test_gibbs_appell_agrees_with_kane(derived):
-    for ga, kane in zip(derived["gibbs-appell"], derived["kane"]):
-        np.testing.assert_allclose(ga, kane, rtol=1e-11, atol=1e-11 * np.abs(kane).max())
+@pytest.mark.parametrize("other", ["gibbs-function", "kane"])
+def test_gibbs_appell_agrees_with_the_gibbs_function_and_kane(derived, other):
+    for ga, ref in zip(derived["gibbs-appell"], derived[other]):
+        np.testing.assert_allclose(ga, ref, rtol=1e-11, atol=1e-11 * np.abs(ref).max())
 
 
 @pytest.mark.slow
