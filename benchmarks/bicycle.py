@@ -1,9 +1,10 @@
-"""Cost of deriving the Whipple bicycle's equations: GibbsAppellMethod against KanesMethod, same inputs.
+"""Cost of deriving the Whipple bicycle's equations: GibbsAppellMethod (both routes) against KanesMethod.
 
-Run: ``python benchmarks/bicycle.py``. Each method gets a freshly built model (:func:`whipple`, timed
-on its own) and SymPy's cache cleared, so neither profits from the other's work; the linearization
-(:func:`linear_coefficients`, the same code for both) is timed after each derivation. The times
-depend on the machine and its load: compare the two methods within one run.
+Run: ``python benchmarks/bicycle.py``. The same inputs for all three ways of
+:data:`pendulum.symbolic.bicycle.METHODS`: each gets a freshly built model (:func:`whipple`, timed on its
+own) and SymPy's cache cleared, so none profits from another's work; the linearization
+(:func:`linear_coefficients`, the same code for all) is timed after each derivation. The times depend
+on the machine and its load: compare the methods within one run.
 """
 import time
 
@@ -32,10 +33,12 @@ def main(repeat=2):
             derive.append(t_derive)
             linearize.append(t_lin)
         results[method] = matrices
-        print(f"{method:13s} derivation {min(derive):6.2f} s   (model built in {min(build):5.2f} s, "
+        print(f"{method:14s} derivation {min(derive):6.2f} s   (model built in {min(build):5.2f} s, "
               f"linearized in {min(linearize):5.2f} s; best of {repeat})")
-    gap = max(np.abs(a - b).max() for a, b in zip(*results.values()))
-    print(f"largest difference between the two methods' M, C1, K0, K2: {gap:.1e}")
+    reference = results[bicycle.METHODS[0]]
+    for method in bicycle.METHODS[1:]:
+        gap = max(np.abs(a - b).max() for a, b in zip(results[method], reference))
+        print(f"largest difference of {method}'s M, C1, K0, K2 from {bicycle.METHODS[0]}'s: {gap:.1e}")
 
 
 if __name__ == "__main__":
