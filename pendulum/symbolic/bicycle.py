@@ -39,6 +39,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
+from types import MappingProxyType
 
 import numpy as np
 import sympy as sm
@@ -51,12 +52,12 @@ __all__ = ["BENCHMARK", "NAMES", "METHODS", "Whipple", "whipple", "equations_of_
            "benchmark_matrices"]
 
 #: The benchmark's parameters (the paper's Table 1), SI units, under the paper's names.
-BENCHMARK = {"w": 1.02, "c": 0.08, "lam": math.pi / 10, "g": 9.81,
+BENCHMARK = MappingProxyType({"w": 1.02, "c": 0.08, "lam": math.pi / 10, "g": 9.81,
              "rR": 0.3, "mR": 2.0, "IRxx": 0.0603, "IRyy": 0.12,
              "xB": 0.3, "zB": -0.9, "mB": 85.0, "IBxx": 9.2, "IByy": 11.0, "IBzz": 2.8, "IBxz": 2.4,
              "xH": 0.9, "zH": -0.7, "mH": 4.0, "IHxx": 0.05892, "IHyy": 0.06, "IHzz": 0.00708,
              "IHxz": -0.00756,
-             "rF": 0.35, "mF": 3.0, "IFxx": 0.1405, "IFyy": 0.28}
+             "rF": 0.35, "mF": 3.0, "IFxx": 0.1405, "IFyy": 0.28})
 
 #: The parameters' names, in the paper's order.
 NAMES = tuple(BENCHMARK)
