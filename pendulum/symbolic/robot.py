@@ -1,0 +1,157 @@
+"""The two-wheeled robot: a body balanced on two coaxial wheels that roll without slipping.
+
+This module only *describes* the system as ``sympy.physics.mechanics`` objects (frames,
+points, bodies, loads, kinematic equations), PyDy-models style: :func:`two_wheeled_robot`
+returns all of it, ready for ``KanesMethod`` or ``GibbsAppellMethod``.
+
+Conventions:
+
+* ``N`` is the floor's frame, ``N.z`` up. The axle's midpoint ``O`` is at ``(x, y, r)``;
+* ``Y`` is the heading frame, turned by the yaw angle ``psi`` about ``N.z``: ``Y.x`` points
+  forward, ``Y.y`` to the left, along the axle;
+* ``B`` is the body, pitched by ``theta`` about ``Y.y``: ``theta > 0`` leans it forward; its
+  mass centre ``G`` is ``l`` above ``O`` along ``B.z`` when upright;
+* the left wheel ``L`` (centre ``O + d Y.y``) and the right wheel ``R`` (``O - d Y.y``) turn
+  by ``phi_L``, ``phi_R`` about ``Y.y`` (angles in the heading frame, positive when rolling
+  forward);
+* the motor of each wheel, on the body, applies ``tau_L`` (``tau_R``) to its wheel about
+  ``Y.y`` and the reaction ``-tau_L`` (``-tau_R``) to the body;
+* coordinates ``q = [x, y, psi, theta, phi_L, phi_R]``; the speeds are quasi-velocities
+  ``u = [v, omega_psi, omega_theta]``: the forward speed of ``O``, the yaw rate and the
+  pitch rate. The rolling constraints hold by construction of the kinematic equations
+  ``x' = v cos psi, y' = v sin psi, r phi_L' = v - d omega_psi, r phi_R' = v + d omega_psi``.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import sympy as sm
+import sympy.physics.mechanics as me
+
+__all__ = ["Robot", "two_wheeled_robot", "ROBOT_VALUES"]
+
+#: Illustrative values of a small balancing robot (SI units): a 4 kg body with its mass centre
+#: 0.2 m above the axle, 0.5 kg wheels of radius 0.1 m (uniform disks), wheels 0.4 m apart.
+ROBOT_VALUES = {"g": 9.81, "m_b": 4.0, "l": 0.2, "I_x": 0.08, "I_y": 0.06, "I_z": 0.03,
+                "m_w": 0.5, "r": 0.1, "J_a": 0.0025, "J_d": 0.00125, "d": 0.2}
+
+
+@dataclass(frozen=True)
+class Robot:
+    """Everything ``KanesMethod`` or ``GibbsAppellMethod`` needs, and the names to read results by.
+
+    Attributes
+    ----------
+    N : ReferenceFrame
+        The floor's frame, ``N.z`` up.
+    frames : dict
+        ``Y`` (heading), ``B`` (body), ``L``, ``R`` (wheels).
+    points : dict
+        ``O`` (axle midpoint), ``G`` (body mass centre), ``L``, ``R`` (wheel centres),
+        ``CL``, ``CR`` (the wheels' material points touching the floor).
+    q : list
+        ``[x, y, psi, theta, phi_L, phi_R]`` (dynamic symbols).
+    u : list
+        ``[v, omega_psi, omega_theta]``: forward speed, yaw rate, pitch rate.
+    kd_eqs : list
+        Six expressions equal to zero: ``q'`` in terms of ``u``.
+    bodies : list
+        ``RigidBody`` objects: body, left wheel, right wheel.
+    loads : list
+        Gravity on each body (``(Point, Vector)``) and the motor torques
+        (``(ReferenceFrame, Vector)``).
+    rolling : list
+        The rolling constraints in the coordinates' rates: the contact points' velocity
+        components ``CL`` forward, ``CR`` forward, and sideways (the same for both wheels),
+        each zero when the wheels roll without slipping.
+    params : list of Symbol
+        ``g, m_b, l, I_x, I_y, I_z, m_w, r, J_a, J_d, d`` (the keys of :data:`ROBOT_VALUES`).
+    inputs : list of Symbol
+        ``tau_L, tau_R``.
+    """
+
+    N: me.ReferenceFrame
+    frames: dict
+    points: dict
+    q: list
+    u: list
+    kd_eqs: list
+    bodies: list
+    loads: list
+    rolling: list
+    params: list
+    inputs: list
+
+    @property
+    def qd(self):
+        """The coordinates' rates ``q'``."""
+        return [qi.diff(me.dynamicsymbols._t) for qi in self.q]
+
+    @property
+    def qd_map(self):
+        """``{q': its expression in u}``, from :attr:`kd_eqs`."""
+        return sm.solve(self.kd_eqs, self.qd, dict=True)[0]
+
+    def values(self, **changes):
+        """``{parameter symbol: value}``: :data:`ROBOT_VALUES`, with keyword changes by name."""
+        unknown = set(changes) - set(ROBOT_VALUES)
+        if unknown:
+            raise ValueError(f"unknown robot parameter(s) {sorted(unknown)}; allowed: {list(ROBOT_VALUES)}")
+        merged = ROBOT_VALUES | changes
+        return {s: merged[s.name] for s in self.params}
+
+
+@lru_cache(maxsize=None)
+def two_wheeled_robot():
+    """The two-wheeled robot as frames, points, bodies, loads and kinematic equations.
+
+    Returns
+    -------
+    Robot
+        See the module docstring for the conventions. Cached: every call returns the same
+        objects, so equations derived from them share their symbols.
+    """
+    g, m_b, l, I_x, I_y, I_z, m_w, r, J_a, J_d, d = params = sm.symbols(
+        "g m_b l I_x I_y I_z m_w r J_a J_d d", positive=True)
+    tau_L, tau_R = inputs = sm.symbols("tau_L tau_R")
+    x, y, psi, theta, phi_L, phi_R = q = me.dynamicsymbols("x y psi theta phi_L phi_R")
+    v, omega_psi, omega_theta = u = me.dynamicsymbols("v omega_psi omega_theta")
+    xd, yd, psid, thetad, phiLd, phiRd = (qi.diff(me.dynamicsymbols._t) for qi in q)
+
+    N = me.ReferenceFrame("N")
+    Y = N.orientnew("Y", "Axis", (psi, N.z))
+    B = Y.orientnew("B", "Axis", (theta, Y.y))
+    L = Y.orientnew("L", "Axis", (phi_L, Y.y))
+    R = Y.orientnew("R", "Axis", (phi_R, Y.y))
+
+    floor = me.Point("floor")
+    floor.set_vel(N, 0)
+    O = floor.locatenew("O", x * N.x + y * N.y + r * N.z)
+    O.set_vel(N, xd * N.x + yd * N.y)
+    G = O.locatenew("G", l * B.z)
+    G.v2pt_theory(O, N, B)
+    Lc = O.locatenew("Lc", d * Y.y)
+    Lc.v2pt_theory(O, N, Y)
+    Rc = O.locatenew("Rc", -d * Y.y)
+    Rc.v2pt_theory(O, N, Y)
+    CL = Lc.locatenew("CL", -r * Y.z)          # the left wheel's material point on the floor
+    CL.v2pt_theory(Lc, N, L)
+    CR = Rc.locatenew("CR", -r * Y.z)
+    CR.v2pt_theory(Rc, N, R)
+
+    body = me.RigidBody("body", G, B, m_b, (me.inertia(B, I_x, I_y, I_z), G))
+    wheel_L = me.RigidBody("wheel_L", Lc, L, m_w, (me.inertia(L, J_d, J_a, J_d), Lc))
+    wheel_R = me.RigidBody("wheel_R", Rc, R, m_w, (me.inertia(R, J_d, J_a, J_d), Rc))
+
+    loads = [(G, -m_b * g * N.z), (Lc, -m_w * g * N.z), (Rc, -m_w * g * N.z),
+             (L, tau_L * Y.y), (R, tau_R * Y.y), (B, -(tau_L + tau_R) * Y.y)]
+
+    rolling = [CL.vel(N).dot(Y.x), CR.vel(N).dot(Y.x), O.vel(N).dot(Y.y)]
+    kd_eqs = [xd - v * sm.cos(psi), yd - v * sm.sin(psi), psid - omega_psi, thetad - omega_theta,
+              r * phiLd - (v - d * omega_psi), r * phiRd - (v + d * omega_psi)]
+
+    return Robot(N=N, frames={"Y": Y, "B": B, "L": L, "R": R},
+                 points={"O": O, "G": G, "L": Lc, "R": Rc, "CL": CL, "CR": CR},
+                 q=list(q), u=list(u), kd_eqs=kd_eqs, bodies=[body, wheel_L, wheel_R], loads=loads,
+                 rolling=[sm.expand(c) for c in rolling], params=list(params), inputs=list(inputs))
