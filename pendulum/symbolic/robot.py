@@ -128,7 +128,15 @@ def two_wheeled_robot():
     floor = me.Point("floor")
     floor.set_vel(N, 0)
     O = floor.locatenew("O", x * N.x + y * N.y + r * N.z)
-    O.set_vel(N, xd * N.x + yd * N.y)
+    # The rolling constraints in the coordinates' rates: each wheel's material point on the floor
+    # (its centre's velocity plus the wheel's spin about it) at rest, forward and sideways.
+    v_O = xd * N.x + yd * N.y
+    contact_L = v_O + Y.ang_vel_in(N).cross(d * Y.y) + L.ang_vel_in(N).cross(-r * Y.z)
+    contact_R = v_O + Y.ang_vel_in(N).cross(-d * Y.y) + R.ang_vel_in(N).cross(-r * Y.z)
+    rolling = [contact_L.dot(Y.x), contact_R.dot(Y.x), contact_L.dot(Y.y)]
+    # With the forward speed v as a speed, O moves along the heading: the sideways constraint
+    # holds by construction, and kd_eqs below make the other two hold.
+    O.set_vel(N, v * Y.x)
     G = O.locatenew("G", l * B.z)
     G.v2pt_theory(O, N, B)
     Lc = O.locatenew("Lc", d * Y.y)
@@ -140,14 +148,14 @@ def two_wheeled_robot():
     CR = Rc.locatenew("CR", -r * Y.z)
     CR.v2pt_theory(Rc, N, R)
 
+    # A wheel is symmetric about its axle, so its inertia is the same dyadic in Y as in its own frame.
     body = me.RigidBody("body", G, B, m_b, (me.inertia(B, I_x, I_y, I_z), G))
-    wheel_L = me.RigidBody("wheel_L", Lc, L, m_w, (me.inertia(L, J_d, J_a, J_d), Lc))
-    wheel_R = me.RigidBody("wheel_R", Rc, R, m_w, (me.inertia(R, J_d, J_a, J_d), Rc))
+    wheel_L = me.RigidBody("wheel_L", Lc, L, m_w, (me.inertia(Y, J_d, J_a, J_d), Lc))
+    wheel_R = me.RigidBody("wheel_R", Rc, R, m_w, (me.inertia(Y, J_d, J_a, J_d), Rc))
 
     loads = [(G, -m_b * g * N.z), (Lc, -m_w * g * N.z), (Rc, -m_w * g * N.z),
              (L, tau_L * Y.y), (R, tau_R * Y.y), (B, -(tau_L + tau_R) * Y.y)]
 
-    rolling = [CL.vel(N).dot(Y.x), CR.vel(N).dot(Y.x), O.vel(N).dot(Y.y)]
     kd_eqs = [xd - v * sm.cos(psi), yd - v * sm.sin(psi), psid - omega_psi, thetad - omega_theta,
               r * phiLd - (v - d * omega_psi), r * phiRd - (v + d * omega_psi)]
 
@@ -155,3 +163,149 @@ def two_wheeled_robot():
                  points={"O": O, "G": G, "L": Lc, "R": Rc, "CL": CL, "CR": CR},
                  q=list(q), u=list(u), kd_eqs=kd_eqs, bodies=[body, wheel_L, wheel_R], loads=loads,
                  rolling=[sm.expand(c) for c in rolling], params=list(params), inputs=list(inputs))
+
+
+@lru_cache(maxsize=None)
+def equations(route="partial"):
+    """The robot's equations of motion by :class:`~pendulum.symbolic.GibbsAppellMethod`, formed (cached).
+
+    Parameters
+    ----------
+    route : {"partial", "gibbs"}, optional
+        How ``dS/du'`` is derived (the same equations either way).
+
+    Returns
+    -------
+    GibbsAppellMethod
+        With ``mass_matrix``, ``forcing``, ``mass_matrix_full``, ``forcing_full`` in the
+        states ``q`` then ``u`` of :func:`two_wheeled_robot`.
+    """
+    from pendulum.symbolic.method import GibbsAppellMethod
+
+    rb = two_wheeled_robot()
+    method = GibbsAppellMethod(rb.N, rb.q, rb.u, rb.kd_eqs, bodies=rb.bodies, loads=rb.loads)
+    method.form_equations(route=route)
+    return method
+
+
+class NumericalRobot:
+    """The robot's equations as NumPy functions: right-hand side, linearization, energy, simulation.
+
+    Parameters
+    ----------
+    method : GibbsAppellMethod or KanesMethod, formed, optional
+        Anything with ``mass_matrix`` and ``forcing`` (``M u' = f``) in the speeds of
+        :func:`two_wheeled_robot`; :func:`equations` by default.
+    values : dict, optional
+        Parameter values by name, changing :data:`ROBOT_VALUES`.
+
+    Notes
+    -----
+    States are ``[x, y, psi, theta, phi_L, phi_R, v, omega_psi, omega_theta]``: the
+    coordinates' rates come from the kinematic equations, the speeds' from ``M u' = f``.
+    """
+
+    def __init__(self, method=None, values=None):
+        import numpy as np
+
+        rb = two_wheeled_robot()
+        method = equations() if method is None else method
+        subs = rb.values(**(values or {}))
+        self.values = {s.name: v for s, v in subs.items()}
+        states = rb.q + rb.u
+        plain = sm.symbols(f"s0:{len(states)}")
+        rates = sm.Matrix(sm.symbols(f"r0:{len(rb.u)}"))
+        to_plain = dict(zip(states, plain))
+        numbers = lambda expr: expr.xreplace(subs).xreplace(to_plain)
+        M, f = numbers(method.mass_matrix), numbers(method.forcing)
+        kinematic = numbers(sm.Matrix([rb.qd_map[qd] for qd in rb.qd]))
+        z, tau = [plain], [plain, rb.inputs]
+        self._M = sm.lambdify(tau, M, cse=True)
+        self._f = sm.lambdify(tau, f, cse=True)
+        self._qd = sm.lambdify(z, kinematic, cse=True)
+        # d(M^-1 f)/dz = M^-1 (df/dz - d(M r)/dz) at r = M^-1 f: exact, from the symbolic Jacobians.
+        self._dz = sm.lambdify([plain, rb.inputs, rates], f.jacobian(plain) - (M * rates).jacobian(plain), cse=True)
+        self._dtau = sm.lambdify(tau, f.jacobian(rb.inputs), cse=True)
+        self._dqd = sm.lambdify(z, kinematic.jacobian(plain), cse=True)
+        T = sum(b.kinetic_energy(rb.N) for b in rb.bodies)
+        V = sum(b.mass * rb.params[0] * b.masscenter.pos_from(rb.points["O"]).dot(rb.N.z) for b in rb.bodies)
+        self._E = sm.lambdify(z, numbers((T + V).xreplace(rb.qd_map)), cse=True)
+        self._np = np
+
+    def _speeds_rate(self, y, tau):
+        np = self._np
+        M = np.asarray(self._M(y, tau), dtype=float)
+        return M, np.linalg.solve(M, np.asarray(self._f(y, tau), dtype=float).ravel())
+
+    def rhs(self, t, y, tau):
+        """``y'`` at state ``y`` (9,) with motor torques ``tau = (tau_L, tau_R)`` [N m]."""
+        np = self._np
+        return np.concatenate([np.asarray(self._qd(y), dtype=float).ravel(), self._speeds_rate(y, tau)[1]])
+
+    def linearize(self, y, tau=(0.0, 0.0)):
+        """``A = d y'/d y`` (9 x 9) and ``B = d y'/d tau`` (9 x 2) at state ``y`` and torques ``tau``."""
+        np = self._np
+        y, tau = np.asarray(y, dtype=float), np.asarray(tau, dtype=float)
+        M, r = self._speeds_rate(y, tau)
+        A = np.vstack([np.asarray(self._dqd(y), dtype=float),
+                       np.linalg.solve(M, np.asarray(self._dz(y, tau, r), dtype=float))])
+        B = np.vstack([np.zeros((6, 2)), np.linalg.solve(M, np.asarray(self._dtau(y, tau), dtype=float))])
+        return A, B
+
+    def energy(self, y):
+        """Kinetic plus potential energy [J] (zero potential at the axle's height), states ``y`` (9,) or (9, m)."""
+        np = self._np
+        y = np.asarray(y, dtype=float)
+        return np.broadcast_to(np.asarray(self._E(y), dtype=float), y.shape[1:]).copy()
+
+    def simulate(self, y0, t_span, torques=None, *, rtol=1e-9, atol=1e-11, time_limit=60.0):
+        """Integrate from ``y0`` with ``torques(t, y) -> (tau_L, tau_R)`` (zero if not given).
+
+        Parameters
+        ----------
+        y0 : array_like, shape (9,)
+        t_span : (float, float)
+        torques : callable, optional
+        rtol, atol : float, optional
+            DOP853's tolerances.
+        time_limit : float, optional
+            Wall-clock seconds after which the integration stops with an error.
+
+        Returns
+        -------
+        scipy.integrate.OdeResult
+            With dense output (``sol.sol(t)``).
+
+        Raises
+        ------
+        ValueError
+            ``y0`` not 9 finite numbers.
+        RuntimeError
+            The solver failed or took longer than ``time_limit``.
+        """
+        import time
+
+        from scipy.integrate import solve_ivp
+
+        np = self._np
+        y0 = np.asarray(y0, dtype=float)
+        if y0.shape != (9,) or not np.all(np.isfinite(y0)):
+            raise ValueError(f"y0 must be 9 finite numbers (q then u), got shape {y0.shape}")
+        zero = np.zeros(2)
+        deadline = time.perf_counter() + time_limit
+
+        def f(t, y):
+            if time.perf_counter() > deadline:
+                raise RuntimeError(f"the robot's integration took longer than time_limit = {time_limit} s")
+            return self.rhs(t, y, zero if torques is None else torques(t, y))
+
+        sol = solve_ivp(f, t_span, y0, method="DOP853", rtol=rtol, atol=atol, dense_output=True)
+        if not sol.success:
+            raise RuntimeError(f"the robot's integration failed: {sol.message}")
+        return sol
+
+
+@lru_cache(maxsize=None)
+def robot_model():
+    """:class:`NumericalRobot` of :func:`equations` with :data:`ROBOT_VALUES` (cached)."""
+    return NumericalRobot()

@@ -30,32 +30,45 @@ def wheel_tracks(y, values):
     return centre + side, centre - side
 
 
-def _top_view(ax, y, values, color="C0"):
-    """The robot from above: the axle, both wheels (as their footprints) and the heading."""
-    r, d = values["r"], values["d"]
+def _top_segments(y, values):
+    """Segments of the top view: the axle, the left and right wheels' footprints, the heading arrow's shaft."""
+    r = values["r"]
     heading = np.array([np.cos(y[2]), np.sin(y[2])])
     left, right = wheel_tracks(y, values)
-    artists = [ax.plot(*np.c_[left, right], color="0.3", lw=2)[0]]
-    for c in (left, right):
-        artists.append(ax.plot(*np.c_[c - r * heading, c + r * heading], color=color, lw=6,
-                               solid_capstyle="butt")[0])
-    tip = y[:2] + 1.5 * r * heading
-    artists.append(ax.annotate("", xy=tip, xytext=y[:2], arrowprops=dict(arrowstyle="->", color="C3", lw=1.5)))
-    return artists
+    return [np.c_[left, right], np.c_[left - r * heading, left + r * heading],
+            np.c_[right - r * heading, right + r * heading], np.c_[y[:2], y[:2] + 1.5 * r * heading]]
 
 
-def _side_view(ax, y, values, color="C0"):
-    """The robot from its left, in the heading frame: the wheel, its spoke and the pitched body."""
+def _side_segments(y, values):
+    """Segments of the side view (from the left, in the heading frame): the spoke, the body, its mass centre."""
     r, l = values["r"], values["l"]
-    s = np.linspace(0, 2 * np.pi, 60)
-    artists = [ax.plot(r * np.cos(s), r + r * np.sin(s), color="0.3", lw=1.5)[0]]
     spoke = np.array([np.sin(y[4]), np.cos(y[4])]) * r     # phi_L about Y.y turns the wheel forward
-    artists.append(ax.plot([0, spoke[0]], [r, r + spoke[1]], color="0.3", lw=1)[0])
-    top = np.array([np.sin(y[3]), r / (_BODY_HEIGHT * l) + np.cos(y[3])]) * _BODY_HEIGHT * l
-    artists.append(ax.plot([0, top[0]], [r, top[1]], color=color, lw=5, solid_capstyle="round")[0])
-    G = np.array([l * np.sin(y[3]), r + l * np.cos(y[3])])
-    artists.append(ax.plot(*G, "o", color="k", ms=5)[0])
-    return artists
+    lean = np.array([np.sin(y[3]), np.cos(y[3])])
+    G = np.array([0.0, r]) + l * lean
+    return [np.c_[[0.0, r], [spoke[0], r + spoke[1]]], np.c_[[0.0, r], [0.0, r] + _BODY_HEIGHT * l * lean],
+            G[:, None]]
+
+
+def _top_view(ax, y, values, color="C0", labels=False):
+    """Draw the robot from above; returns the lines (axle, left wheel, right wheel, heading)."""
+    styles = [dict(color="0.3", lw=2, label="axle"), dict(color=color, lw=6, solid_capstyle="butt", label="wheels"),
+              dict(color=color, lw=6, solid_capstyle="butt"), dict(color="C3", lw=1.5, label="heading")]
+    if not labels:
+        for st in styles:
+            st.pop("label", None)
+    return [ax.plot(*seg, **st)[0] for seg, st in zip(_top_segments(y, values), styles)]
+
+
+def _side_view(ax, y, values, color="C0", labels=False):
+    """Draw the robot from its left: the wheel, its spoke, the pitched body and its mass centre."""
+    r = values["r"]
+    s = np.linspace(0, 2 * np.pi, 60)
+    ax.plot(r * np.cos(s), r + r * np.sin(s), color="0.3", lw=1.5, label="wheel" if labels else None)
+    styles = [dict(color="0.3", lw=1), dict(color=color, lw=5, solid_capstyle="round"),
+              dict(color="k", marker="o", ms=5, ls="none")]
+    if labels:
+        styles[1]["label"], styles[2]["label"] = "body", "mass centre $G$"
+    return [ax.plot(*seg, **st)[0] for seg, st in zip(_side_segments(y, values), styles)]
 
 
 def draw_robot(y, values, *, axes=None):
@@ -80,11 +93,11 @@ def draw_robot(y, values, *, axes=None):
         fig, axes = plt.subplots(1, 2, figsize=(8, 3.4), gridspec_kw={"width_ratios": [1.4, 1]})
     fig = axes[0].figure
     top, side = axes
-    _top_view(top, y, values)
+    _top_view(top, y, values, labels=True)
     reach = 3 * values["d"]
     top.set(xlim=(y[0] - reach, y[0] + reach), ylim=(y[1] - reach, y[1] + reach), aspect="equal",
             xlabel="$x$ [m]", ylabel="$y$ [m]", title=f"from above: heading $\\psi$ = {np.degrees(y[2]):.0f}°")
-    _side_view(side, y, values)
+    _side_view(side, y, values, labels=True)
     h = _BODY_HEIGHT * values["l"] + values["r"]
     side.axhline(0, color="0.5", lw=1)
     side.set(xlim=(-0.7 * h, 0.7 * h), ylim=(-0.05, 1.1 * h), aspect="equal",
@@ -92,6 +105,7 @@ def draw_robot(y, values, *, axes=None):
              title=f"from the left: pitch $\\theta$ = {np.degrees(y[3]):.0f}°")
     for ax in axes:
         ax.grid(True, alpha=0.3)
+        ax.legend(fontsize="small", loc="upper left")
     fig.tight_layout()
     return fig
 
@@ -183,19 +197,22 @@ def animate_drive(t, y, values, *, fps=10, dpi=60, figsize=(8, 3.4)):
     trail, = top.plot([], [], color="C0", lw=1)
     for ax in (top, side):
         ax.grid(True, alpha=0.3)
+        ax.locator_params(nbins=4)             # fewer tick labels: text layout is most of a frame's cost
+    top_lines = _top_view(top, y[:, 0], values)
+    side_lines = _side_view(side, y[:, 0], values)
+    top_title = top.set_title("", fontsize="small")
+    side_title = side.set_title("", fontsize="small")
     fig.tight_layout()
-    drawn = []
 
     def update(k):
-        for a in drawn:
-            a.remove()
-        drawn.clear()
         trail.set_data(y[0, :k + 1], y[1, :k + 1])
-        drawn.extend(_top_view(top, y[:, k], values))
-        drawn.extend(_side_view(side, y[:, k], values))
-        top.set_title(f"t = {t[k]:.1f} s", fontsize="small")
-        side.set_title(f"pitch {np.degrees(y[3, k]):+.1f}°", fontsize="small")
-        return [trail, *drawn]
+        for line, seg in zip(top_lines, _top_segments(y[:, k], values)):
+            line.set_data(*seg)
+        for line, seg in zip(side_lines, _side_segments(y[:, k], values)):
+            line.set_data(*seg)
+        top_title.set_text(f"t = {t[k]:.1f} s")
+        side_title.set_text(f"pitch {np.degrees(y[3, k]):+.1f}°")
+        return [trail, *top_lines, *side_lines, top_title, side_title]
 
     anim = FuncAnimation(fig, update, frames=len(t), interval=1000 / fps, blit=False)
     plt.close(fig)

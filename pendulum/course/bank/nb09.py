@@ -1,0 +1,136 @@
+"""Exercises of notebook 09 (the two-wheeled robot): registry entries and their solutions.
+
+Each entry computes its expected value at check time from the package (the robot's equations by
+``GibbsAppellMethod`` and their numerical model); ``tests/course/test_exercises_09.py`` holds each
+against a hand formula. ``solution=`` is the code a student would write in the notebook.
+"""
+import numpy as np
+
+from pendulum.course.exercises import exercise
+
+# 09 -- beyond the paper: the two-wheeled robot (notebook 09-two-wheeled-robot)
+
+_TAU09_1 = 0.5  # [N m], each motor's torque in exercise 09.1
+_V09_2 = 0.5    # [m/s], the forward speed of exercise 09.2
+
+
+def _values():
+    from pendulum.symbolic.robot import ROBOT_VALUES
+
+    return ROBOT_VALUES
+
+
+def _planar(values, wheel_inertia=True):
+    """The upright robot's forward/pitch inertia by hand: a = m_b + 2 m_w + 2 J_a/r^2, b = I_y + m_b l^2, c = m_b l."""
+    p = values
+    a = p["m_b"] + 2 * p["m_w"] + (2 * p["J_a"] / p["r"] ** 2 if wheel_inertia else 0.0)
+    return a, p["I_y"] + p["m_b"] * p["l"] ** 2, p["m_b"] * p["l"]
+
+
+def _start_wrong(rhs_pitch=-2 * _TAU09_1, wheel_inertia=True):
+    a, b, c = _planar(_values(), wheel_inertia)
+    f = np.array([2 * _TAU09_1 / _values()["r"], rhs_pitch])
+    return float(np.linalg.solve([[a, c], [c, b]], f)[0])
+
+
+@exercise("09.1", "number", unit="m/s^2", rtol=1e-6,
+          hint="upright and at rest nothing is centripetal and gravity has no arm: only the torques act. "
+               "Each motor pushes its wheel forward and the body backward (the reaction), so the forward "
+               "equation gets 2 tau / r and the pitch equation -2 tau; the two are coupled by m_b l.",
+          mistakes=((lambda: 2 * _TAU09_1 / _values()["r"] / (_values()["m_b"] + 2 * _values()["m_w"]),
+                     "that is a cart pushed by 2 tau / r: the wheels must also be spun up (J_a), and the body "
+                     "pitches, which couples back into the forward motion"),
+                    (lambda: _start_wrong(rhs_pitch=0.0),
+                     "the motors sit on the body: the torque on each wheel comes with -tau on the body"),
+                    (lambda: _start_wrong(wheel_inertia=False),
+                     "the wheels' spin takes torque too: add 2 J_a / r^2 to the forward mass")),
+          explanation=("At rest upright, (m_b + 2 m_w + 2 J_a/r^2) v' + m_b l theta'' = 2 tau / r and "
+                       "m_b l v' + (I_y + m_b l^2) theta'' = -2 tau: the wheels drive forward, the reaction "
+                       "tips the body back. Solving the two gives v' > 0 and theta'' < 0."),
+          solution="""
+# Upright at rest only the torques act: the robot's M u' = f with tau_L = tau_R = 0.5 N m.
+rest_09_1 = {s: 0 for s in rb.q + rb.u} | {rb.inputs[0]: 0.5, rb.inputs[1]: 0.5}
+accelerations_09_1 = ga.mass_matrix.xreplace(values).xreplace(rest_09_1).LUsolve(
+    ga.forcing.xreplace(values).xreplace(rest_09_1))
+answer_09_1 = float(accelerations_09_1[0])
+""")
+def _start_acceleration():
+    """The forward acceleration v' [m/s^2] of the robot upright at rest the instant both motors apply 0.5 N m."""
+    import sympy as sm
+
+    from pendulum.symbolic.robot import equations, two_wheeled_robot
+
+    rb, ga = two_wheeled_robot(), equations()
+    rest = {s: 0 for s in rb.q + rb.u} | dict.fromkeys(rb.inputs, _TAU09_1)
+    values = rb.values()
+    acc = ga.mass_matrix.xreplace(values).xreplace(rest).LUsolve(ga.forcing.xreplace(values).xreplace(rest))
+    return float(sm.N(acc[0]))
+
+
+@exercise("09.2", "number", unit="1/s", rtol=1e-6,
+          hint="linearize upright at rest with no torque: the forward equation has no stiffness, so "
+               "(m_b + 2 m_w + 2 J_a/r^2) v' = -m_b l theta''; put that into the pitch equation "
+               "m_b l v' + (I_y + m_b l^2) theta'' = m_b g l theta.",
+          mistakes=((lambda: float(np.sqrt(_values()["m_b"] * _values()["g"] * _values()["l"]
+                                           / (_values()["I_y"] + _values()["m_b"] * _values()["l"] ** 2))),
+                     "that is the body on a fixed axle: here the wheels roll back as the body falls forward, "
+                     "which makes it fall faster"),
+                    (lambda: float(np.sqrt(_values()["g"] / _values()["l"])),
+                     "that is a point mass on a massless stick of length l: the body has its own I_y, and "
+                     "the wheels roll")),
+          explanation=("With v' = -m_b l theta'' / a (a = m_b + 2 m_w + 2 J_a/r^2) the pitch equation becomes "
+                       "(I_y + m_b l^2 - (m_b l)^2 / a) theta'' = m_b g l theta: lambda^2 = m_b g l divided by "
+                       "that reduced inertia."),
+          solution="""
+# Eliminate v' (no stiffness forward) from the linearized pitch equation: lambda^2 = m_b g l / reduced inertia.
+p_09_2 = robot.values
+a_09_2 = p_09_2["m_b"] + 2 * p_09_2["m_w"] + 2 * p_09_2["J_a"] / p_09_2["r"] ** 2
+reduced_09_2 = p_09_2["I_y"] + p_09_2["m_b"] * p_09_2["l"] ** 2 - (p_09_2["m_b"] * p_09_2["l"]) ** 2 / a_09_2
+answer_09_2 = float(np.sqrt(p_09_2["m_b"] * p_09_2["g"] * p_09_2["l"] / reduced_09_2))
+""")
+def _pitch_growth_rate():
+    """The growth rate lambda [1/s] of the robot's unstable pitch mode, upright at rest without control."""
+    from pendulum.symbolic.robot import robot_model
+
+    A, _ = robot_model().linearize(np.zeros(9))
+    return float(np.linalg.eigvals(A).real.max())
+
+
+#: States of exercise 09.2's controllability test: y, psi, theta, v, omega_psi, omega_theta.
+SIDEWAYS_STATES = [1, 2, 3, 6, 7, 8]
+
+
+@exercise("09.3", "array", shape=(2,), rtol=0, atol=0,
+          hint="count the directions the torques can push the state into, with the sideways position y "
+               "among the states: at rest, can any torque move the axle sideways? Moving forward, a small "
+               "heading error psi gives y' = v psi.",
+          mistakes=((lambda: np.array([6, 6]), "at rest no wheel torque moves the axle sideways: "
+                     "y' = v sin(psi) is zero at v = 0 whatever psi"),
+                    (lambda: np.array([5, 5]), "moving forward, a heading error makes a sideways speed "
+                     "y' = v psi, and the heading is controllable: y becomes reachable"),
+                    (lambda: np.array([6, 5]), "the other way round: at rest y cannot move")),
+          explanation=("At rest y' = v sin(psi) linearizes to 0: no input reaches y, rank 5. At speed v0 the "
+                       "linearization has y' = v0 psi, the heading is steered by the torque difference, so y is "
+                       "reached through psi: rank 6. The sideways position is reached only by driving."),
+          solution="""
+# Ranks of [B, AB, ..., A^5 B] on (y, psi, theta, v, omega_psi, omega_theta), at rest and at 0.5 m/s.
+ranks_09_3 = []
+for v0 in (0.0, 0.5):
+    A_09_3, B_09_3 = robot.linearize(np.r_[np.zeros(6), v0, 0.0, 0.0])
+    keep = [1, 2, 3, 6, 7, 8]
+    ranks_09_3.append(np.linalg.matrix_rank(control.ctrb(A_09_3[np.ix_(keep, keep)], B_09_3[keep])))
+answer_09_3 = np.array(ranks_09_3)
+""")
+def _sideways_ranks():
+    """The ranks of the controllability matrix of (y, psi, theta, v, omega_psi, omega_theta), linearized at rest
+    and at 0.5 m/s forward."""
+    import control
+
+    from pendulum.symbolic.robot import robot_model
+
+    ranks = []
+    for v0 in (0.0, _V09_2):
+        A, B = robot_model().linearize(np.r_[np.zeros(6), v0, 0.0, 0.0])
+        keep = SIDEWAYS_STATES
+        ranks.append(np.linalg.matrix_rank(control.ctrb(A[np.ix_(keep, keep)], B[keep])))
+    return np.array(ranks)
