@@ -1,0 +1,73 @@
+"""Exercises 09.1-09.3 (notebook 09, the two-wheeled robot): the registered expected values against
+hand formulas, and the named slips recognised."""
+import numpy as np
+import pytest
+
+from pendulum.course import exercises as ex
+from pendulum.symbolic.robot import ROBOT_VALUES
+
+P = ROBOT_VALUES
+A_FWD = P["m_b"] + 2 * P["m_w"] + 2 * P["J_a"] / P["r"] ** 2      # forward mass, wheels' spin included
+B_PITCH = P["I_y"] + P["m_b"] * P["l"] ** 2                          # body about the axle
+C = P["m_b"] * P["l"]                                                # their coupling, upright
+
+
+def test_09_1_start_acceleration_by_hand():
+    # By hand: [[a, c], [c, b]] [v', theta''] = [2 tau / r, -2 tau] (the motors' reaction on the body).
+    tau = 0.5
+    v_dot = 2 * tau * (B_PITCH / P["r"] + C) / (A_FWD * B_PITCH - C**2)
+    assert ex.expected("09.1") == pytest.approx(v_dot, rel=1e-12)
+    assert ex.verdict("09.1", v_dot).correct
+    slip = ex.verdict("09.1", 2 * tau / P["r"] / (P["m_b"] + 2 * P["m_w"]))
+    assert not slip.correct and "cart" in slip.text
+    no_reaction = np.linalg.solve([[A_FWD, C], [C, B_PITCH]], [2 * tau / P["r"], 0.0])[0]
+    slip = ex.verdict("09.1", no_reaction)
+    assert not slip.correct and "-tau on the body" in slip.text
+
+
+def test_09_2_pitch_growth_rate_by_hand():
+    # v' = -c theta'' / a (no forward stiffness) into the pitch equation: lambda^2 = m_b g l / (b - c^2/a).
+    lam = np.sqrt(P["m_b"] * P["g"] * P["l"] / (B_PITCH - C**2 / A_FWD))
+    assert ex.expected("09.2") == pytest.approx(lam, rel=1e-12)
+    fixed_axle = np.sqrt(P["m_b"] * P["g"] * P["l"] / B_PITCH)
+    assert fixed_axle < lam                                  # rolling wheels make it fall faster
+    slip = ex.verdict("09.2", fixed_axle)
+    assert not slip.correct and "fixed axle" in slip.text
+
+
+def _hand_linearization(v0):
+    """(y, psi, theta, v, omega_psi, omega_theta) linearized by hand, heading along x at speed v0."""
+    I_yaw = P["I_z"] + 2 * P["J_d"] + 2 * P["d"] ** 2 * (P["m_w"] + P["J_a"] / P["r"] ** 2)
+    Minv = np.linalg.inv([[A_FWD, C], [C, B_PITCH]])
+    A = np.zeros((6, 6))
+    A[0, 1] = v0                            # y' = v sin(psi)
+    A[1, 4] = A[2, 5] = 1.0
+    A[[3, 5], 2] = Minv @ [0.0, P["m_b"] * P["g"] * P["l"]]
+    B = np.zeros((6, 2))
+    B[[3, 5], :] = Minv @ np.array([[1 / P["r"], 1 / P["r"]], [-1.0, -1.0]])
+    B[4] = np.array([-1.0, 1.0]) * P["d"] / (P["r"] * I_yaw)
+    return A, B
+
+
+def test_09_3_sideways_controllability_by_hand():
+    ranks = []
+    for v0 in (0.0, 0.5):
+        A, B = _hand_linearization(v0)
+        ranks.append(np.linalg.matrix_rank(np.hstack([np.linalg.matrix_power(A, k) @ B for k in range(6)])))
+    assert ranks == [5, 6]
+    assert np.array_equal(ex.expected("09.3"), ranks)
+    slip = ex.verdict("09.3", np.array([6, 6]))
+    assert not slip.correct and "at rest" in slip.text
+
+
+def test_09_hand_linearization_matches_the_package():
+    # The hand model above is the package's linearization restricted to the six states (a check of the
+    # hand model itself, so that 09.3's ranks are not a coincidence).
+    from pendulum.symbolic.robot import robot_model
+
+    keep = [1, 2, 3, 6, 7, 8]
+    for v0 in (0.0, 0.5):
+        A, B = robot_model().linearize(np.r_[np.zeros(6), v0, 0.0, 0.0])
+        A_hand, B_hand = _hand_linearization(v0)
+        assert np.allclose(A[np.ix_(keep, keep)], A_hand, atol=1e-12)
+        assert np.allclose(B[keep], B_hand, atol=1e-12)
