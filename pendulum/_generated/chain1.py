@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "7ecbb4a8a12cc5507e2c"
-EXACT_KEY = "bf518a33dbab6357b414"
+KEY = "3b787fcc18a0fbf6ed94"
+EXACT_KEY = "ba51372c7ecf34bde45d"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'CM1')
 

@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "6ec918f0e9535a663a8f"
-EXACT_KEY = "183d1d7a476363be7a7f"
+KEY = "6f77678d73ce369cff24"
+EXACT_KEY = "bf240ccca6450d131f0a"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'CM1', 'CM2')
 

@@ -51,6 +51,51 @@ def _sub_vector(vec, mapping):
     return me.msubs(vec, mapping) if vec != 0 else me.Vector(0)
 
 
+def _solve(A, B):
+    """``X`` with ``A X = B``: no spurious singularities from the choice of pivots.
+
+    SymPy's ``LUsolve`` pivots on the first nonzero entry of a column; a pivot such
+    as ``sin(lean)`` or ``cos(yaw)`` then divides the solution by what the system
+    does not (an upright disk, a heading of 90 degrees). Here Gauss-Jordan
+    elimination takes the numbers among the entries as pivots while there are
+    any (kinematic equations are mostly ``q' - u``), and the block that is left
+    is solved as ``adj(A) B / det(A)`` with the determinant simplified
+    (``cos^2 + sin^2`` of a rotation is 1).
+    """
+    A, B = sm.Matrix(A), sm.Matrix(B)
+    n = A.shape[0]
+    rows, cols, order = list(range(n)), list(range(n)), []
+    while rows:
+        numbers = [(abs(A[i, j]) != 1, i, j) for i in rows for j in cols if A[i, j].is_number and A[i, j] != 0]
+        if not numbers:
+            break
+        _, p, c = min(numbers)
+        rows.remove(p)
+        cols.remove(c)
+        order.append((p, c))
+        for i in range(n):
+            if i != p and A[i, c] != 0:
+                factor = A[i, c] / A[p, c]
+                A[i, :] = A[i, :] - factor * A[p, :]
+                B[i, :] = B[i, :] - factor * B[p, :]
+    X = sm.zeros(n, B.shape[1])
+    if rows:  # the rows left have zeros in the eliminated columns
+        core = A.extract(rows, cols)
+        det = core.det(method="berkowitz")
+        if sm.count_ops(det) < 400:
+            det = sm.trigsimp(det)
+        if det == 0:
+            raise ValueError("singular")
+        adj = core.adjugate(method="berkowitz")
+        Xc = (adj * B.extract(rows, list(range(B.shape[1])))) / det
+        for k, c in enumerate(cols):
+            X[c, :] = Xc[k, :]
+    for p, c in reversed(order):
+        rest = sum((A[p, j] * X[j, :] for j in range(n) if j != c and A[p, j] != 0), sm.zeros(1, B.shape[1]))
+        X[c, :] = (B[p, :] - rest) / A[p, c]
+    return X
+
+
 def _numerically_singular(matrix):
     """Whether ``matrix`` is singular at a generic point (random values for every symbol).
 
@@ -123,7 +168,7 @@ class GibbsAppellMethod:
     >>> ga = GibbsAppellMethod(N, [x], [u], [x.diff() - u], bodies=[me.Particle("p", P, m)],
     ...                        loads=[(P, F * N.x)])
     >>> ga.form_equations()
-    Matrix([[m*Derivative(u(t), t) - F]])
+    Matrix([[-F + m*Derivative(u(t), t)]])
     >>> ga.rhs()
     Matrix([
     [u(t)],
@@ -203,7 +248,7 @@ class GibbsAppellMethod:
         if _numerically_singular(k_kqdot):
             raise ValueError("kd_eqs cannot be solved for the coordinates' rates q' (their Jacobian "
                              "with respect to q' is singular)")
-        solved = k_kqdot.LUsolve(-(k_ku * sm.Matrix(u) + f_k))
+        solved = _solve(k_kqdot, -(k_ku * sm.Matrix(u) + f_k))
         self._qdot_map = dict(zip(qdot, solved))
         # q'' in u' and u, for accelerations built by differentiating velocities in q'.
         self._qddot_map = {qd.diff(_t): me.msubs(v.diff(_t), self._qdot_map) for qd, v in self._qdot_map.items()}
@@ -232,8 +277,9 @@ class GibbsAppellMethod:
             raise ValueError(f"velocity_constraints cannot be solved for the dependent speeds "
                              f"{self._u_dep}: their Jacobian with respect to u_dependent is singular")
         self._k_nh, self._f_nh = k_nh, f_nh
-        self._Ars = -B_dep.LUsolve(B_ind)
-        self._dependent = self._Ars * sm.Matrix(self._u_ind) - B_dep.LUsolve(f_nh)
+        solved = _solve(B_dep, B_ind.row_join(f_nh))
+        self._Ars = -solved[:, :p]
+        self._dependent = self._Ars * sm.Matrix(self._u_ind) - solved[:, p:]
         f_dnh = k_nh.diff(_t) * sm.Matrix(u) + f_nh.diff(_t)
         self._f_dnh = me.msubs(f_dnh, self._qdot_map)
 
@@ -342,25 +388,52 @@ class GibbsAppellMethod:
         return S
 
     def _inertia_partial(self):
-        """``dS/d(u'_k)`` for every speed by the chain rule: ``sum m a.v_k + (I.alpha + omega x I.omega).w_k``."""
-        Z = [sm.S.Zero] * len(self.u)
+        """``dS/d(u'_k)`` for every speed by the chain rule, split as ``MM u' + nonMM``.
+
+        ``dS/d(u'_k) = sum m a.v_k + (I.alpha + omega x I.omega).w_k``, and since
+        ``da/d(u'_k) = v_k`` and ``d(alpha)/d(u'_k) = w_k``, the part in ``u'`` is
+        ``MM_kj = sum m v_k.v_j + w_k.I.w_j``: ``S`` itself is never formed.
+        """
+        o = len(self.u)
+        MM, nonMM = sm.zeros(o, o), sm.zeros(o, 1)
+        rest = dict.fromkeys(self.udot, 0)
         for body, (v, w) in zip(self._bodies, self._velocities):
             a, alpha, omega, I = self._accelerations(body)
             vk, wk = self._partials(v), self._partials(w)
-            ma = body.mass * a
-            Hd = None if alpha is None else I.dot(alpha) + omega.cross(I.dot(omega))
-            for k in range(len(Z)):
-                Z[k] += vk[k].dot(ma)
-                if Hd is not None:
-                    Z[k] += wk[k].dot(Hd)
-        return sm.Matrix(Z)
+            ma_rest = body.mass * _sub_vector(a, rest)
+            if alpha is not None:
+                Hd_rest = I.dot(_sub_vector(alpha, rest)) + omega.cross(I.dot(omega))
+                Iw = [I.dot(wj) for wj in wk]
+            for k in range(o):
+                nonMM[k] += vk[k].dot(ma_rest)
+                mv = body.mass * vk[k]
+                for j in range(k, o):
+                    MM[k, j] += mv.dot(vk[j])
+                if alpha is not None:
+                    nonMM[k] += wk[k].dot(Hd_rest)
+                    for j in range(k, o):
+                        MM[k, j] += wk[k].dot(Iw[j])
+        for k in range(o):
+            for j in range(k):
+                MM[k, j] = MM[j, k]
+        return MM, nonMM
+
+    def _plain_rates(self):
+        """``u'`` as plain symbols and back: SymPy differentiates with respect to a symbol far faster."""
+        plain = {a: sm.Dummy(f"{a.args[0].func.__name__}d") for a in self.udot}
+        return plain, {v: k for k, v in plain.items()}
 
     def _inertia_gibbs(self):
-        """``dS/d(u'_k)`` for every speed by differentiating ``S`` itself."""
-        S = self.gibbs_function()
-        return sm.Matrix([S.diff(a) for a in self.udot])
+        """``dS/d(u'_k)`` for every speed by differentiating ``S`` itself, split as ``MM u' + nonMM``."""
+        plain, back = self._plain_rates()
+        rates = [plain[a] for a in self.udot]
+        S = self.gibbs_function().xreplace(plain)
+        dS = sm.Matrix([S.diff(a) for a in rates])
+        MM = dS.jacobian(rates).xreplace(back)
+        nonMM = dS.xreplace(dict.fromkeys(rates, 0)).xreplace(back)
+        return MM, nonMM
 
-    def generalized_active_forces(self):
+    def _active_forces(self):
         """``Q_k = sum over loads of (partial velocity) . load``, for every speed (not yet constrained)."""
         Q = [sm.S.Zero] * len(self.u)
         for where, vec, vel in self._loads:
@@ -369,6 +442,39 @@ class GibbsAppellMethod:
             for k in range(len(Q)):
                 Q[k] += parts[k].dot(vec)
         return sm.Matrix(Q)
+
+    def generalized_active_forces(self):
+        """``Q_r``, one per independent speed: the loads projected on the (constrained) partial velocities.
+
+        Returns
+        -------
+        sympy.Matrix, shape (len(u_ind), 1)
+            ``Q_ind + Ars^T Q_dep`` (KanesMethod's ``Fr``).
+        """
+        return self._constrained(self._active_forces())
+
+    def generalized_inertia_forces(self, route="partial"):
+        """``dS/d(u'_r)``, one per independent speed (KanesMethod's ``-Fr*``).
+
+        Parameters
+        ----------
+        route : {"partial", "gibbs"}, optional
+            As in :meth:`form_equations`.
+
+        Returns
+        -------
+        sympy.Matrix, shape (len(u_ind), 1)
+            Linear in the rates ``u'`` of all speeds.
+        """
+        MM, nonMM = self._inertia(route)
+        return MM * sm.Matrix(self.udot) + nonMM
+
+    def _inertia(self, route):
+        """``(MM, nonMM)`` with ``dS/d(u'_r) = MM u' + nonMM`` for the independent speeds."""
+        if route not in ROUTES:
+            raise ValueError(f"route must be one of {ROUTES}, got {route!r}")
+        MM, nonMM = self._inertia_partial() if route == "partial" else self._inertia_gibbs()
+        return self._constrained(MM), self._constrained(nonMM)
 
     def _constrained(self, column):
         """Rows for the independent speeds: ``X_ind + Ars^T X_dep``."""
@@ -392,17 +498,11 @@ class GibbsAppellMethod:
         sympy.Matrix, shape (len(u_ind), 1)
             The residuals ``dS/d(u'_r) - Q_r`` (zero along a motion).
         """
-        if route not in ROUTES:
-            raise ValueError(f"route must be one of {ROUTES}, got {route!r}")
-        Z = self._inertia_partial() if route == "partial" else self._inertia_gibbs()
-        Z = self._constrained(Z)
-        Q = self._constrained(self.generalized_active_forces())
-        udot = self.udot
-        MM = Z.jacobian(udot)
-        nonMM = Z.xreplace(dict.fromkeys(udot, 0))
+        MM, nonMM = self._inertia(route)
+        Q = self.generalized_active_forces()
         self._k_d, self._f_d = MM, Q - nonMM
         self._formed = route
-        return Z - Q
+        return MM * sm.Matrix(self.udot) + nonMM - Q
 
     # -- results, with KanesMethod's names and meaning -----------------------
     def _need(self):
