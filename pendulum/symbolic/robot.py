@@ -29,7 +29,7 @@ from functools import lru_cache
 import sympy as sm
 import sympy.physics.mechanics as me
 
-__all__ = ["Robot", "two_wheeled_robot", "ROBOT_VALUES"]
+__all__ = ["Robot", "two_wheeled_robot", "equations", "ROBOT_VALUES"]
 
 #: Illustrative values of a small balancing robot (SI units): a 4 kg body with its mass centre
 #: 0.2 m above the axle, 0.5 kg wheels of radius 0.1 m (uniform disks), wheels 0.4 m apart.
@@ -92,6 +92,13 @@ class Robot:
     def qd_map(self):
         """``{q': its expression in u}``, from :attr:`kd_eqs`."""
         return sm.solve(self.kd_eqs, self.qd, dict=True)[0]
+
+    @property
+    def energy(self):
+        """Kinetic plus potential energy in ``q`` and ``u`` (zero potential at the axle's height)."""
+        T = sum(b.kinetic_energy(self.N) for b in self.bodies)
+        V = sum(b.mass * self.params[0] * b.masscenter.pos_from(self.points["O"]).dot(self.N.z) for b in self.bodies)
+        return sm.expand((T + V).xreplace(self.qd_map))
 
     def values(self, **changes):
         """``{parameter symbol: value}``: :data:`ROBOT_VALUES`, with keyword changes by name."""
@@ -186,126 +193,3 @@ def equations(route="partial"):
     method = GibbsAppellMethod(rb.N, rb.q, rb.u, rb.kd_eqs, bodies=rb.bodies, loads=rb.loads)
     method.form_equations(route=route)
     return method
-
-
-class NumericalRobot:
-    """The robot's equations as NumPy functions: right-hand side, linearization, energy, simulation.
-
-    Parameters
-    ----------
-    method : GibbsAppellMethod or KanesMethod, formed, optional
-        Anything with ``mass_matrix`` and ``forcing`` (``M u' = f``) in the speeds of
-        :func:`two_wheeled_robot`; :func:`equations` by default.
-    values : dict, optional
-        Parameter values by name, changing :data:`ROBOT_VALUES`.
-
-    Notes
-    -----
-    States are ``[x, y, psi, theta, phi_L, phi_R, v, omega_psi, omega_theta]``: the
-    coordinates' rates come from the kinematic equations, the speeds' from ``M u' = f``.
-    """
-
-    def __init__(self, method=None, values=None):
-        import numpy as np
-
-        rb = two_wheeled_robot()
-        method = equations() if method is None else method
-        subs = rb.values(**(values or {}))
-        self.values = {s.name: v for s, v in subs.items()}
-        states = rb.q + rb.u
-        plain = sm.symbols(f"s0:{len(states)}")
-        rates = sm.Matrix(sm.symbols(f"r0:{len(rb.u)}"))
-        to_plain = dict(zip(states, plain))
-        numbers = lambda expr: expr.xreplace(subs).xreplace(to_plain)
-        M, f = numbers(method.mass_matrix), numbers(method.forcing)
-        kinematic = numbers(sm.Matrix([rb.qd_map[qd] for qd in rb.qd]))
-        z, tau = [plain], [plain, rb.inputs]
-        self._M = sm.lambdify(tau, M, cse=True)
-        self._f = sm.lambdify(tau, f, cse=True)
-        self._qd = sm.lambdify(z, kinematic, cse=True)
-        # d(M^-1 f)/dz = M^-1 (df/dz - d(M r)/dz) at r = M^-1 f: exact, from the symbolic Jacobians.
-        self._dz = sm.lambdify([plain, rb.inputs, rates], f.jacobian(plain) - (M * rates).jacobian(plain), cse=True)
-        self._dtau = sm.lambdify(tau, f.jacobian(rb.inputs), cse=True)
-        self._dqd = sm.lambdify(z, kinematic.jacobian(plain), cse=True)
-        T = sum(b.kinetic_energy(rb.N) for b in rb.bodies)
-        V = sum(b.mass * rb.params[0] * b.masscenter.pos_from(rb.points["O"]).dot(rb.N.z) for b in rb.bodies)
-        self._E = sm.lambdify(z, numbers((T + V).xreplace(rb.qd_map)), cse=True)
-        self._np = np
-
-    def _speeds_rate(self, y, tau):
-        np = self._np
-        M = np.asarray(self._M(y, tau), dtype=float)
-        return M, np.linalg.solve(M, np.asarray(self._f(y, tau), dtype=float).ravel())
-
-    def rhs(self, t, y, tau):
-        """``y'`` at state ``y`` (9,) with motor torques ``tau = (tau_L, tau_R)`` [N m]."""
-        np = self._np
-        return np.concatenate([np.asarray(self._qd(y), dtype=float).ravel(), self._speeds_rate(y, tau)[1]])
-
-    def linearize(self, y, tau=(0.0, 0.0)):
-        """``A = d y'/d y`` (9 x 9) and ``B = d y'/d tau`` (9 x 2) at state ``y`` and torques ``tau``."""
-        np = self._np
-        y, tau = np.asarray(y, dtype=float), np.asarray(tau, dtype=float)
-        M, r = self._speeds_rate(y, tau)
-        A = np.vstack([np.asarray(self._dqd(y), dtype=float),
-                       np.linalg.solve(M, np.asarray(self._dz(y, tau, r), dtype=float))])
-        B = np.vstack([np.zeros((6, 2)), np.linalg.solve(M, np.asarray(self._dtau(y, tau), dtype=float))])
-        return A, B
-
-    def energy(self, y):
-        """Kinetic plus potential energy [J] (zero potential at the axle's height), states ``y`` (9,) or (9, m)."""
-        np = self._np
-        y = np.asarray(y, dtype=float)
-        return np.broadcast_to(np.asarray(self._E(y), dtype=float), y.shape[1:]).copy()
-
-    def simulate(self, y0, t_span, torques=None, *, rtol=1e-9, atol=1e-11, time_limit=60.0):
-        """Integrate from ``y0`` with ``torques(t, y) -> (tau_L, tau_R)`` (zero if not given).
-
-        Parameters
-        ----------
-        y0 : array_like, shape (9,)
-        t_span : (float, float)
-        torques : callable, optional
-        rtol, atol : float, optional
-            DOP853's tolerances.
-        time_limit : float, optional
-            Wall-clock seconds after which the integration stops with an error.
-
-        Returns
-        -------
-        scipy.integrate.OdeResult
-            With dense output (``sol.sol(t)``).
-
-        Raises
-        ------
-        ValueError
-            ``y0`` not 9 finite numbers.
-        RuntimeError
-            The solver failed or took longer than ``time_limit``.
-        """
-        import time
-
-        from scipy.integrate import solve_ivp
-
-        np = self._np
-        y0 = np.asarray(y0, dtype=float)
-        if y0.shape != (9,) or not np.all(np.isfinite(y0)):
-            raise ValueError(f"y0 must be 9 finite numbers (q then u), got shape {y0.shape}")
-        zero = np.zeros(2)
-        deadline = time.perf_counter() + time_limit
-
-        def f(t, y):
-            if time.perf_counter() > deadline:
-                raise RuntimeError(f"the robot's integration took longer than time_limit = {time_limit} s")
-            return self.rhs(t, y, zero if torques is None else torques(t, y))
-
-        sol = solve_ivp(f, t_span, y0, method="DOP853", rtol=rtol, atol=atol, dense_output=True)
-        if not sol.success:
-            raise RuntimeError(f"the robot's integration failed: {sol.message}")
-        return sol
-
-
-@lru_cache(maxsize=None)
-def robot_model():
-    """:class:`NumericalRobot` of :func:`equations` with :data:`ROBOT_VALUES` (cached)."""
-    return NumericalRobot()

@@ -63,11 +63,14 @@ def test_09_3_sideways_controllability_by_hand():
 def test_09_hand_linearization_matches_the_package():
     # The hand model above is the package's linearization restricted to the six states (a check of the
     # hand model itself, so that 09.3's ranks are not a coincidence).
-    from pendulum.symbolic.robot import robot_model
+    from pendulum.multibody import MultibodyModel
+    from pendulum.symbolic.robot import equations, two_wheeled_robot
 
+    rb = two_wheeled_robot()
+    model = MultibodyModel(equations(), rb.values(), inputs=rb.inputs)
     keep = [1, 2, 3, 6, 7, 8]
     for v0 in (0.0, 0.5):
-        A, B = robot_model().linearize(np.r_[np.zeros(6), v0, 0.0, 0.0])
+        A, B = model.linearize(np.r_[np.zeros(6), v0, 0.0, 0.0])
         A_hand, B_hand = _hand_linearization(v0)
         assert np.allclose(A[np.ix_(keep, keep)], A_hand, atol=1e-12)
         assert np.allclose(B[keep], B_hand, atol=1e-12)

@@ -49,3 +49,74 @@ def _coupling_entry():
     # m2 (l1 cos g1, l1 sin g1) . (l2/2 cos g2, l2/2 sin g2) = m2 l1 l2 cos(g1 - g2) / 2.
     M, _ = equations_of_motion(2)
     return M[1, 2]
+
+
+
+def _rotary_arm():
+    """The rotary arm of exercise 02.3 as notebook 02 types it, formed by ``GibbsAppellMethod``.
+
+    Returns ``(method, symbols)``, ``symbols`` the names the answer is written in.
+    """
+    import sympy as sm
+    import sympy.physics.mechanics as me
+
+    from pendulum.symbolic import GibbsAppellMethod
+
+    alpha, beta = me.dynamicsymbols("alpha beta")
+    omega_a, omega_b = me.dynamicsymbols("omega_a omega_b")
+    m, l, L, J_r, g, tau = sm.symbols("m l L J_r g tau", positive=True)
+    N = me.ReferenceFrame("N_arm")
+    A = N.orientnew("A_arm", "Axis", (alpha, N.z))
+    B = A.orientnew("B_bar", "Axis", (beta, A.x))
+    O = me.Point("O_arm")
+    O.set_vel(N, 0)
+    P = O.locatenew("P_tip", L * A.x)
+    P.v2pt_theory(O, N, A)
+    G = P.locatenew("G_bar", -l / 2 * B.z)
+    G.v2pt_theory(P, N, B)
+    arm = me.RigidBody("arm", O, A, 0, (me.inertia(A, 0, 0, J_r), O))
+    bar = me.RigidBody("bar", G, B, m, (me.inertia(B, m * l**2 / 12, m * l**2 / 12, 0), G))
+    method = GibbsAppellMethod(N, [alpha, beta], [omega_a, omega_b], [alpha.diff() - omega_a, beta.diff() - omega_b],
+                               bodies=[arm, bar], loads=[(G, -m * g * N.z), (A, tau * N.z)])
+    method.form_equations()
+    return method, {"m": m, "l": l, "g": g, "beta": beta, "omega_a": omega_a}
+
+
+def _arm_f_beta(centrifugal_inertia):
+    """(centrifugal_inertia) omega_a^2 sin(beta) cos(beta) - (m g l/2) sin(beta) in the arm's symbols."""
+    import sympy as sm
+
+    s = _rotary_arm()[1]
+    m, l, g, beta, w = s["m"], s["l"], s["g"], s["beta"], s["omega_a"]
+    return centrifugal_inertia(m, l) * w**2 * sm.sin(beta) * sm.cos(beta) - m * g * l / 2 * sm.sin(beta)
+
+
+@exercise("02.3", "expression",
+          hint=("S needs the accelerations themselves, a_G = G_bar.acc(N_arm) and alpha_B = B_bar.ang_acc_in(N_arm), "
+                "with the rotational term 1/2 alpha.I.alpha + alpha.(omega x I.omega); dS/d(omega_b') = Q_beta, and "
+                "f_beta is what is left on the right when the terms with accelerations stay on the left"),
+          mistakes=((lambda: _arm_f_beta(lambda m, l: 0),
+                     "that is S taken as 1/2 u'^T M u' (the kinetic energy's second derivatives with accelerations "
+                     "in place of speeds): it keeps M but loses the terms of S linear in the accelerations, here the "
+                     "centrifugal pull of the arm's turning, omega_a^2"),
+                    (lambda: _arm_f_beta(lambda m, l: m * l**2 / 4),
+                     "that treats the bar as a point mass at G: its own rotation adds 1/2 alpha.I.alpha + "
+                     "alpha.(omega x I.omega), with I = m l^2/12 across the bar"),
+                    (lambda: -_rotary_arm()[0].forcing[1],
+                     "the sign is flipped: f is on the right of M u' = f, with Q_beta and minus the "
+                     "acceleration-free part of dS/d(omega_b')")),
+          explanation=("The tip P turns on a circle and the bar swings about the arm: with the bar's rotational "
+                       "terms, dS/d(omega_b') = (m l^2/3) omega_b' + (m L l/2) cos(beta) omega_a' - (m l^2/3) "
+                       "omega_a^2 sin(beta) cos(beta), and Q_beta = -(m g l/2) sin(beta), so f_beta = (m l^2/3) "
+                       "omega_a^2 sin(beta) cos(beta) - (m g l/2) sin(beta): the arm's turning flings the bar out."),
+          solution="""
+# The rotary arm typed above, by GibbsAppellMethod: f_beta is the second row of its forcing.
+ga_02_3 = GibbsAppellMethod(N_arm, [alpha, beta], [omega_a, omega_b], kd_arm, bodies=[arm, bar], loads=loads_arm)
+residual_02_3 = ga_02_3.form_equations()
+answer_02_3 = ga_02_3.forcing[1]
+""")
+def _rotary_arm_f_beta():
+    """The beta row f_beta of M u' = f for notebook 02's rotary arm (speeds omega_a, omega_b), in omega_a, beta, m, l, g."""
+    # GibbsAppellMethod on the arm as notebook 02 types it; tests/course/test_exercise_02_3.py holds it against
+    # the hand result (m l^2/3) omega_a^2 sin(beta) cos(beta) - (m g l/2) sin(beta) and KanesMethod.
+    return _rotary_arm()[0].forcing[1]

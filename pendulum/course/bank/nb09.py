@@ -4,6 +4,8 @@ Each entry computes its expected value at check time from the package (the robot
 ``GibbsAppellMethod`` and their numerical model); ``tests/course/test_exercises_09.py`` holds each
 against a hand formula. ``solution=`` is the code a student would write in the notebook.
 """
+from functools import lru_cache
+
 import numpy as np
 
 from pendulum.course.exercises import exercise
@@ -12,6 +14,16 @@ from pendulum.course.exercises import exercise
 
 _TAU09_1 = 0.5  # [N m], each motor's torque in exercise 09.1
 _V09_2 = 0.5    # [m/s], the forward speed of exercise 09.2
+
+
+@lru_cache(maxsize=None)
+def _model():
+    """The robot's numerical model (``MultibodyModel`` of its Gibbs-Appell equations), built once."""
+    from pendulum.multibody import MultibodyModel
+    from pendulum.symbolic.robot import equations, two_wheeled_robot
+
+    rb = two_wheeled_robot()
+    return MultibodyModel(equations(), rb.values(), inputs=rb.inputs)
 
 
 def _values():
@@ -83,16 +95,14 @@ def _start_acceleration():
                        "that reduced inertia."),
           solution="""
 # Eliminate v' (no stiffness forward) from the linearized pitch equation: lambda^2 = m_b g l / reduced inertia.
-p_09_2 = robot.values
+p_09_2 = {s.name: value for s, value in values.items()}
 a_09_2 = p_09_2["m_b"] + 2 * p_09_2["m_w"] + 2 * p_09_2["J_a"] / p_09_2["r"] ** 2
 reduced_09_2 = p_09_2["I_y"] + p_09_2["m_b"] * p_09_2["l"] ** 2 - (p_09_2["m_b"] * p_09_2["l"]) ** 2 / a_09_2
 answer_09_2 = float(np.sqrt(p_09_2["m_b"] * p_09_2["g"] * p_09_2["l"] / reduced_09_2))
 """)
 def _pitch_growth_rate():
     """The growth rate lambda [1/s] of the robot's unstable pitch mode, upright at rest without control."""
-    from pendulum.symbolic.robot import robot_model
-
-    A, _ = robot_model().linearize(np.zeros(9))
+    A, _ = _model().linearize(np.zeros(9))
     return float(np.linalg.eigvals(A).real.max())
 
 
@@ -126,11 +136,9 @@ def _sideways_ranks():
     and at 0.5 m/s forward."""
     import control
 
-    from pendulum.symbolic.robot import robot_model
-
     ranks = []
     for v0 in (0.0, _V09_2):
-        A, B = robot_model().linearize(np.r_[np.zeros(6), v0, 0.0, 0.0])
+        A, B = _model().linearize(np.r_[np.zeros(6), v0, 0.0, 0.0])
         keep = SIDEWAYS_STATES
         ranks.append(np.linalg.matrix_rank(control.ctrb(A[np.ix_(keep, keep)], B[keep])))
     return np.array(ranks)
