@@ -29,12 +29,17 @@ from functools import lru_cache
 import sympy as sm
 import sympy.physics.mechanics as me
 
-__all__ = ["Robot", "two_wheeled_robot", "equations", "ROBOT_VALUES"]
+__all__ = ["Robot", "two_wheeled_robot", "equations", "ROBOT_VALUES", "ROBOT_UNITS"]
 
-#: Illustrative values of a small balancing robot (SI units): a 4 kg body with its mass centre
-#: 0.2 m above the axle, 0.5 kg wheels of radius 0.1 m (uniform disks), wheels 0.4 m apart.
+#: Illustrative values of a small balancing robot (SI units, not taken from Li et al.): a 4 kg body with
+#: its mass centre 0.2 m above the axle (I_x roll, I_y pitch, I_z yaw about it), 0.5 kg wheels of radius
+#: 0.1 m (uniform disks: J_a about the axle, J_d about a diameter), the wheels 2 d = 0.4 m apart.
 ROBOT_VALUES = {"g": 9.81, "m_b": 4.0, "l": 0.2, "I_x": 0.08, "I_y": 0.06, "I_z": 0.03,
                 "m_w": 0.5, "r": 0.1, "J_a": 0.0025, "J_d": 0.00125, "d": 0.2}
+
+#: The units of :data:`ROBOT_VALUES`.
+ROBOT_UNITS = {"g": "m/s^2", "m_b": "kg", "l": "m", "I_x": "kg m^2", "I_y": "kg m^2", "I_z": "kg m^2",
+               "m_w": "kg", "r": "m", "J_a": "kg m^2", "J_d": "kg m^2", "d": "m"}
 
 
 @dataclass(frozen=True)

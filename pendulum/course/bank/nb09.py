@@ -61,9 +61,11 @@ def _start_wrong(rhs_pitch=-2 * _TAU09_1, wheel_inertia=True):
                        "tips the body back. Solving the two gives v' > 0 and theta'' < 0."),
           solution="""
 # Upright at rest only the torques act: the robot's M u' = f with tau_L = tau_R = 0.5 N m.
+from pendulum.symbolic.robot import equations
+ga_09_1 = equations()
 rest_09_1 = {s: 0 for s in rb.q + rb.u} | {rb.inputs[0]: 0.5, rb.inputs[1]: 0.5}
-accelerations_09_1 = ga.mass_matrix.xreplace(values).xreplace(rest_09_1).LUsolve(
-    ga.forcing.xreplace(values).xreplace(rest_09_1))
+accelerations_09_1 = ga_09_1.mass_matrix.xreplace(values).xreplace(rest_09_1).LUsolve(
+    ga_09_1.forcing.xreplace(values).xreplace(rest_09_1))
 answer_09_1 = float(accelerations_09_1[0])
 """)
 def _start_acceleration():
