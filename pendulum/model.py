@@ -24,7 +24,7 @@ import numpy as np
 from pendulum.checks import (ArgumentTypeError, check_choice, check_flag, check_integer, check_names,
                              check_number, check_state, check_time)
 from pendulum.generated import MAX_BARS, check_bars, load
-from pendulum.parameters import PAPER, Parameters, check_load, evaluate_loads
+from pendulum.parameters import PAPER, Loads, Parameters, check_load, evaluate_loads
 
 __all__ = ["Model", "model_for", "model_of", "MAX_BARS", "rhs", "forcing", "accelerations", "mass_matrix", "energy", "power",
            "positions", "linearize", "inverse_dynamics", "upright", "hanging", "state_names",
@@ -106,6 +106,7 @@ class Model:
         self.point_names = tuple(code.point_names)
         self.input_names = ("Fk", *[f"M{i}" for i in range(1, n + 1)], "Me", "Fex", "Fey")
         self.state_names = tuple(state_names(n))
+        self._shape = (2 * self.d,)
         self._math = code.math
         self._numpy = code.numpy
 
@@ -156,6 +157,10 @@ class Model:
     def _evaluate_loads(self, loads, t, y):
         if type(t) is not float:  # checked even when no load reads it: a bad t is a bug upstream
             t = check_time("t", t, y.shape[1] if y.ndim == 2 else None)
+        if type(loads) is Loads and loads._constant:  # the usual case: numbers, flattened once per n
+            L = loads._tuples.get(self.n)
+            if L is not None:
+                return L
         return evaluate_loads(self._loads(loads), t, y, self.input_names)
 
     def _coords(self, q):
@@ -198,11 +203,16 @@ class Model:
 
     def rhs(self, t, y, params, loads=None):
         """``dy/dt = [qdot, qddot]``; shape ``(2d,)`` or ``(2d, N)``."""
-        y = self._state(y)
+        if type(y) is np.ndarray and y.dtype.char == "d" and y.shape == self._shape:  # one state, cheaply
+            s = y.tolist()
+            if not all(map(math.isfinite, s)):
+                raise ValueError(f"y must be finite, got {s}")
+        else:
+            y = self._state(y)
+            s = y.tolist() if y.ndim == 1 else None
         L = self._evaluate_loads(loads, t, y)
         p = self._params(params)
-        if y.ndim == 1:
-            s = y.tolist()
+        if s is not None:
             return np.array(s[self.d:] + list(self._math["accelerations"](*s, *L, *p)))
         return np.concatenate([y[self.d:], self._call("accelerations", y, *L, *p)])
 
@@ -516,7 +526,8 @@ def rhs(t, y, params=PAPER, loads=None):
     -------
     ndarray, shape (2d,) or (2d, N)
     """
-    return model_of(params).rhs(t, y, params, loads)
+    model = _BY_N.get(len(params.m)) if type(params) is Parameters else None  # the hot path, inlined
+    return (model or model_of(params)).rhs(t, y, params, loads)
 
 
 def energy(y, params=PAPER, parts=False):

@@ -321,6 +321,7 @@ class Loads:
         set_("Fex", check_load("Loads.Fex", Fex))
         set_("Fey", check_load("Loads.Fey", Fey))
         set_("_tuples", {})  # as_tuple(n) for each n asked (every right-hand-side call asks)
+        set_("_constant", not any(callable(v) for v in (self.Fk, *self.M, self.Me, self.Fex, self.Fey)))
 
     def __getattr__(self, name):
         match = re.fullmatch(r"M([1-9][0-9]*)", name)
@@ -360,7 +361,7 @@ class Loads:
     @property
     def is_constant(self):
         """No load is a callable."""
-        return not any(callable(v) for v in (self.Fk, *self.M, self.Me, self.Fex, self.Fey))
+        return self._constant
 
 
 def check_load_value(name, value, t, n_states=None):
