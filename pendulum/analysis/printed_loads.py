@@ -5,6 +5,7 @@ import dataclasses
 
 import numpy as np
 
+from pendulum.checks import ArgumentTypeError
 from pendulum.model import model_of
 from pendulum.parameters import Loads, evaluate_loads
 
@@ -33,7 +34,7 @@ def paper_eq21_loads(loads, params):
     if model.n != 2:
         raise ValueError(f"params must describe the paper's two bars for its eq. (21), got n = {model.n}")
     if not isinstance(loads, Loads):
-        raise TypeError(f"loads must be a Loads object, got {type(loads).__name__}")
+        raise ArgumentTypeError(f"loads must be a Loads object, got {type(loads).__name__}")
     half = params.l2 / 2
     names = model.input_names[-3:]  # Me, Fex, Fey
     base = (loads.Me, loads.Fex, loads.Fey)

@@ -40,7 +40,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pendulum.checks import check_choice, check_flag, check_number, check_state
+from pendulum.checks import ArgumentTypeError, check_choice, check_flag, check_number, check_state
 from pendulum.model import model_of
 from pendulum.parameters import PAPER, Loads
 
@@ -99,7 +99,7 @@ class _Statics:
             raise ValueError(f"reading='paper' is the paper's printed eq. (21) for two bars, got n = {n}")
         loads = Loads() if loads is None else loads
         if not isinstance(loads, Loads):
-            raise ValueError(f"loads must be a Loads object or None, got {type(loads).__name__}")
+            raise ArgumentTypeError(f"loads must be a Loads object or None, got {type(loads).__name__}")
         values = loads.as_tuple(n)
         for name, v in zip(model_of(params).input_names, values):
             if callable(v):

@@ -128,8 +128,7 @@ class CircleTrajectory:
     """
 
     def __init__(self, gamma2, omega=1.0, radius=0.5, c1=1.0, params=PAPER):
-        if model_of(params).n != 2:
-            raise ValueError(f"params must describe the paper's two bars for eq. (23), got n = {params.n}")
+        _two_bar_model(params)
         self.gamma2 = check_number("gamma2", gamma2)
         self.omega = check_number("omega", omega, low=0, strict=True)
         self.radius = check_number("radius", radius, low=0, strict=True)
@@ -248,6 +247,14 @@ class CircleTrajectory:
 
 # -- Following the reference ---------------------------------------------------
 
+def _two_bar_model(params):
+    """The model of ``params``, which must be the paper's two bars: eq. (23) moves bar 1 and holds bar 2."""
+    model = model_of(params)
+    if model.n != 2:
+        raise ValueError(f"params must describe the paper's two bars for eq. (23), got n = {model.n}")
+    return model
+
+
 class FeedForward:
     """The inverse-dynamics loads along a trajectory: ``Fk(t), M1(t), M2(t)``.
 
@@ -264,7 +271,7 @@ class FeedForward:
     def __init__(self, trajectory, params=None):
         self.trajectory = trajectory
         self.params = trajectory.params if params is None else params
-        self._inverse = model_of(self.params).inverse_dynamics_function(self.params)
+        self._inverse = _two_bar_model(self.params).inverse_dynamics_function(self.params)
         self._last = (None, None)
 
     def __call__(self, t):
@@ -315,7 +322,7 @@ class ComputedTorque:
     def __init__(self, trajectory, params=None, bandwidth=10.0, damping=1.0):
         self.trajectory = trajectory
         self.params = trajectory.params if params is None else params
-        self._inverse = model_of(self.params).inverse_dynamics_function(self.params)
+        self._inverse = _two_bar_model(self.params).inverse_dynamics_function(self.params)
         wc = check_number("bandwidth", bandwidth, low=0, strict=True)
         zeta = check_number("damping", damping, low=0, strict=True)
         self.kp, self.kd = wc * wc, 2 * zeta * wc

@@ -319,3 +319,13 @@ def test_bad_input(call, field):
     # The message starts with the field's name (a bare substring such as "R" would match almost anything).
     with pytest.raises(ValueError, match=rf"^{field} must"):
         call(CircleTrajectory(SIMULATION_1))
+
+
+def test_eq23_is_for_two_bars_and_says_so():
+    p3 = pd.paper_bars(3)
+    with pytest.raises(ValueError, match="two bars for eq. \\(23\\), got n = 3"):
+        CircleTrajectory(SIMULATION_1, params=p3)
+    traj = CircleTrajectory(SIMULATION_1)
+    for cls in (tr.FeedForward, tr.ComputedTorque):
+        with pytest.raises(ValueError, match="got n = 3"):
+            cls(traj, p3)

@@ -3,6 +3,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 
+import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 import pendulum as pd  # noqa: E402
@@ -19,6 +20,7 @@ def test_attraction_map_is_drawn_with_labelled_axes():
     assert "gamma_2" in ax.get_xlabel() and "[rad]" in ax.get_xlabel()
     assert "gamma_1" in ax.get_ylabel() and ax.get_title() == "map"
     assert amap.basin.fell.any() and len(ax.images) == 2  # fallen starts, and the force of the others
+    plt.close(ax.figure)  # pyplot's list stays as it was (tests/viz/test_widgets.py checks it)
 
 
 def test_work_precision_figure_has_one_line_per_method_and_the_default_ringed():
@@ -28,3 +30,4 @@ def test_work_precision_figure_has_one_line_per_method_and_the_default_ringed():
     labels = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
     assert labels == ["RK45", "DOP853", "package default"]
     assert fig.axes[1].get_xlabel() == "wall time [s]"
+    plt.close(fig)
