@@ -134,11 +134,13 @@ def _failure(method, sol, fun):
     """The message of a failed ``solve_ivp``, with the size of ``dy/dt`` where it stopped:
     SciPy's "required step size is less than spacing between numbers" means a
     right-hand side too large to follow, and that is what the user can act on."""
-    where = f" at t = {sol.t[-1]:.6g} s" if sol.t.size else ""
+    # With t_eval, a failure before its first time leaves sol.t and sol.y as empty lists.
+    t, y = np.asarray(sol.t, dtype=float), np.asarray(sol.y, dtype=float)
+    where = f" at t = {t[-1]:.6g} s" if t.size else ""
     extra = ""
-    if sol.t.size and "step size" in sol.message:
+    if t.size and "step size" in sol.message:
         try:
-            rate = float(np.abs(np.asarray(fun(sol.t[-1], sol.y[:, -1]), dtype=float)).max())
+            rate = float(np.abs(np.asarray(fun(t[-1], y[:, -1]), dtype=float)).max())
         except Exception:  # only a hint: the failure itself is reported either way
             rate = math.nan
         extra = (f"; |dy/dt| reached {rate:.3g} there: a load or a state far beyond the model's "

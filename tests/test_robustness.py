@@ -539,3 +539,9 @@ def test_tracking_takes_params_before_loads():
     run = tr.track(traj, pd.PAPER, tr.FeedForward(traj).loads(), t_max=0.05, dt=0.01)
     assert run.error.max() < 1e-6  # the feed-forward makes the reference a solution (tests/analysis)
     raises_quickly(TypeError, "params must be a Parameters object", tr.track, traj, tr.FeedForward(traj).loads())
+
+
+def test_a_failure_before_the_first_output_time_is_reported():
+    # solve_ivp leaves sol.t a list when it fails before the first t_eval: the budget ends first here.
+    raises_quickly(pd.IntegrationError, r"DOP853 failed: stopped at the time limit", pd.simulate, Y, (0.0, 1e6),
+                   t_eval=[1e6], time_limit=0.2)

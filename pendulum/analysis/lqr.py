@@ -210,7 +210,12 @@ def lqr_gain(y_eq=None, params=PAPER, *, Q=None, R=1.0, inputs=("Fk",), equilibr
         reading = "output" if Q is None else Q
         check_choice("Q", reading, tuple(sorted(Q_READINGS)))
         Q = _q_from_reading(reading, A, B)
-    return lqr_design(A, B, _check_Q(Q, A.shape[0]), R)
+    Q = _check_Q(Q, A.shape[0])
+    try:
+        return lqr_design(A, B, Q, R)
+    except ValueError as exc:  # said with the linearisation state: a far-off y_eq is the usual cause
+        where = "upright" if y_eq is None else f"y_eq = {np.asarray(y_eq, dtype=float).tolist()}"
+        raise ValueError(f"{exc} (the plant linearised at {where})") from None
 
 
 def _check_K(K, size=None):
