@@ -45,7 +45,6 @@ import numpy as np
 import sympy as sm
 import sympy.physics.mechanics as me
 
-from pendulum.checks import check_choice, check_number
 from pendulum.symbolic.method import GibbsAppellMethod
 
 __all__ = ["BENCHMARK", "NAMES", "METHODS", "Whipple", "whipple", "equations_of_motion", "linear_coefficients",
@@ -82,7 +81,7 @@ def _parameters(par):
     missing = [k for k in NAMES if k not in par]
     if missing:
         raise ValueError(f"par is missing {missing}")
-    out = {k: check_number(f"par[{k!r}]", par[k]) for k in NAMES}
+    out = {k: _real(f"par[{k!r}]", par[k]) for k in NAMES}
     bad = [k for k in _POSITIVE if out[k] <= 0]
     if bad:
         raise ValueError(f"par: {bad} must be > 0 (masses, radii, the wheelbase, g and the principal "
@@ -90,6 +89,20 @@ def _parameters(par):
     if not -math.pi / 2 < out["lam"] < math.pi / 2:
         raise ValueError(f"par['lam'] (steer axis tilt) must be in (-pi/2, pi/2) rad, got {out['lam']!r}")
     return out
+
+
+def _real(name, value):
+    # symbolic/ is a leaf (it imports nothing of the package above it), so its two checks are here.
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise TypeError(f"{name} must be a real number, got {value!r} ({type(value).__name__})")
+    if not math.isfinite(value):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    return float(value)
+
+
+def _method(method):
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {', '.join(map(repr, METHODS))}, got {method!r}")
 
 
 def _first_order(expr, small):
@@ -273,7 +286,7 @@ def equations_of_motion(model, method="gibbs-appell"):
         (``route="partial"``, the one that scales) or by differentiating the Gibbs function
         (``route="gibbs"``), or SymPy's ``KanesMethod``.
     """
-    check_choice("method", method, METHODS)
+    _method(method)
     common = dict(u_dependent=list(model.u_dependent), velocity_constraints=list(model.velocity_constraints))
     if method == "kane":
         kane = me.KanesMethod(model.frame, q_ind=list(model.q), u_ind=list(model.u_ind),
@@ -402,6 +415,6 @@ def benchmark_matrices(par=None, *, method="gibbs-appell"):
     [[80.81722     2.31941332]
      [ 2.31941332  0.29784188]]
     """
-    check_choice("method", method, METHODS)
+    _method(method)
     model = whipple(par)
     return linear_coefficients(model, *equations_of_motion(model, method))
