@@ -269,6 +269,25 @@ def _digits_to_show(rel):
     return int(min(15, max(6, math.ceil(-math.log10(rel)) + 2)))
 
 
+def _percent(fraction):
+    """A fraction as a percentage a reader takes in at a glance: "22 %", "1.5 %", never "2.2e+02 %"."""
+    pct = 100 * abs(fraction)
+    if pct < 0.01:
+        return "less than 0.01 %"
+    return f"{pct:.0f} %" if pct >= 10 else f"{float(f'{pct:.2g}'):g} %"
+
+
+def _how_far(size, expected):
+    """How a positive ``size`` compares with the positive ``expected``: "about 22 % too large", or,
+    beyond a factor of two, "about 3.1 times too large" (a percentage of hundreds reads badly)."""
+    ratio = size / expected
+    if ratio >= 2 or ratio <= 0.5:
+        factor = max(ratio, 1 / ratio)
+        times = "over a thousand" if factor >= 1000 else f"about {factor:.0f}" if factor >= 10 else f"about {factor:.2g}"
+        return f"{times} times too {'large' if ratio > 1 else 'small'}"
+    return f"about {_percent(ratio - 1)} too {'large' if ratio > 1 else 'small'}"
+
+
 def _is_sympy(value):
     return type(value).__module__.startswith("sympy")
 
@@ -332,10 +351,14 @@ def _check_number(answer, e, ex):
     unit = f" {ex.unit}" if ex.unit else ""
     if e == 0:
         raise _Wrong(f"your value {_fmt(a)}{unit} should be zero (within {_fmt(ex.atol)})")
-    rel = (a - e) / abs(e)
-    direction = "too large" if rel > 0 else "too small"
-    raise _Wrong(f"your value {_fmt(a, _digits_to_show(abs(rel)))}{unit} is {direction} "
-                 f"by about {abs(rel) * 100:.2g} %")
+    shown = _fmt(a, _digits_to_show(abs(a - e) / abs(e)))
+    if a == 0:
+        raise _Wrong(f"your value is 0{unit}; the answer is not zero")
+    size = _how_far(abs(a), abs(e))
+    if (a > 0) != (e > 0):
+        raise _Wrong(f"your value {shown}{unit} has the wrong sign, and its size is {size}")
+    # Sizes, not signed values: "too small" of a negative energy would otherwise mean "too negative".
+    raise _Wrong(f"your value {shown}{unit} is {size}" + (" in size" if e < 0 else ""))
 
 
 def _check_integer(answer, e, ex):
@@ -418,7 +441,7 @@ def _check_array(answer, e, ex):
         raise _Wrong(f"{len(bad)} of {e.size} values do not match any expected value "
                      f"(for example {_fmt(a[worst])})")
     err = abs(a[worst] - e[worst])
-    rel = f" ({err / abs(e[worst]) * 100:.2g} % of its size)" if e[worst] != 0 else ""
+    rel = f" ({_percent(err / abs(e[worst]))} of its size)" if e[worst] != 0 else ""
     raise _Wrong(f"{len(bad)} of {e.size} entries are off; the worst is entry {where}: "
                  f"{_fmt(a[worst])} is off by {_fmt(err)}{rel}")
 

@@ -1,13 +1,38 @@
 """Tables for the notebooks as Markdown text (no pandas): rows of strings, LaTeX allowed in cells."""
 from __future__ import annotations
 
+import re
+
 __all__ = ["markdown_table", "vector_latex", "aligned_latex", "errata_markdown", "equations_markdown"]
+
+
+_MATH = re.compile(r"(\$\$.+?\$\$|(?<!\\)\$.+?(?<!\\)\$)")
+
+
+def _macro(name, following):
+    """``name`` set before ``following``: a space only where a letter would run into the macro's name."""
+    return name + (" " if following[:1].isalpha() else "")
+
+
+def _math_bars(math):
+    """``|`` inside LaTeX as ``\\lvert``/``\\rvert`` pairs and ``\\|`` as ``\\Vert``: no pipe left to end the
+    cell, and none escaped as ``\\|``, which MathJax draws as a double bar (a norm) in JupyterLab."""
+    pieces = math.split(r"\|")
+    math = pieces[0] + "".join(_macro(r"\Vert", p) + p for p in pieces[1:])
+    pieces = math.split("|")
+    paired = len(pieces) % 2 == 1  # an even number of bars
+    out = pieces[0]
+    for n, piece in enumerate(pieces[1:]):
+        name = (r"\lvert" if n % 2 == 0 else r"\rvert") if paired else r"\vert"
+        out += _macro(name, piece) + piece
+    return out
 
 
 def _cell(value):
     text = str(value).replace("\n", " ")
-    # A bare "|" would end the cell. (Inside LaTeX write \vert instead: there "\|" would read as a double bar.)
-    return text.replace("|", r"\|")
+    # A bare "|" would end the cell: outside math escape it, inside math spell it in LaTeX.
+    parts = _MATH.split(text)
+    return "".join(_math_bars(p) if n % 2 else p.replace("|", r"\|") for n, p in enumerate(parts))
 
 
 def markdown_table(header, rows):

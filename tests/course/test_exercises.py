@@ -187,8 +187,18 @@ def test_number_rejects_wrong_types(answer, words, capsys):
 def test_number_reports_how_far_off(capsys):
     right = ex.expected("03.1")
     ok, out = _check(capsys, "03.1", right * 1.1)
-    # 10 % more negative than expected: "too small by about 10 %".
-    assert not ok and "too small by about 10 %" in out and "Hint:" in out
+    # 10 % more negative than expected: the size is compared, not the signed value.
+    assert not ok and "about 10 % too large in size" in out and "Hint:" in out
+    # Beyond a factor of two a ratio, never a percentage in scientific notation.
+    ok, out = _check(capsys, "03.1", right * 3.2)
+    assert not ok and "about 3.2 times too large in size" in out and "e+" not in out
+    ok, out = _check(capsys, "03.1", right / 40)
+    assert not ok and "about 40 times too small in size" in out
+    # The wrong sign and the wrong size (the case that printed "too large by about 2.2e+02 %").
+    ok, out = _check(capsys, "03.1", -1.2 * right)
+    assert not ok and "wrong sign, and its size is about 20 % too large" in out
+    ok, out = _check(capsys, "03.1", 0)
+    assert not ok and "not zero" in out
     ok, out = _check(capsys, "03.1", -right)
     assert not ok and "sign" in out
     ok, out = _check(capsys, "03.1", right * (1 + 1e-9))  # inside rtol = 1e-6

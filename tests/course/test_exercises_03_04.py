@@ -94,7 +94,7 @@ def test_04_2_by_simulation(run04, capsys):
 @pytest.mark.parametrize("answer, words", [
     (10.0 ** 2 * 30.0 / P.ma, "cart alone"),
     (10.0 * 10.0 / M_TOTAL, "force times velocity"),
-    (300.0, "too small by about 50 %"),   # the mean rate 0 -> 30 s of Fex's work
+    (300.0, "about 50 % too small"),   # the mean rate 0 -> 30 s of Fex's work
 ])
 def test_04_2_rejects_wrong_answers(answer, words, capsys):
     ok, out = _check(capsys, "04.2", answer)
