@@ -279,9 +279,9 @@ def _percent(fraction):
 
 def _how_far(size, expected):
     """How a positive ``size`` compares with the positive ``expected``: "about 22 % too large", or,
-    beyond a factor of two, "about 3.1 times too large" (a percentage of hundreds reads badly)."""
+    from a factor of 1.5 on, "about 3.1 times too large" (a percentage of hundreds reads badly)."""
     ratio = size / expected
-    if ratio >= 2 or ratio <= 0.5:
+    if ratio >= 1.5 or ratio <= 2 / 3:
         factor = max(ratio, 1 / ratio)
         times = "over a thousand" if factor >= 1000 else f"about {factor:.0f}" if factor >= 10 else f"about {factor:.2g}"
         return f"{times} times too {'large' if ratio > 1 else 'small'}"

@@ -36,7 +36,7 @@ def test_03_1_by_hand_and_slips(capsys):
     ok, out = _check(capsys, "03.1", -P.m2 * 9.81 * P.l2 / 2)
     assert not ok and "g = 9.81" in out
     ok, out = _check(capsys, "03.1", -P.m2 * P.g * P.l2)  # CM2 put at the end of bar 2
-    assert not ok and "too small" in out
+    assert not ok and "2 times too large in size" in out
 
 
 def test_03_2_by_hand_and_rejects_the_wrong_end(capsys):
@@ -94,7 +94,7 @@ def test_04_2_by_simulation(run04, capsys):
 @pytest.mark.parametrize("answer, words", [
     (10.0 ** 2 * 30.0 / P.ma, "cart alone"),
     (10.0 * 10.0 / M_TOTAL, "force times velocity"),
-    (300.0, "about 50 % too small"),   # the mean rate 0 -> 30 s of Fex's work
+    (300.0, "about 2 times too small"),   # the mean rate 0 -> 30 s of Fex's work
 ])
 def test_04_2_rejects_wrong_answers(answer, words, capsys):
     ok, out = _check(capsys, "04.2", answer)
