@@ -118,10 +118,10 @@ def test_registered_values_against_independent_sources():
            + p.m2 * (xdd + p.l1 * math.cos(y[1]) * g1dd + p.l2 / 2 * math.cos(y[2]) * g2dd)) / (p.ma + p.m1 + p.m2)
     assert abs(g1dd) > 1 and abs(g2dd) > 1  # the bars do move: the check is not trivial
     assert ex.expected("04.1") == pytest.approx(a_G, rel=1e-10)
-    # 05.1: statics by hand: bar 2 about B, both bars about A (bar i receives -M_i).
+    # 05.3: statics by hand: bar 2 about B, both bars about A (bar i receives -M_i).
     M2 = -p.m2 * p.g * p.l2 / 2
     M1 = -(p.m1 * p.g * p.l1 / 2 + p.m2 * p.g * (p.l1 + p.l2 / 2))
-    assert ex.expected("05.1") == pytest.approx([M1, M2], rel=1e-9)
+    assert ex.expected("05.3") == pytest.approx([M1, M2], rel=1e-9)
     # 06.1: upright, gravity's stiffness is negative in both bar coordinates:
     # two real pairs +-lambda, one unstable per bar; the free cart adds a double zero.
     assert ex.expected("06.1") == 2

@@ -13,14 +13,14 @@ from pendulum.course.exercises import exercise
 
 # 05 -- inverse dynamics (paper: Inverse dynamics, eq. 23)
 
-@exercise("05.1", "array", shape=(2,), unit="N m", rtol=1e-6, atol=1e-9,
+@exercise("05.3", "array", shape=(2,), unit="N m", rtol=1e-6, atol=1e-9,
           hint="statics: M2 holds bar 2 about B, M1 holds both bars about A; bar i receives -M_i (eqs. 20-21).",
           explanation=("Statics: M2 holds bar 2 about B against m2 g l2/2; M1 holds both bars about A"
                        " against m1 g l1/2 + m2 g (l1 + l2/2); bar i receives -M_i."),
           solution="""
 # Inverse dynamics at rest: the torques that hold both bars horizontal.
 q_flat = np.array([0.0, np.pi / 2, np.pi / 2])
-answer_05_1 = pd.inverse_dynamics(q_flat, np.zeros(3), np.zeros(3), P)[1:]
+answer_05_3 = pd.inverse_dynamics(q_flat, np.zeros(3), np.zeros(3), P)[1:]
 """)
 def _holding_torques():
     """Motor torques [M1, M2] that hold both bars horizontal (gamma1 = gamma2 = pi/2) at rest."""
@@ -32,7 +32,7 @@ def _holding_torques():
     return np.asarray(pd.inverse_dynamics(q, np.zeros(3), np.zeros(3), pd.PAPER), dtype=float)[1:]
 
 
-# 05 -- inverse dynamics, exercises 05.2-05.4 (notebook 05). The circle is the
+# 05 -- inverse dynamics, exercises 05.1, 05.2 and 05.4 (notebook 05). The circle is the
 # paper's (R = 0.5 m, C1 = 1 m) run at the notebook's omega = 1 rad/s (the paper gives none).
 
 _R05, _OMEGA05 = 0.5, 1.0
@@ -85,7 +85,7 @@ def _cart_force_rightmost():
     return _fk_at(0.0)
 
 
-@exercise("05.3", "number", unit="rad/s", rtol=1e-3,
+@exercise("05.4", "number", unit="rad/s", rtol=1e-3,
           hint="section 4: M2(t) = -m2 g (l2/2) sin(gamma2) + m2 (l2/2) R w^2 cos(wt - gamma2); "
                "the second term's peak must reach the size of the first.",
           mistakes=((lambda: math.sqrt(_paper().g / _R05),
@@ -97,7 +97,7 @@ def _cart_force_rightmost():
                        "sin(gamma2) / R)."),
           solution="""
 # Newton-Euler for bar 2 (section 4): the ripple's peak m2 (l2/2) R w^2 equals gravity's m2 g (l2/2) sin(gamma2).
-answer_05_3 = np.sqrt(P.g * np.sin(SIMULATION_1) / 0.5)
+answer_05_4 = np.sqrt(P.g * np.sin(SIMULATION_1) / 0.5)
 # Check by running: the speed at which max M2 over a revolution reaches zero, by inverse dynamics.
 from scipy.optimize import brentq
 
@@ -107,7 +107,7 @@ def max_M2(w):
     return tr.FeedForward(circle, P).batch(np.linspace(0, circle.period, 721))[2].max()
 
 
-assert np.isclose(brentq(max_M2, 1.0, 5.0, xtol=1e-10), answer_05_3, rtol=1e-4)
+assert np.isclose(brentq(max_M2, 1.0, 5.0, xtol=1e-10), answer_05_4, rtol=1e-4)
 """)
 def _motor2_unloads():
     """The angular speed omega* above which the torque M2 reaches zero somewhere on the circle (simulation 1, gamma2 = pi/4, R = 0.5 m)."""
@@ -120,7 +120,7 @@ def _motor2_unloads():
 _WHY05 = ("nearer full extension", "larger motor loads", "faster joints", "bar 2 above its joint")
 
 
-@exercise("05.4", "choice", choices=_WHY05,
+@exercise("05.1", "choice", choices=_WHY05,
           hint="compare the two reference motions: section 3 (how stretched the arm is), section 4 (the loads), "
                "eq. (23) (which coordinates move), and where E is relative to B (section 2).",
           mistakes=((lambda: "nearer full extension",
@@ -152,7 +152,7 @@ measure = {
     "bar 2 above its joint": bar2_height,
 }
 # Simulation 2 leaves first: the explanation is what it clearly has more of.
-answer_05_4 = [name for name, m in measure.items() if m(circles[1]) - m(circles[0]) > 0.05 * abs(m(circles[0]))][0]
+answer_05_1 = [name for name, m in measure.items() if m(circles[1]) - m(circles[0]) > 0.05 * abs(m(circles[0]))][0]
 """)
 def _why_simulation_2_leaves_first():
     """Which difference between the two reference motions makes simulation 2 leave its circle first."""
