@@ -8,8 +8,8 @@ numbers from a loaded or a fast machine can be compared by their ratio.
 
     python benchmarks/widgets.py            # best of 5 per slider move
     python benchmarks/widgets.py --old path/to/old_widgets.py
-        # also time an older widgets module's redraw (a new figure per move,
-        # shown by display()), for a before/after in one run
+        # also time an older widgets module's redraw (its explorers' redraw, or,
+        # for a module without, a new figure per move), for a before/after in one run
 """
 import argparse
 import importlib.util
@@ -57,8 +57,8 @@ def baseline(repeat):
     return min(times)
 
 
-def new_redraws(name, repeat):
-    box = getattr(widgets, FACTORIES[name])()
+def new_redraws(name, repeat, module=widgets):
+    box = getattr(module, FACTORIES[name])()
     by_key = {}
     for c in box.children[0].children:
         for key in ("b1", "b2", "gamma1", "gamma2", "omega", "q_x", "q_angles", "q_rates", "R", "tilt"):
@@ -118,7 +118,8 @@ def main():
         line = (f"{name:18s}  {statistics.median(new):18.3f}  {max(new):8.3f}  "
                 f"{statistics.median(new) / base:10.1f}")
         if old:
-            was = old_redraws(old, name, args.repeat)
+            # An older module with in-place explorers is timed the same way; one without, by its figures.
+            was = new_redraws(name, args.repeat, old) if hasattr(old, "_explorer") else old_redraws(old, name, args.repeat)
             line += f"  {statistics.median(was):14.3f}  {max(was):11.3f}"
         print(line)
 

@@ -53,6 +53,17 @@ def _fixed(value, digits=2):
     return f"{round(float(value), digits) + 0.0:.{digits}f}"
 
 
+#: The explorers' image is drawn at most this wide and this tall [CSS px], and shown at exactly that
+#: size: a notebook column is about 950 px wide, and sliders plus figure stay within a 700 px window.
+IMAGE_WIDTH_PX, IMAGE_HEIGHT_PX = 900, 560
+
+#: The slider's width [CSS px], track and readout included: long enough for fine steps by mouse.
+SLIDER_WIDTH_PX = 440
+
+_KEYS_NOTE = ("Drag a slider, or click it and press the arrow keys for one step at a time; "
+              "the figure redraws when the slider is released.")
+
+
 def _png(fig):
     """The figure as PNG bytes, at the figure's own dpi: one Agg draw, without
     ``savefig``'s tight-bbox pass (which draws the figure twice)."""
@@ -62,24 +73,58 @@ def _png(fig):
 
     canvas = fig.canvas if isinstance(fig.canvas, FigureCanvasAgg) else FigureCanvasAgg(fig)
     buf = io.BytesIO()
-    canvas.print_png(buf)
+    # Little compression: the PNG goes to the browser over a local socket, and zlib's default costs time.
+    canvas.print_png(buf, pil_kwargs={"compress_level": 1})
     return buf.getvalue()
 
 
-def _explorer(build, sliders, fixed):
+def _fit(fig):
+    """Set ``fig``'s dpi so that its pixels are the CSS pixels it is shown at (no stretching, no blur),
+    within :data:`IMAGE_WIDTH_PX` x :data:`IMAGE_HEIGHT_PX`; returns the image's layout."""
+    import ipywidgets as widgets
+
+    w_in, h_in = fig.get_size_inches()
+    dpi = min(IMAGE_WIDTH_PX / w_in, IMAGE_HEIGHT_PX / h_in)
+    fig.set_dpi(dpi)
+    width, height = fig.canvas.get_width_height()
+    # max_width lets a narrow window shrink it (height follows); otherwise it is shown pixel for pixel.
+    return widgets.Layout(width=f"{width}px", height="auto", max_width="100%"), (width, height)
+
+
+_EXPLORER_CLASS = None
+
+
+def _explorer_class():
+    """An ``ipywidgets.VBox`` whose text form (shown by a viewer without a kernel) says what it is."""
+    global _EXPLORER_CLASS
+    if _EXPLORER_CLASS is None:
+        import ipywidgets as widgets
+
+        class Explorer(widgets.VBox):
+            title = "explorer"
+
+            def __repr__(self):
+                return f"[{self.title}: run the cell in a live kernel for its sliders; the figure above is its start]"
+
+        _EXPLORER_CLASS = Explorer
+    return _EXPLORER_CLASS
+
+
+def _explorer(build, sliders, fixed, title="explorer"):
     """Sliders over one figure, built once by ``build(**values, **fixed)``, which
     returns ``(fig, update)``; each slider release calls ``update(**values)``,
     which changes the artists' data in place, and the figure is shown again as a
-    PNG (an ``ipywidgets.Image``). No new figure, no layout pass per move:
-    ``benchmarks/widgets.py`` times a redraw. ``continuous_update=False`` on
-    every slider, so dragging costs one redraw, on release."""
+    PNG (an ``ipywidgets.Image``, drawn at the size it is shown). No new figure,
+    no layout pass per move: ``benchmarks/widgets.py`` times a redraw.
+    ``continuous_update=False`` on every slider, so dragging costs one redraw, on release."""
     import ipywidgets as widgets
     import matplotlib.pyplot as plt
 
     current = {name: s.value for name, s in sliders.items()}
     fig, update = build(**current, **fixed)
     plt.close(fig)  # off pyplot's list (the inline backend would show it again); it still renders
-    image = widgets.Image(value=_png(fig), format="png")
+    layout, _ = _fit(fig)
+    image = widgets.Image(value=_png(fig), format="png", layout=layout)
 
     def redraw(_change=None):
         update(**{name: s.value for name, s in sliders.items()})
@@ -87,7 +132,11 @@ def _explorer(build, sliders, fixed):
 
     for s in sliders.values():
         s.observe(redraw, names="value")
-    box = widgets.VBox([widgets.HBox(list(sliders.values()), layout=widgets.Layout(flex_flow="row wrap")), image])
+    controls = widgets.HBox(list(sliders.values()), layout=widgets.Layout(flex_flow="row wrap"))
+    note = widgets.HTML(f"<small>{_KEYS_NOTE}</small>")
+    box = _explorer_class()([controls, note, image])
+    box.title = title
+    box.image = image
     box.redraw = redraw  # for tests and benchmarks/widgets.py: one redraw with the current values
     box.figure = fig
     return box
@@ -98,7 +147,8 @@ def _float_slider(value, low, high, step, description, readout_format=".2f"):
 
     return widgets.FloatSlider(value=value, min=low, max=high, step=step, description=description,
                                continuous_update=False, readout_format=readout_format,
-                               style={"description_width": "initial"})
+                               style={"description_width": "initial"},
+                               layout=widgets.Layout(width=f"{SLIDER_WIDTH_PX}px"))
 
 
 # --------------------------------------------------------------------------- free and damped motion
@@ -189,7 +239,8 @@ def free_motion_explorer(params=PAPER, t_end=10.0):
         "gamma1": _float_slider(d["gamma1"], -math.pi, math.pi, math.pi / 60, "gamma1(0) [rad]"),
         "gamma2": _float_slider(d["gamma2"], -math.pi, math.pi, math.pi / 60, "gamma2(0) [rad]"),
     }
-    return _explorer(_free_motion_build, sliders, {"t_end": t_end, "params": params, "rtol": 1e-8})
+    return _explorer(_free_motion_build, sliders, {"t_end": t_end, "params": params, "rtol": 1e-8},
+                     title="free and damped motion explorer")
 
 
 # --------------------------------------------------------------------------- inverse dynamics circle
@@ -286,9 +337,10 @@ def circle_speed_explorer(params=PAPER):
     sliders = {
         "omega": _float_slider(d["omega"], 0.1, 5.0, 0.1, "omega [rad/s]"),
         "gamma2": widgets.Dropdown(options=[("simulation 1: pi/4", math.pi / 4), ("simulation 2: 3 pi/4", 3 * math.pi / 4)],
-                                   value=d["gamma2"], description="gamma2"),
+                                   value=d["gamma2"], description="gamma2", style={"description_width": "initial"},
+                                   layout=widgets.Layout(width=f"{SLIDER_WIDTH_PX}px")),
     }
-    return _explorer(_circle_speed_build, sliders, {"params": params})
+    return _explorer(_circle_speed_build, sliders, {"params": params}, title="circle speed explorer")
 
 
 # --------------------------------------------------------------------------- LQR
@@ -298,7 +350,8 @@ def _log_slider(value, low_exp, high_exp, description):
 
     return widgets.FloatLogSlider(value=value, base=10, min=low_exp, max=high_exp, step=0.25,
                                   description=description, continuous_update=False, readout_format=".3g",
-                                  style={"description_width": "initial"})
+                                  style={"description_width": "initial"},
+                                  layout=widgets.Layout(width=f"{SLIDER_WIDTH_PX}px"))
 
 
 def lqr_figure(q_x=1.0, q_angles=1.0, q_rates=1.0, R=1.0, tilt_deg=10.0, *, t_end=20.0, params=PAPER,
@@ -460,8 +513,6 @@ def lqr_explorer(params=PAPER, t_end=20.0):
         "q_angles": _log_slider(d["q_angles"], -2, 4, "q_angles"),
         "q_rates": _log_slider(d["q_rates"], -2, 3, "q_rates"),
         "R": _log_slider(d["R"], -3, 2, "R"),
-        "tilt_deg": widgets.FloatSlider(value=d["tilt_deg"], min=-60.0, max=60.0, step=1.0,
-                                        description="tilt of bar 1 [deg]", continuous_update=False,
-                                        style={"description_width": "initial"}),
+        "tilt_deg": _float_slider(d["tilt_deg"], -60.0, 60.0, 1.0, "tilt of bar 1 [deg]", readout_format=".0f"),
     }
-    return _explorer(_lqr_build, sliders, {"t_end": t_end, "params": params})
+    return _explorer(_lqr_build, sliders, {"t_end": t_end, "params": params}, title="LQR explorer")

@@ -149,15 +149,27 @@ def test_energy_dissipated_by_simulation():
     assert ex.expected("03.2") == pytest.approx(dissipated, rel=1e-6)
 
 
+def test_push_turns_the_bars_oppositely(capsys):
+    # 06.2 by hand: upright at rest, M0 a = e_x (no velocity terms, gravity has no moment yet), with
+    # M0 from the upright mass matrix's formulas (notebook 07, section 5.1) for Table 1: m_a = 1, m_i = 2, l_i = 1.
+    M0 = np.array([[5.0, -3.0, -1.0], [-3.0, 8 / 3, 1.0], [-1.0, 1.0, 2 / 3]])
+    a = np.linalg.solve(M0, [1.0, 0.0, 0.0])
+    assert a == pytest.approx(np.array([7.0, 9.0, -3.0]) / 11, rel=1e-12)
+    assert ex.expected("06.2") == "gamma1 grows, gamma2 falls"       # 9/11 > 0 > -3/11
+    assert ex.verdict("06.2", "gamma1 grows, gamma2 falls").correct
+    for wrong, word in (("both grow", "not welded"), ("both fall", "gamma1 grows"), ("gamma1 falls, gamma2 grows", "other way")):
+        ok, out = _check(capsys, "06.2", wrong)
+        assert not ok and word in out
+
+
 def test_paper_gain_by_simulation():
-    # 06.2 by the nonlinear model: the paper's Fk = -K (y - Xd) brings a
-    # perturbed upright state back (the slowest pole, about -0.33 1/s, sets 40 s).
+    # The paper's Fk = -K (y - Xd) brings a perturbed upright state back on the nonlinear model
+    # (the slowest pole, about -0.33 1/s, sets 40 s): the gain exercise 06.3 uses is stabilizing.
     Xd = pd.upright(2, x=1.0)     # the paper's target
     # eq. (24) as printed: K = [1 320.59 -347.43 4.05 6.75 -54.07].
     K = np.array([1.0, 320.59, -347.43, 4.05, 6.75, -54.07])
     loads = pd.Loads(Fk=lambda t, y: -K @ (y - Xd))
     sol = pd.simulate(Xd + np.array([0.0, 0.05, -0.05, 0.0, 0.0, 0.0]), (0, 40), pd.PAPER, loads)
-    assert ex.expected("06.2") is True
     assert np.max(np.abs(sol.y[:, -1] - Xd)) < 1e-4
 
 
@@ -255,7 +267,7 @@ def test_unordered_array_accepts_any_order(capsys):
 
 @pytest.mark.parametrize("id_, answer, words", [
     ("06.1", 2.5, "whole number"), ("06.1", "2", "text"), ("06.1", True, "boolean"),
-    ("06.1", 3, "too many"), ("06.2", 1, "True or False"), ("06.2", "True", "True or False"),
+    ("06.1", 3, "too many"), ("06.2", 1, "expected text"), ("06.2", "up", "is not one of"),
     ("02.2", 3, "should also contain"), ("02.2", "m_2*(", "could not read"), ("02.2", [1], "SymPy expression"),
 ])
 def test_other_kinds_reject_with_a_reason(id_, answer, words, capsys):

@@ -75,22 +75,19 @@ def test_07_1_first_diagonal_entry_is_state_independent(capsys):
         assert not ok and word in out
 
 
-def test_07_4_one_unstable_mode_per_upright_bar(capsys):
-    p = paper_bars(5)
-    y = np.array([1.0, 0.0, 0.0, np.pi, np.pi, np.pi] + [0.0] * 6)   # bars 1-2 hanging, 3-5 upright
-    # By hand: the potential's Hessian in absolute angles is diagonal, +g l_j (m_j/2 + masses beyond)
-    # for a hanging bar, minus that for an upright one (V = -g l_j (m_j/2 + beyond) cos gamma_j).
-    ms, l = np.array(p.m), np.array(p.l)
-    beyond = np.array([ms[j + 1:].sum() for j in range(p.n)])
-    K = np.diag([0.0, *(p.g * l * (ms / 2 + beyond) * np.array([1, 1, -1, -1, -1]))])
-    M = np.asarray(pd.mass_matrix(y[:6], p), dtype=float)
-    A, _ = pd.linearize(y, p)
-    assert np.allclose(M @ A[6:, :6], -K, atol=1e-9)          # the generated Jacobian is that stiffness
-    # Sylvester: M > 0, so lambda^2 (the eigenvalues of -M^-1 K) has as many positive values as K has
-    # negative entries, each a real pair +-lambda.
-    assert np.all(np.linalg.eigvalsh(M) > 0)          # three negative entries of K, by construction above
-    assert np.sum(np.linalg.eigvals(A).real > 1e-9) == 3
-    assert ex.expected("07.4") == 3
-    for wrong in (5, 6, 2):
-        ok, out = _check(capsys, "07.4", wrong)
-        assert not ok and out.startswith("[07.4] not yet")
+def test_07_4_upright_fall_rate_equals_the_hanging_swing(capsys):
+    p = paper_bars(1)
+    m, l, ma, g = p.m[0], p.l[0], p.ma, p.g
+    # By hand: momentum (free cart) and moments about A give the effective inertia
+    # m l^2/3 - (m l/2)^2 / (ma + m) = 2/3 - 1/3 = 1/3 kg m^2; gravity's stiffness upright is -m g l/2.
+    lam = math.sqrt(m * g * l / 2 / (m * l**2 / 3 - (m * l / 2) ** 2 / (ma + m)))
+    assert lam == pytest.approx(math.sqrt(3 * 9.98), rel=1e-12)
+    assert ex.expected("07.4") == pytest.approx(lam, rel=1e-9)
+    # The same number as 07.2's hanging swing (the stiffness only changes sign).
+    assert ex.expected("07.4") == pytest.approx(ex.expected("07.2"), rel=1e-9)
+    # And the nonlinear model falls at that rate: a 1e-6 tilt grows by e^(lambda t) (the -lambda part has died).
+    sol = pd.simulate(pd.upright(1) + np.array([0, 1e-6, 0, 0]), (0, 2.0), p, t_eval=[1.0, 2.0], rtol=1e-12, atol=1e-14)
+    tilt = sol.y[1] - np.pi
+    assert math.log(tilt[1] / tilt[0]) == pytest.approx(lam, rel=1e-3)
+    ok, out = _check(capsys, "07.4", math.sqrt(3 * g / (2 * l)))
+    assert not ok and "fixed pivot" in out

@@ -71,9 +71,9 @@ def test_instructor_copy_of_the_series_follows_its_convention():
 GIVEAWAYS = {
     "04.1": ("04-all-parameters.ipynb", "## 1. The cart runs away"),
     "05.2": ("05-inverse-dynamics.ipynb", "ff = {g2: tr.FeedForward(traj[g2], P)"),    # plots Fk(t)
-    "05.4": ("05-inverse-dynamics.ipynb", "### Which point runs on the circle?"),       # bar 2 above B
+    "05.1": ("05-inverse-dynamics.ipynb", "### Which point runs on the circle?"),       # bar 2 above B
     "06.1": ("06-lqr.ipynb", "p = pd.PAPER\nXd = lqr.PAPER_XD"),                      # prints the eigenvalues
-    "06.2": ("06-lqr.ipynb", "flip_angles = np.diag("),                                # prints the poles
+    "06.2": ("06-lqr.ipynb", "p = pd.PAPER\nXd = lqr.PAPER_XD"),                      # prints B
 }
 
 

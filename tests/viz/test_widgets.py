@@ -51,11 +51,11 @@ def test_explorer_redraws_with_the_slider_values():
 
     slider = ipywidgets.FloatSlider(value=1.0)
     box = widgets._explorer(fake_build, {"a": slider}, {"fixed": "kept"})
-    first = box.children[1].value
+    first = box.image.value
     slider.value = 2.5
     # Built once, then updated in place (no new figure per move), and the image changes.
     assert calls == [("build", 1.0, "kept"), ("update", 2.5)]
-    assert box.children[1].value != first and bytes(box.children[1].value).startswith(b"\x89PNG")
+    assert box.image.value != first and bytes(box.image.value).startswith(b"\x89PNG")
     assert plt.get_fignums() == [], "the explorer's figure is not left on pyplot's list"
 
 
@@ -183,3 +183,26 @@ def test_lqr_figure_verdict_turns_where_the_batch_does():
         fig = widgets.lqr_figure(tilt_deg=value)
         assert verdict in _title(fig), (value, _title(fig))
         plt.close(fig)
+
+
+@pytest.mark.parametrize("explorer, figure", EXPLORERS)
+def test_explorer_is_shown_pixel_for_pixel_within_the_window(explorer, figure):
+    box = explorer()
+    width, height = box.figure.canvas.get_width_height()
+    # The image is displayed at the size it is drawn (no stretching: a 648 px PNG was shown at 949 px).
+    assert box.image.layout.width == f"{width}px" and box.image.layout.height == "auto"
+    assert width <= widgets.IMAGE_WIDTH_PX and height <= widgets.IMAGE_HEIGHT_PX
+    assert max(width / widgets.IMAGE_WIDTH_PX, height / widgets.IMAGE_HEIGHT_PX) == pytest.approx(1, abs=0.01)
+    # Wide tracks for fine control, and the note that says the arrow keys step.
+    assert all(c.layout.width == f"{widgets.SLIDER_WIDTH_PX}px" for c in box.children[0].children)
+    assert "arrow keys" in box.children[1].value
+    plt.close(box.figure)
+
+
+@pytest.mark.parametrize("explorer, figure", EXPLORERS)
+def test_explorer_text_form_is_readable(explorer, figure):
+    # What a viewer without a kernel shows: a sentence, not "VBox(children=(HBox(...".
+    box = explorer()
+    text = box._repr_mimebundle_()["text/plain"]
+    assert not text.startswith("VBox(") and "explorer" in text and "live kernel" in text
+    plt.close(box.figure)

@@ -44,19 +44,40 @@ def _unstable_upright():
     return int(np.sum(np.linalg.eigvals(A).real > 1e-9))
 
 
-@exercise("06.2", "bool",
-          hint="stable means every eigenvalue of A - B K has a negative real part.",
-          explanation=("The linear closed loop is d(dy)/dt = (A - B K) dy: asymptotically stable "
-                       "exactly when every eigenvalue of A - B K has a negative real part."),
+_TURN06 = ("both grow", "both fall", "gamma1 grows, gamma2 falls", "gamma1 falls, gamma2 grows")
+
+
+@exercise("06.2", "choice", choices=_TURN06,
+          hint="the push moves the foot A towards +x and bar 1's top is left behind (towards -x). Bar 2's foot is "
+               "bar 1's top: where does it go, and what does bar 2's own top, left behind too, do?",
+          mistakes=((lambda: "both grow",
+                     "bar 1 does tip back, but bar 2 is not welded to it: its foot B goes with bar 1's top, "
+                     "towards -x, and its top is left behind, so bar 2 leans the other way"),
+                    (lambda: "both fall",
+                     "the push moves the cart out from under bar 1's top, which is left behind, towards -x: "
+                     "gamma1 grows"),
+                    (lambda: "gamma1 falls, gamma2 grows",
+                     "both the other way round: the cart leaves bar 1's top behind (towards -x)")),
+          explanation=("The push accelerates the foot A towards +x; bar 1's top lags, so bar 1 tips with its top "
+                       "towards -x: gamma1 grows. Its top is bar 2's foot B, which therefore moves towards -x while "
+                       "bar 2's top lags: bar 2 tips the other way, gamma2 falls. A push turns the two bars in "
+                       "opposite senses, which is why the LQR gains on gamma1 and gamma2 have opposite signs."),
           solution="""
-# Stable means every eigenvalue of A - B K has a negative real part.
-answer_06_2 = bool(np.all(lqr.closed_loop_poles(lqr.PAPER_K, p).real < 0))
+# The cart leaves bar 1's top behind (gamma1 grows); bar 1's top carries bar 2's foot towards -x (gamma2 falls).
+answer_06_2 = "gamma1 grows, gamma2 falls"
+# Check by running: the accelerations the instant a 1 N push starts, both bars upright at rest.
+acc_06_2 = pd.accelerations(0.0, pd.upright(), pd.PAPER, pd.Loads(Fk=1.0))
+assert acc_06_2[1] > 0 > acc_06_2[2]
 """)
-def _paper_gain_stabilises():
-    """Does the paper's gain (eq. 24) with Fk = -K (y - Xd) make the upright equilibrium stable?"""
-    # tests/course/test_exercises.py confirms it on the nonlinear model: a perturbed upright start returns.
-    A, B = _upright_ab()
-    return bool(np.all(np.linalg.eigvals(A - B @ _paper_k()).real < 0))
+def _push_turns_the_bars():
+    """A push Fk > 0 on the cart, both bars upright at rest: the signs of gamma1'' and gamma2'' at that instant."""
+    import pendulum as pd
+
+    # The package's accelerations; tests/course/test_exercises.py holds their signs against the hand-built
+    # upright mass matrix (M0 a = e_x gives a = (7, 9, -3) / 11 for Table 1).
+    acc = pd.accelerations(0.0, pd.upright(), pd.PAPER, pd.Loads(Fk=1.0))
+    return {(True, True): "both grow", (False, False): "both fall", (True, False): "gamma1 grows, gamma2 falls",
+            (False, True): "gamma1 falls, gamma2 grows"}[(bool(acc[1] > 0), bool(acc[2] > 0))]
 
 
 _FD06 = 1.0  # [N], the constant disturbance force on the cart of exercise 06.3

@@ -91,7 +91,7 @@ def _cart_pole_push():
     return float(accelerations(0.0, upright(1), _chain_bars(1), Loads(Fk=_F07_PUSH))[0])
 
 
-_Q07_1 = (0.4, 0.3, 2.0, -1.0, 2.5, 0.7)  # any state: M[1, 1] does not depend on it
+_Q07_1 = (0.4, 0.3, 2.0, -1.0, 2.5, 0.7)  # any state: M_{gamma1 gamma1} does not depend on it
 
 
 @exercise("07.1", "number", unit="kg m^2", rtol=1e-6,
@@ -119,7 +119,7 @@ q_any = np.array([0.4, 0.3, 2.0, -1.0, 2.5, 0.7])
 assert np.isclose(pd.mass_matrix(q_any, bars5)[1, 1], answer_07_1)
 """)
 def _first_bar_inertia_five_bars():
-    """The entry M[1, 1] (the gamma1 diagonal) of the five-bar chain's mass matrix (paper bars), at any state."""
+    """The entry M_{gamma1 gamma1} (row and column of gamma1, M[1, 1] in code) of the five-bar chain's mass matrix (paper bars), at any state."""
     from pendulum.model import mass_matrix
 
     # The generated n = 5 model; tests/course/test_exercises_07.py holds it against
@@ -127,29 +127,32 @@ def _first_bar_inertia_five_bars():
     return float(mass_matrix(np.array(_Q07_1), _chain_bars(5))[1, 1])
 
 
-@exercise("07.4", "integer",
-          hint="M is positive definite and, in absolute angles, the potential's Hessian is diagonal: each "
-               "negative entry (a bar standing upright) gives one real pair +-lambda, one of them unstable.",
-          mistakes=((lambda: 5, "that is the count with every bar upright: here bars 1 and 2 hang"),
-                    (lambda: 2 * 3, "that counts both halves of each pair +-lambda: the -lambda half decays"),
-                    (lambda: 2, "that counts the hanging bars: they oscillate, the upright ones fall")),
-          explanation=("In absolute angles the potential's Hessian is diagonal, +g l_j (m_j/2 + the masses "
-                       "beyond) for a hanging bar and minus that for an upright one. M is positive definite, "
-                       "so (Sylvester's law of inertia) each negative entry gives one real pair +-lambda: "
-                       "three unstable eigenvalues."),
+@exercise("07.4", "number", unit="1/s", rtol=1e-4,
+          hint="linearise the one-bar chain upright as in 07.2: the mass matrix is the same up to the sign of its "
+               "coupling entry, which enters squared; gravity's stiffness changes sign.",
+          mistakes=((lambda: math.sqrt(3 * _chain_bars(1).g / (2 * _chain_bars(1).l[0])),
+                     "that is the bar on a fixed pivot: the free cart slides back under the falling bar, which "
+                     "makes the fall faster"),
+                    (lambda: math.sqrt(_chain_bars(1).g / _chain_bars(1).l[0]),
+                     "that is a point mass on a massless rod of length l1: the bar's mass is spread along it")),
+          explanation=("Upright, M is the hanging one with the sign of its coupling entry m1 l1/2 flipped; it "
+                       "enters the effective inertia m1 l1^2/3 - (m1 l1/2)^2/(ma + m1) squared. Gravity's "
+                       "stiffness m1 g l1/2 changes sign, so the swing +-i omega of 07.2 becomes the real pair "
+                       "+-lambda with lambda = omega: the bar falls away at the rate it swings hanging."),
           solution="""
-# One unstable real pair per upright bar (Sylvester: M > 0, the potential's Hessian diagonal in absolute angles).
-y_mixed = np.array([1.0, 0.0, 0.0, np.pi, np.pi, np.pi] + [0.0] * 6)
-A5, _ = pd.linearize(y_mixed, pd.paper_bars(5))
-answer_07_4 = int(np.sum(np.linalg.eigvals(A5).real > 1e-9))
+# Upright: the same effective inertia as hanging (07.2), gravity's stiffness negative: lambda = omega.
+bar_07_4 = pd.paper_bars(1)
+inertia_07_4 = bar_07_4.m[0] * bar_07_4.l[0] ** 2 / 3 - (bar_07_4.m[0] * bar_07_4.l[0] / 2) ** 2 / (bar_07_4.ma + bar_07_4.m[0])
+answer_07_4 = float(np.sqrt(bar_07_4.m[0] * bar_07_4.g * bar_07_4.l[0] / 2 / inertia_07_4))
+# Check by running: the eigenvalues of the n = 1 chain linearized upright are 0, 0, +-lambda.
+A_07_4, _ = pd.linearize(pd.upright(1), bar_07_4)
+assert np.isclose(np.linalg.eigvals(A_07_4).real.max(), answer_07_4)
 """)
-def _unstable_mixed_five_bars():
-    """Number of eigenvalues with a positive real part of the five-bar chain (paper bars) linearized at rest
-    with bars 1-2 hanging and bars 3-5 upright."""
-    from pendulum.model import linearize
+def _one_bar_fall_rate():
+    """The rate lambda [1/s] at which the n = 1 chain (paper bar on its free cart) falls from upright, uncontrolled."""
+    from pendulum.model import linearize, upright
 
-    # The generated Jacobians of the n = 5 model; tests/course/test_exercises_07.py holds the count
-    # against Sylvester's law of inertia applied to the hand-written potential Hessian.
-    A, _ = linearize(np.array([1.0, 0.0, 0.0, np.pi, np.pi, np.pi] + [0.0] * 6), _chain_bars(5))
-    eig = np.linalg.eigvals(A)
-    return int(np.sum(eig.real > 1e-9 * np.abs(eig).max()))
+    # The generated n = 1 model linearized upright: eigenvalues 0, 0, +-lambda.
+    # tests/course/test_exercises_07.py holds it against the hand formula and against 07.2's omega.
+    A, _ = linearize(upright(1), _chain_bars(1))
+    return float(np.linalg.eigvals(A).real.max())
