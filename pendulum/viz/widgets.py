@@ -64,18 +64,96 @@ _KEYS_NOTE = ("Drag a slider, or click it and press the arrow keys for one step 
               "the figure redraws when the slider is released.")
 
 
+def _canvas(fig):
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    return fig.canvas if isinstance(fig.canvas, FigureCanvasAgg) else FigureCanvasAgg(fig)
+
+
+def _encode(canvas):
+    """The canvas's pixels as PNG bytes, as drawn (no draw here)."""
+    import io
+
+    from PIL import Image
+
+    buf = io.BytesIO()
+    image = Image.frombuffer("RGBA", canvas.get_width_height(), canvas.buffer_rgba(), "raw", "RGBA", 0, 1)
+    # Little compression: the PNG goes to the browser over a local socket, and zlib's default costs time.
+    image.save(buf, format="png", compress_level=1)
+    return buf.getvalue()
+
+
 def _png(fig):
     """The figure as PNG bytes, at the figure's own dpi: one Agg draw, without
     ``savefig``'s tight-bbox pass (which draws the figure twice)."""
-    import io
+    canvas = _canvas(fig)
+    canvas.draw()
+    return _encode(canvas)
 
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
 
-    canvas = fig.canvas if isinstance(fig.canvas, FigureCanvasAgg) else FigureCanvasAgg(fig)
-    buf = io.BytesIO()
-    # Little compression: the PNG goes to the browser over a local socket, and zlib's default costs time.
-    canvas.print_png(buf, pil_kwargs={"compress_level": 1})
-    return buf.getvalue()
+class _Redrawer:
+    """The explorer's image after a move, drawn in two layers.
+
+    The frames (axes, ticks, tick labels, grids, patches) are drawn once and kept as a
+    background; a move draws only what moves over it: the lines, texts, titles and
+    legends. Most of a full draw is the frames' text, so a move that keeps every
+    axis's limits costs a fraction of one. To make that the common case, an axis
+    keeps its previous limits when the new data fit inside them and span at least
+    half of them (stepping a slider then also compares against one fixed scale).
+    Anything else (new limits, new artists) draws the background again.
+    """
+
+    def __init__(self, fig):
+        self.fig = fig
+        self.canvas = _canvas(fig)
+        self.limits = None
+        self.key = None
+        self.background = None
+        self.draws = {"full": 0, "fast": 0}  # for tests and benchmarks/widgets.py
+
+    def _moving(self):
+        out = []
+        for ax in self.fig.axes:
+            out += [*ax.lines, *ax.texts, ax.title, ax._left_title, ax._right_title]
+            if ax.get_legend() is not None:
+                out.append(ax.get_legend())
+        out += self.fig.texts
+        return sorted(out, key=lambda a: a.get_zorder())
+
+    def _keep_limits(self):
+        if self.limits is None:
+            return
+        for ax, old in zip(self.fig.axes, self.limits):
+            for get, put, (low, high) in ((ax.get_xlim, ax.set_xlim, old[0]), (ax.get_ylim, ax.set_ylim, old[1])):
+                lo, hi = get()
+                if low <= lo and hi <= high and hi - lo >= 0.5 * (high - low):
+                    put(low, high)
+                elif ax.get_autoscale_on():
+                    # New limits: with some room, so that the next step of the slider likely fits.
+                    pad = 0.08 * (hi - lo)
+                    put(lo - pad, hi + pad)
+
+    def png(self):
+        self._keep_limits()
+        axes = self.fig.axes
+        self.limits = [(ax.get_xlim(), ax.get_ylim()) for ax in axes]
+        key = (tuple(self.limits), tuple(id(a) for ax in axes for a in (*ax.lines, *ax.patches, *ax.collections,
+                                                                         *ax.texts, ax.get_legend())))
+        moving = self._moving()
+        if key != self.key:
+            for a in moving:
+                a.set_animated(True)  # left out of the background
+            self.canvas.draw()
+            self.background = self.canvas.copy_from_bbox(self.fig.bbox)
+            self.key = key
+            self.draws["full"] += 1
+        else:
+            self.canvas.restore_region(self.background)
+            self.draws["fast"] += 1
+        for a in moving:
+            if a.get_visible():
+                (a.axes or self.fig).draw_artist(a)
+        return _encode(self.canvas)
 
 
 def _fit(fig):
@@ -115,7 +193,8 @@ def _explorer(build, sliders, fixed, title="explorer"):
     returns ``(fig, update)``; each slider release calls ``update(**values)``,
     which changes the artists' data in place, and the figure is shown again as a
     PNG (an ``ipywidgets.Image``, drawn at the size it is shown). No new figure,
-    no layout pass per move: ``benchmarks/widgets.py`` times a redraw.
+    no layout pass per move, and the frames are redrawn only when their limits
+    change (:class:`_Redrawer`): ``benchmarks/widgets.py`` times a redraw.
     ``continuous_update=False`` on every slider, so dragging costs one redraw, on release."""
     import ipywidgets as widgets
     import matplotlib.pyplot as plt
@@ -125,10 +204,11 @@ def _explorer(build, sliders, fixed, title="explorer"):
     plt.close(fig)  # off pyplot's list (the inline backend would show it again); it still renders
     layout, _ = _fit(fig)
     image = widgets.Image(value=_png(fig), format="png", layout=layout)
+    redrawer = _Redrawer(fig)
 
     def redraw(_change=None):
         update(**{name: s.value for name, s in sliders.items()})
-        image.value = _png(fig)
+        image.value = redrawer.png()
 
     for s in sliders.values():
         s.observe(redraw, names="value")
@@ -138,6 +218,7 @@ def _explorer(build, sliders, fixed, title="explorer"):
     box.title = title
     box.image = image
     box.redraw = redraw  # for tests and benchmarks/widgets.py: one redraw with the current values
+    box.redrawer = redrawer
     box.figure = fig
     return box
 

@@ -206,3 +206,32 @@ def test_explorer_text_form_is_readable(explorer, figure):
     text = box._repr_mimebundle_()["text/plain"]
     assert not text.startswith("VBox(") and "explorer" in text and "live kernel" in text
     plt.close(box.figure)
+
+
+def _pixels(png):
+    import io
+
+    from PIL import Image
+
+    return np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), dtype=int)
+
+
+@pytest.mark.parametrize("explorer, figure", EXPLORERS)
+def test_a_move_draws_what_a_full_draw_draws(explorer, figure):
+    # The fast path (frames kept, only the moving artists drawn over them) must give the image a
+    # complete draw of the same figure gives.
+    box = explorer()
+    slider = box.children[0].children[0]
+    slider.value = min(slider.max, slider.value * 1.1 + 0.05)
+    box.redraw()   # the same values again: the limits stay, so only the moving artists are drawn
+    assert box.redrawer.draws == {"full": 1, "fast": 1}
+    fast = _pixels(bytes(box.image.value))
+    for ax in box.figure.axes:
+        for a in ax.get_children():
+            a.set_animated(False)
+    for a in box.figure.texts:
+        a.set_animated(False)
+    full = _pixels(widgets._png(box.figure))
+    assert fast.shape == full.shape
+    assert np.mean(np.abs(fast - full) > 8) < 1e-3   # the same picture, up to antialiasing at a few edges
+    plt.close(box.figure)
