@@ -6,7 +6,7 @@ A redraw is what one slider release costs the kernel: the explorer's ``update``
 ``pendulum.simulate`` of the free motion over 10 s (package defaults), so that
 numbers from a loaded or a fast machine can be compared by their ratio.
 
-    python benchmarks/widgets.py            # best of 5 per slider move
+    python benchmarks/widgets.py            # best of 5 sequences, per slider move
     python benchmarks/widgets.py --old path/to/old_widgets.py
         # also time an older widgets module's redraw (its explorers' redraw, or,
         # for a module without, a new figure per move), for a before/after in one run
@@ -35,6 +35,12 @@ MOVES = {
                           ("gamma2", math.pi / 4)],
     "lqr (06)": [("R", 0.01), ("q_angles", 100.0), ("tilt_deg", 40.0), ("tilt_deg", 10.0), ("R", 1.0)],
 }
+# Arrow-key steps from the start (one slider step each): what fine control costs.
+STEPS = {
+    "free_motion (03)": [("b1", 0.8), ("b1", 0.9), ("b1", 1.0), ("b2", 0.8)],
+    "circle_speed (05)": [("omega", 1.1), ("omega", 1.2), ("omega", 1.3), ("omega", 1.4)],
+    "lqr (06)": [("tilt_deg", 11.0), ("tilt_deg", 12.0), ("tilt_deg", 13.0), ("R", 10 ** 0.25)],
+}
 FACTORIES = {"free_motion (03)": "free_motion_explorer", "circle_speed (05)": "circle_speed_explorer",
              "lqr (06)": "lqr_explorer"}
 FIGURES = {"free_motion (03)": "free_motion_figure", "circle_speed (05)": "circle_speed_figure",
@@ -57,25 +63,25 @@ def baseline(repeat):
     return min(times)
 
 
-def new_redraws(name, repeat, module=widgets):
-    box = getattr(module, FACTORIES[name])()
-    by_key = {}
-    for c in box.children[0].children:
-        for key in ("b1", "b2", "gamma1", "gamma2", "omega", "q_x", "q_angles", "q_rates", "R", "tilt"):
-            if c.description.startswith(key):
-                by_key.setdefault(key, c)
-    times = []
-    for key, value in MOVES[name]:
-        control = by_key["tilt" if key == "tilt_deg" else key]
-        best = math.inf
-        for _ in range(repeat):
-            control.value = value
+def new_redraws(name, repeat, module=widgets, moves=MOVES):
+    """Each move's redraw, as a slider release triggers it, in a sequence of moves on a fresh explorer;
+    the best of ``repeat`` sequences per move. (Re-timing one move with unchanged values would time
+    a redraw that keeps every axis, which is not what the move cost.)"""
+    best = [math.inf] * len(moves[name])
+    for _ in range(repeat):
+        box = getattr(module, FACTORIES[name])()
+        by_key = {}
+        for c in box.children[0].children:
+            for key in ("b1", "b2", "gamma1", "gamma2", "omega", "q_x", "q_angles", "q_rates", "R", "tilt"):
+                if c.description.startswith(key):
+                    by_key.setdefault(key, c)
+        for k, (key, value) in enumerate(moves[name]):
+            control = by_key["tilt" if key == "tilt_deg" else key]
             t = time.perf_counter()
-            box.redraw()
-            best = min(best, time.perf_counter() - t)
-        times.append(best)
-    plt.close(box.figure)
-    return times
+            control.value = value  # the explorer's observer redraws
+            best[k] = min(best[k], time.perf_counter() - t)
+        plt.close(box.figure)
+    return best
 
 
 def old_redraws(module, name, repeat):
@@ -111,17 +117,19 @@ def main():
         spec.loader.exec_module(old)
     base = baseline(args.repeat)
     print(f"baseline: one pd.simulate of the free motion over 10 s: {base * 1e3:.0f} ms")
-    print(f"{'explorer':18s}  {'redraw, median [s]':>18s}  {'max [s]':>8s}  {'/ baseline':>10s}"
+    print(f"{'explorer':26s}  {'redraw, median [s]':>18s}  {'max [s]':>8s}  {'/ baseline':>10s}"
           + ("  old median [s]  old max [s]" if old else ""))
-    for name in MOVES:
-        new = new_redraws(name, args.repeat)
-        line = (f"{name:18s}  {statistics.median(new):18.3f}  {max(new):8.3f}  "
-                f"{statistics.median(new) / base:10.1f}")
-        if old:
-            # An older module with in-place explorers is timed the same way; one without, by its figures.
-            was = new_redraws(name, args.repeat, old) if hasattr(old, "_explorer") else old_redraws(old, name, args.repeat)
-            line += f"  {statistics.median(was):14.3f}  {max(was):11.3f}"
-        print(line)
+    for moves, kind in ((MOVES, "moves"), (STEPS, "steps")):
+        for name in moves:
+            new = new_redraws(name, args.repeat, moves=moves)
+            line = (f"{name + ', ' + kind:26s}  {statistics.median(new):18.3f}  {max(new):8.3f}  "
+                    f"{statistics.median(new) / base:10.1f}")
+            if old:
+                # An older module with in-place explorers is timed the same way; one without, by its figures.
+                was = (new_redraws(name, args.repeat, old, moves) if hasattr(old, "_explorer")
+                       else old_redraws(old, name, args.repeat))
+                line += f"  {statistics.median(was):14.3f}  {max(was):11.3f}"
+            print(line)
 
 
 if __name__ == "__main__":

@@ -490,7 +490,8 @@ def _lqr_data(q_x, q_angles, q_rates, R, tilt_deg, t_end, params, samples):
     t = np.union1d(np.linspace(0.0, t_end, int(samples)), np.linspace(0.0, min(3.0, t_end), 151))
     # Pieces, short at first, so that a run that falls is stopped soon after it
     # falls: a spinning bar under a large gain would otherwise cost the slider
-    # seconds. rtol = 1e-8 is far below what the plot can show.
+    # seconds. rtol = 1e-6, the tolerance of notebook 06's maps: the closed loop is not chaotic, and
+    # against 1e-8 the curves move by under 1e-4 of their range and no verdict changes.
     edges = np.unique(np.clip(np.array([0.0, 1.0, 2.0, 3.0, 5.0, 10.0, t_end]), 0.0, t_end))
     t = np.union1d(t, edges)
 
@@ -498,7 +499,7 @@ def _lqr_data(q_x, q_angles, q_rates, R, tilt_deg, t_end, params, samples):
         return np.any(np.abs(y[1:3] - math.pi) > math.pi / 2)
 
     run = integrate_until(y0, t, params, feedback_loads(K, Xd), stop=fell, pieces=np.diff(np.searchsorted(t, edges)),
-                          on_error="stop", rtol=1e-8, atol=1e-8)
+                          on_error="stop", rtol=1e-6, atol=1e-6)
     T, Y, failed = run.t, run.y, run.failure  # a runaway is said so, never raised inside a slider
     dev = Y - Xd[:, None]
     over = np.any(np.abs(dev[1:3]) > math.pi / 2, axis=0)

@@ -165,7 +165,7 @@ def test_bad_values_raise_naming_the_field(call, field):
 
 def test_lqr_figure_verdict_turns_where_the_batch_does():
     # Notebook 06 sweeps bar 1's tilt with lqr.basin (one batch, its own tolerances);
-    # the explorer's verdict (one start at rtol 1e-8, 20 s) must turn at the same degree,
+    # the explorer's verdict (one start, 20 s) must turn at the same degree,
     # and the explorer's start (10 deg) must be inside.
     from pendulum.analysis import lqr
 
