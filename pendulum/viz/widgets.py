@@ -99,8 +99,9 @@ class _Redrawer:
     legends. Most of a full draw is the frames' text, so a move that keeps every
     axis's limits costs a fraction of one. To make that the common case, an axis
     keeps its previous limits when the new data fit inside them and span at least
-    half of them (stepping a slider then also compares against one fixed scale).
-    Anything else (new limits, new artists) draws the background again.
+    half of them (stepping a slider then also compares against one fixed scale),
+    and new limits reach out to the next round tick. Anything else (new limits,
+    new artists) draws the background again.
     """
 
     def __init__(self, fig):
@@ -128,10 +129,14 @@ class _Redrawer:
                 lo, hi = get()
                 if low <= lo and hi <= high and hi - lo >= 0.5 * (high - low):
                     put(low, high)
-                elif ax.get_autoscale_on():
-                    # New limits: with some room, so that the next step of the slider likely fits.
-                    pad = 0.08 * (hi - lo)
-                    put(lo - pad, hi + pad)
+                elif (ax.get_autoscalex_on() if get == ax.get_xlim else ax.get_autoscaley_on()):
+                    # New limits: out to the next round tick, so that the next step of the slider likely fits.
+                    axis = ax.xaxis if get == ax.get_xlim else ax.yaxis
+                    ticks = axis.get_major_locator().tick_values(lo, hi)
+                    if len(ticks) > 1 and ticks[1] > ticks[0]:
+                        step = ticks[1] - ticks[0]
+                        room = 0.02 * (hi - lo)
+                        put(step * math.floor((lo - room) / step), step * math.ceil((hi + room) / step))
 
     def png(self):
         self._keep_limits()
@@ -552,7 +557,10 @@ def _lqr_build(q_x=1.0, q_angles=1.0, q_rates=1.0, R=1.0, tilt_deg=10.0, *, t_en
         fell_at = T[-1] if fell.get_visible() else None
         ax_t.set_xlim(0.0, t_end if fell_at is None else min(t_end, max(1.0, 2.0 * fell_at)))
         values = np.concatenate([dev[0], np.degrees(dev[1:3]).ravel()])
-        top = min(1.05 * np.max(np.abs(values)), ANGLE_CLIP_DEG)
+        # Up to the next half decade (10.5 -> 15): a slider step then keeps the axis (see _Redrawer).
+        top = 1.05 * np.max(np.abs(values))
+        half = 10.0 ** math.floor(math.log10(top)) / 2 if top > 0 else 1.0
+        top = min(half * math.ceil(top / half), ANGLE_CLIP_DEG)
         ax_t.set_ylim(-top, top)
 
     limits(T, dev)
