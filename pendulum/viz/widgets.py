@@ -53,42 +53,177 @@ def _fixed(value, digits=2):
     return f"{round(float(value), digits) + 0.0:.{digits}f}"
 
 
-def _png(fig):
-    """The figure as PNG bytes, at the figure's own dpi: one Agg draw, without
-    ``savefig``'s tight-bbox pass (which draws the figure twice)."""
-    import io
+#: The explorers' image is drawn at most this wide and this tall [CSS px], and shown at exactly that
+#: size: a notebook column is about 950 px wide, and sliders plus figure stay within a 700 px window.
+IMAGE_WIDTH_PX, IMAGE_HEIGHT_PX = 900, 560
 
+#: The slider's width [CSS px], track and readout included: long enough for fine steps by mouse.
+SLIDER_WIDTH_PX = 440
+
+_KEYS_NOTE = ("Drag a slider, or click it and press the arrow keys for one step at a time; "
+              "the figure redraws when the slider is released.")
+
+
+def _canvas(fig):
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
-    canvas = fig.canvas if isinstance(fig.canvas, FigureCanvasAgg) else FigureCanvasAgg(fig)
+    return fig.canvas if isinstance(fig.canvas, FigureCanvasAgg) else FigureCanvasAgg(fig)
+
+
+def _encode(canvas):
+    """The canvas's pixels as PNG bytes, as drawn (no draw here)."""
+    import io
+
+    from PIL import Image
+
     buf = io.BytesIO()
-    canvas.print_png(buf)
+    image = Image.frombuffer("RGBA", canvas.get_width_height(), canvas.buffer_rgba(), "raw", "RGBA", 0, 1)
+    # Little compression: the PNG goes to the browser over a local socket, and zlib's default costs time.
+    image.save(buf, format="png", compress_level=1)
     return buf.getvalue()
 
 
-def _explorer(build, sliders, fixed):
+def _png(fig):
+    """The figure as PNG bytes, at the figure's own dpi: one Agg draw, without
+    ``savefig``'s tight-bbox pass (which draws the figure twice)."""
+    canvas = _canvas(fig)
+    canvas.draw()
+    return _encode(canvas)
+
+
+class _Redrawer:
+    """The explorer's image after a move, drawn in two layers.
+
+    The frames (axes, ticks, tick labels, grids, patches) are drawn once and kept as a
+    background; a move draws only what moves over it: the lines, texts, titles and
+    legends. Most of a full draw is the frames' text, so a move that keeps every
+    axis's limits costs a fraction of one. To make that the common case, an axis
+    keeps its previous limits when the new data fit inside them and span at least
+    half of them (stepping a slider then also compares against one fixed scale),
+    and new limits reach out to the next round tick. Anything else (new limits,
+    new artists) draws the background again.
+    """
+
+    def __init__(self, fig):
+        self.fig = fig
+        self.canvas = _canvas(fig)
+        self.limits = None
+        self.key = None
+        self.background = None
+        self.draws = {"full": 0, "fast": 0}  # for tests and benchmarks/widgets.py
+
+    def _moving(self):
+        out = []
+        for ax in self.fig.axes:
+            out += [*ax.lines, *ax.texts, ax.title, ax._left_title, ax._right_title]
+            if ax.get_legend() is not None:
+                out.append(ax.get_legend())
+        out += self.fig.texts
+        return sorted(out, key=lambda a: a.get_zorder())
+
+    def _keep_limits(self):
+        if self.limits is None:
+            return
+        for ax, old in zip(self.fig.axes, self.limits):
+            for get, put, (low, high) in ((ax.get_xlim, ax.set_xlim, old[0]), (ax.get_ylim, ax.set_ylim, old[1])):
+                lo, hi = get()
+                if low <= lo and hi <= high and hi - lo >= 0.5 * (high - low):
+                    put(low, high)
+                elif (ax.get_autoscalex_on() if get == ax.get_xlim else ax.get_autoscaley_on()):
+                    # New limits: out to the next round tick, so that the next step of the slider likely fits.
+                    axis = ax.xaxis if get == ax.get_xlim else ax.yaxis
+                    ticks = axis.get_major_locator().tick_values(lo, hi)
+                    if len(ticks) > 1 and ticks[1] > ticks[0]:
+                        step = ticks[1] - ticks[0]
+                        room = 0.02 * (hi - lo)
+                        put(step * math.floor((lo - room) / step), step * math.ceil((hi + room) / step))
+
+    def png(self):
+        self._keep_limits()
+        axes = self.fig.axes
+        self.limits = [(ax.get_xlim(), ax.get_ylim()) for ax in axes]
+        key = (tuple(self.limits), tuple(id(a) for ax in axes for a in (*ax.lines, *ax.patches, *ax.collections,
+                                                                         *ax.texts, ax.get_legend())))
+        moving = self._moving()
+        if key != self.key:
+            for a in moving:
+                a.set_animated(True)  # left out of the background
+            self.canvas.draw()
+            self.background = self.canvas.copy_from_bbox(self.fig.bbox)
+            self.key = key
+            self.draws["full"] += 1
+        else:
+            self.canvas.restore_region(self.background)
+            self.draws["fast"] += 1
+        for a in moving:
+            if a.get_visible():
+                (a.axes or self.fig).draw_artist(a)
+        return _encode(self.canvas)
+
+
+def _fit(fig):
+    """Set ``fig``'s dpi so that its pixels are the CSS pixels it is shown at (no stretching, no blur),
+    within :data:`IMAGE_WIDTH_PX` x :data:`IMAGE_HEIGHT_PX`; returns the image's layout."""
+    import ipywidgets as widgets
+
+    w_in, h_in = fig.get_size_inches()
+    dpi = min(IMAGE_WIDTH_PX / w_in, IMAGE_HEIGHT_PX / h_in)
+    fig.set_dpi(dpi)
+    width, height = fig.canvas.get_width_height()
+    # max_width lets a narrow window shrink it (height follows); otherwise it is shown pixel for pixel.
+    return widgets.Layout(width=f"{width}px", height="auto", max_width="100%"), (width, height)
+
+
+_EXPLORER_CLASS = None
+
+
+def _explorer_class():
+    """An ``ipywidgets.VBox`` whose text form (shown by a viewer without a kernel) says what it is."""
+    global _EXPLORER_CLASS
+    if _EXPLORER_CLASS is None:
+        import ipywidgets as widgets
+
+        class Explorer(widgets.VBox):
+            title = "explorer"
+
+            def __repr__(self):
+                return f"[{self.title}: run the cell in a live kernel for its sliders; the figure above is its start]"
+
+        _EXPLORER_CLASS = Explorer
+    return _EXPLORER_CLASS
+
+
+def _explorer(build, sliders, fixed, title="explorer"):
     """Sliders over one figure, built once by ``build(**values, **fixed)``, which
     returns ``(fig, update)``; each slider release calls ``update(**values)``,
     which changes the artists' data in place, and the figure is shown again as a
-    PNG (an ``ipywidgets.Image``). No new figure, no layout pass per move:
-    ``benchmarks/widgets.py`` times a redraw. ``continuous_update=False`` on
-    every slider, so dragging costs one redraw, on release."""
+    PNG (an ``ipywidgets.Image``, drawn at the size it is shown). No new figure,
+    no layout pass per move, and the frames are redrawn only when their limits
+    change (:class:`_Redrawer`): ``benchmarks/widgets.py`` times a redraw.
+    ``continuous_update=False`` on every slider, so dragging costs one redraw, on release."""
     import ipywidgets as widgets
     import matplotlib.pyplot as plt
 
     current = {name: s.value for name, s in sliders.items()}
     fig, update = build(**current, **fixed)
     plt.close(fig)  # off pyplot's list (the inline backend would show it again); it still renders
-    image = widgets.Image(value=_png(fig), format="png")
+    layout, _ = _fit(fig)
+    image = widgets.Image(value=_png(fig), format="png", layout=layout)
+    redrawer = _Redrawer(fig)
 
     def redraw(_change=None):
         update(**{name: s.value for name, s in sliders.items()})
-        image.value = _png(fig)
+        image.value = redrawer.png()
 
     for s in sliders.values():
         s.observe(redraw, names="value")
-    box = widgets.VBox([widgets.HBox(list(sliders.values()), layout=widgets.Layout(flex_flow="row wrap")), image])
+    controls = widgets.HBox(list(sliders.values()), layout=widgets.Layout(flex_flow="row wrap"))
+    note = widgets.HTML(f"<small>{_KEYS_NOTE}</small>")
+    box = _explorer_class()([controls, note, image])
+    box.title = title
+    box.image = image
     box.redraw = redraw  # for tests and benchmarks/widgets.py: one redraw with the current values
+    box.redrawer = redrawer
     box.figure = fig
     return box
 
@@ -98,7 +233,8 @@ def _float_slider(value, low, high, step, description, readout_format=".2f"):
 
     return widgets.FloatSlider(value=value, min=low, max=high, step=step, description=description,
                                continuous_update=False, readout_format=readout_format,
-                               style={"description_width": "initial"})
+                               style={"description_width": "initial"},
+                               layout=widgets.Layout(width=f"{SLIDER_WIDTH_PX}px"))
 
 
 # --------------------------------------------------------------------------- free and damped motion
@@ -189,7 +325,8 @@ def free_motion_explorer(params=PAPER, t_end=10.0):
         "gamma1": _float_slider(d["gamma1"], -math.pi, math.pi, math.pi / 60, "gamma1(0) [rad]"),
         "gamma2": _float_slider(d["gamma2"], -math.pi, math.pi, math.pi / 60, "gamma2(0) [rad]"),
     }
-    return _explorer(_free_motion_build, sliders, {"t_end": t_end, "params": params, "rtol": 1e-8})
+    return _explorer(_free_motion_build, sliders, {"t_end": t_end, "params": params, "rtol": 1e-8},
+                     title="free and damped motion explorer")
 
 
 # --------------------------------------------------------------------------- inverse dynamics circle
@@ -286,9 +423,10 @@ def circle_speed_explorer(params=PAPER):
     sliders = {
         "omega": _float_slider(d["omega"], 0.1, 5.0, 0.1, "omega [rad/s]"),
         "gamma2": widgets.Dropdown(options=[("simulation 1: pi/4", math.pi / 4), ("simulation 2: 3 pi/4", 3 * math.pi / 4)],
-                                   value=d["gamma2"], description="gamma2"),
+                                   value=d["gamma2"], description="gamma2", style={"description_width": "initial"},
+                                   layout=widgets.Layout(width=f"{SLIDER_WIDTH_PX}px")),
     }
-    return _explorer(_circle_speed_build, sliders, {"params": params})
+    return _explorer(_circle_speed_build, sliders, {"params": params}, title="circle speed explorer")
 
 
 # --------------------------------------------------------------------------- LQR
@@ -298,7 +436,8 @@ def _log_slider(value, low_exp, high_exp, description):
 
     return widgets.FloatLogSlider(value=value, base=10, min=low_exp, max=high_exp, step=0.25,
                                   description=description, continuous_update=False, readout_format=".3g",
-                                  style={"description_width": "initial"})
+                                  style={"description_width": "initial"},
+                                  layout=widgets.Layout(width=f"{SLIDER_WIDTH_PX}px"))
 
 
 def lqr_figure(q_x=1.0, q_angles=1.0, q_rates=1.0, R=1.0, tilt_deg=10.0, *, t_end=20.0, params=PAPER,
@@ -356,7 +495,8 @@ def _lqr_data(q_x, q_angles, q_rates, R, tilt_deg, t_end, params, samples):
     t = np.union1d(np.linspace(0.0, t_end, int(samples)), np.linspace(0.0, min(3.0, t_end), 151))
     # Pieces, short at first, so that a run that falls is stopped soon after it
     # falls: a spinning bar under a large gain would otherwise cost the slider
-    # seconds. rtol = 1e-8 is far below what the plot can show.
+    # seconds. rtol = 1e-6, the tolerance of notebook 06's maps: the closed loop is not chaotic, and
+    # against 1e-8 the curves move by under 1e-4 of their range and no verdict changes.
     edges = np.unique(np.clip(np.array([0.0, 1.0, 2.0, 3.0, 5.0, 10.0, t_end]), 0.0, t_end))
     t = np.union1d(t, edges)
 
@@ -364,7 +504,7 @@ def _lqr_data(q_x, q_angles, q_rates, R, tilt_deg, t_end, params, samples):
         return np.any(np.abs(y[1:3] - math.pi) > math.pi / 2)
 
     run = integrate_until(y0, t, params, feedback_loads(K, Xd), stop=fell, pieces=np.diff(np.searchsorted(t, edges)),
-                          on_error="stop", rtol=1e-8, atol=1e-8)
+                          on_error="stop", rtol=1e-6, atol=1e-6)
     T, Y, failed = run.t, run.y, run.failure  # a runaway is said so, never raised inside a slider
     dev = Y - Xd[:, None]
     over = np.any(np.abs(dev[1:3]) > math.pi / 2, axis=0)
@@ -417,7 +557,10 @@ def _lqr_build(q_x=1.0, q_angles=1.0, q_rates=1.0, R=1.0, tilt_deg=10.0, *, t_en
         fell_at = T[-1] if fell.get_visible() else None
         ax_t.set_xlim(0.0, t_end if fell_at is None else min(t_end, max(1.0, 2.0 * fell_at)))
         values = np.concatenate([dev[0], np.degrees(dev[1:3]).ravel()])
-        top = min(1.05 * np.max(np.abs(values)), ANGLE_CLIP_DEG)
+        # Up to the next half decade (10.5 -> 15): a slider step then keeps the axis (see _Redrawer).
+        top = 1.05 * np.max(np.abs(values))
+        half = 10.0 ** math.floor(math.log10(top)) / 2 if top > 0 else 1.0
+        top = min(half * math.ceil(top / half), ANGLE_CLIP_DEG)
         ax_t.set_ylim(-top, top)
 
     limits(T, dev)
@@ -460,8 +603,6 @@ def lqr_explorer(params=PAPER, t_end=20.0):
         "q_angles": _log_slider(d["q_angles"], -2, 4, "q_angles"),
         "q_rates": _log_slider(d["q_rates"], -2, 3, "q_rates"),
         "R": _log_slider(d["R"], -3, 2, "R"),
-        "tilt_deg": widgets.FloatSlider(value=d["tilt_deg"], min=-60.0, max=60.0, step=1.0,
-                                        description="tilt of bar 1 [deg]", continuous_update=False,
-                                        style={"description_width": "initial"}),
+        "tilt_deg": _float_slider(d["tilt_deg"], -60.0, 60.0, 1.0, "tilt of bar 1 [deg]", readout_format=".0f"),
     }
-    return _explorer(_lqr_build, sliders, {"t_end": t_end, "params": params})
+    return _explorer(_lqr_build, sliders, {"t_end": t_end, "params": params}, title="LQR explorer")

@@ -52,11 +52,11 @@ def test_explorer_redraws_with_the_slider_values():
 
     slider = ipywidgets.FloatSlider(value=1.0)
     box = widgets._explorer(fake_build, {"a": slider}, {"fixed": "kept"})
-    first = box.children[1].value
+    first = box.image.value
     slider.value = 2.5
     # Built once, then updated in place (no new figure per move), and the image changes.
     assert calls == [("build", 1.0, "kept"), ("update", 2.5)]
-    assert box.children[1].value != first and bytes(box.children[1].value).startswith(b"\x89PNG")
+    assert box.image.value != first and bytes(box.image.value).startswith(b"\x89PNG")
     assert plt.get_fignums() == [], "the explorer's figure is not left on pyplot's list"
 
 
@@ -166,7 +166,7 @@ def test_bad_values_raise_naming_the_field(call, field):
 
 def test_lqr_figure_verdict_turns_where_the_batch_does():
     # Notebook 06 sweeps bar 1's tilt with basins.basin (one batch, its own tolerances);
-    # the explorer's verdict (one start at rtol 1e-8, 20 s) must turn at the same degree,
+    # the explorer's verdict (one start, 20 s) must turn at the same degree,
     # and the explorer's start (10 deg) must be inside.
     from pendulum.analysis import lqr
 
@@ -184,3 +184,55 @@ def test_lqr_figure_verdict_turns_where_the_batch_does():
         fig = widgets.lqr_figure(tilt_deg=value)
         assert verdict in _title(fig), (value, _title(fig))
         plt.close(fig)
+
+
+@pytest.mark.parametrize("explorer, figure", EXPLORERS)
+def test_explorer_is_shown_pixel_for_pixel_within_the_window(explorer, figure):
+    box = explorer()
+    width, height = box.figure.canvas.get_width_height()
+    # The image is displayed at the size it is drawn (no stretching: a 648 px PNG was shown at 949 px).
+    assert box.image.layout.width == f"{width}px" and box.image.layout.height == "auto"
+    assert width <= widgets.IMAGE_WIDTH_PX and height <= widgets.IMAGE_HEIGHT_PX
+    assert max(width / widgets.IMAGE_WIDTH_PX, height / widgets.IMAGE_HEIGHT_PX) == pytest.approx(1, abs=0.01)
+    # Wide tracks for fine control, and the note that says the arrow keys step.
+    assert all(c.layout.width == f"{widgets.SLIDER_WIDTH_PX}px" for c in box.children[0].children)
+    assert "arrow keys" in box.children[1].value
+    plt.close(box.figure)
+
+
+@pytest.mark.parametrize("explorer, figure", EXPLORERS)
+def test_explorer_text_form_is_readable(explorer, figure):
+    # What a viewer without a kernel shows: a sentence, not "VBox(children=(HBox(...".
+    box = explorer()
+    text = box._repr_mimebundle_()["text/plain"]
+    assert not text.startswith("VBox(") and "explorer" in text and "live kernel" in text
+    plt.close(box.figure)
+
+
+def _pixels(png):
+    import io
+
+    from PIL import Image
+
+    return np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), dtype=int)
+
+
+@pytest.mark.parametrize("explorer, figure", EXPLORERS)
+def test_a_move_draws_what_a_full_draw_draws(explorer, figure):
+    # The fast path (frames kept, only the moving artists drawn over them) must give the image a
+    # complete draw of the same figure gives.
+    box = explorer()
+    slider = box.children[0].children[0]
+    slider.value = min(slider.max, slider.value * 1.1 + 0.05)
+    box.redraw()   # the same values again: the limits stay, so only the moving artists are drawn
+    assert box.redrawer.draws == {"full": 1, "fast": 1}
+    fast = _pixels(bytes(box.image.value))
+    for ax in box.figure.axes:
+        for a in ax.get_children():
+            a.set_animated(False)
+    for a in box.figure.texts:
+        a.set_animated(False)
+    full = _pixels(widgets._png(box.figure))
+    assert fast.shape == full.shape
+    assert np.mean(np.abs(fast - full) > 8) < 1e-3   # the same picture, up to antialiasing at a few edges
+    plt.close(box.figure)
