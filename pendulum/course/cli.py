@@ -1,4 +1,4 @@
-"""The course's command line: ``python -m pendulum.course {student,handout,instructor,site,lint}``.
+"""The course's command line: ``python -m pendulum.course {student,handout,instructor,site,lint,grading-metadata}``.
 
 The book (the static site) is built by :mod:`pendulum.course.book`; this module's command line runs it too.
 
@@ -8,6 +8,7 @@ Commands (``python -m pendulum.course --help``)::
     python -m pendulum.course instructor   # notebooks/ -> build/instructor/: with a solution cell per exercise
     python -m pendulum.course site         # notebooks/ -> build/site/index.html: the book (Sphinx)
     python -m pendulum.course lint         # the exercise cells follow CONTRIBUTING.md's convention
+    python -m pendulum.course grading-metadata notebooks   # nbgrader's metadata into the exercise cells
 
 The series is every ``NN-name.ipynb`` in the source folder, in the order of
 the names. The copies are made by :mod:`pendulum.course.copies`, the lint by
@@ -19,7 +20,8 @@ import argparse
 import sys
 
 from pendulum.course.book import DEFAULT_SITE, build_site
-from pendulum.course.copies import DEFAULT_HANDOUT, DEFAULT_INSTRUCTOR, DEFAULT_STUDENT, make_instructor, make_student
+from pendulum.course.copies import (DEFAULT_HANDOUT, DEFAULT_INSTRUCTOR, DEFAULT_STUDENT, make_instructor,
+                                    make_student, write_grading_metadata)
 from pendulum.course.lint import lint
 from pendulum.course.series import DEFAULT_SOURCE, SERIES_GLOB, CourseError, series
 
@@ -27,7 +29,8 @@ __all__ = ["main"]
 
 
 def main(argv=None):
-    """``python -m pendulum.course {student,handout,instructor,site,lint}``; returns the exit status."""
+    """``python -m pendulum.course {student,handout,instructor,site,lint,grading-metadata}``; returns the exit
+    status."""
     parser = argparse.ArgumentParser(prog="python -m pendulum.course",
                                      description="Build the course from the notebook series.")
     sub = parser.add_subparsers(dest="command", required=True)
@@ -52,11 +55,17 @@ def main(argv=None):
     p.add_argument("--instructor", action="store_true",
                    help="the notebooks are an instructor copy: solution cells, checks say 'correct'")
     p.add_argument("--no-outputs", action="store_true", help="do not look at the stored check outputs")
+    p = sub.add_parser("grading-metadata",
+                       help="write nbgrader's metadata into the exercise cells (answer: solution cell, check: "
+                            "autograded test), in place; nothing else changes")
+    p.add_argument("notebooks", nargs="+", help=f"notebooks, or folders of {SERIES_GLOB} notebooks")
     args = parser.parse_args(argv)
     try:
         if args.command in ("student", "handout", "instructor"):
             make = make_instructor if args.command == "instructor" else make_student
             make(args.source, args.out, execute=args.execute, timeout=args.timeout)
+        elif args.command == "grading-metadata":
+            write_grading_metadata(args.notebooks)
         elif args.command == "site":
             index = build_site(args.source, args.out, execute=args.execute, timeout=args.timeout)
             print(f"open {index.resolve().as_uri()}")

@@ -5,15 +5,20 @@ in a fresh kernel): each exercise is a question, an ``answer`` cell
 (``answer_NN_K = None``) and, right after it, the check cell, whose stored
 output says "no answer yet". No solution is in them.
 
-*Instructor copy.* The same notebooks with, between each answer cell and its
-check, a cell tagged ``solution`` holding the exercise's solution from
-:mod:`pendulum.course.bank` inside nbgrader's ``### BEGIN SOLUTION`` /
-``### END SOLUTION`` markers (and nbgrader's cell metadata), so a lecturer's
-nbgrader can strip it again. It is built from the stored outputs: the solution
-cells print nothing and have no outputs, and each check cell's stored output is
-the "correct" verdict; strict nbval on that copy (``tests/course/test_instructor_series.py``)
-proves in one pass that every solution passes its check and changes nothing else.
-``--execute`` runs the copy instead, so that its outputs are the kernel's own.
+*Instructor copy.* The same notebooks with each answer cell ending in the
+exercise's solution from :mod:`pendulum.course.bank`, inside nbgrader's
+``### BEGIN SOLUTION`` / ``### END SOLUTION`` markers, after the student's
+``answer_NN_K = None`` line. nbgrader's
+``generate_assignment`` (with the repository's ``nbgrader_config.py``: an empty
+code stub) removes the region and so releases the student copy. It is built
+from the stored outputs: the solutions print nothing, and each check cell's
+stored output is the "correct" verdict; strict nbval on that copy
+(``tests/course/test_instructor_series.py``) proves in one pass that every
+solution passes its check and changes nothing else. ``--execute`` runs the copy
+instead, so that its outputs are the kernel's own.
+
+Both copies carry nbgrader's metadata on the exercise cells
+(:func:`add_grading_metadata`; :mod:`pendulum.course.grading`).
 """
 from __future__ import annotations
 
@@ -22,13 +27,15 @@ import shutil
 import time
 from pathlib import Path
 
-from pendulum.course.lint import BEGIN_SOLUTION, END_SOLUTION, exercise_cells
+from pendulum.course.grading import answer_metadata, check_metadata
+from pendulum.course.lint import BEGIN_SOLUTION, END_SOLUTION, exercise_cells, without_solution
 from pendulum.course.series import DEFAULT_SOURCE, SERIES_GLOB, CourseError, execute_notebook, series
 from pendulum.course.series import cell_tags as _tags
 from pendulum.course.series import read_notebook as _read
 
-__all__ = ["strip_solutions", "insert_solutions", "solution_cell", "make_student", "make_instructor",
-           "make_handout", "DEFAULT_STUDENT", "DEFAULT_INSTRUCTOR", "BEGIN_SOLUTION", "END_SOLUTION"]
+__all__ = ["strip_solutions", "insert_solutions", "with_solution", "add_grading_metadata", "write_grading_metadata",
+           "make_student", "make_instructor", "make_handout", "DEFAULT_STUDENT", "DEFAULT_INSTRUCTOR",
+           "BEGIN_SOLUTION", "END_SOLUTION"]
 
 DEFAULT_STUDENT = Path("build/student")
 DEFAULT_INSTRUCTOR = Path("build/instructor")
@@ -37,41 +44,113 @@ DEFAULT_HANDOUT = DEFAULT_STUDENT  # the student copy's old name
 
 
 def strip_solutions(nb):
-    """A copy of ``nb`` without its cells tagged ``solution``.
+    """A copy of ``nb`` without solutions: each cell loses its solution region (nbgrader's markers
+    and what is between them); a cell tagged ``solution`` is removed.
 
     Returns
     -------
     (NotebookNode, int)
-        The copy and how many cells were removed.
+        The copy and how many solutions were removed.
     """
     out = copy.deepcopy(nb)
-    kept = [cell for cell in out.cells if "solution" not in _tags(cell)]
-    removed = len(out.cells) - len(kept)
+    kept, removed = [], 0
+    for cell in out.cells:
+        if "solution" in _tags(cell):
+            removed += 1
+            continue
+        if BEGIN_SOLUTION in cell.source:
+            cell.source = without_solution(cell.source)
+            removed += 1
+        kept.append(cell)
     out.cells = kept
     return out, removed
 
 
-def solution_cell(id):
-    """The instructor copy's solution cell of exercise ``id``: its code from the registry
-    between nbgrader's markers, tagged ``solution``, with nbgrader's cell metadata and no outputs.
+def with_solution(cell, id):
+    """Exercise ``id``'s answer cell with the registry's solution appended between nbgrader's
+    markers (in place); returns ``cell``.
 
     Raises
     ------
     ValueError
         If ``id`` is not registered or has no solution.
     """
-    import nbformat
-
     from pendulum.course import exercises as ex_mod
 
     item = ex_mod._get(id)
     if not item.solution:
         raise ValueError(f"exercise {id} has no solution= in pendulum/course/bank/nb{item.notebook}.py")
-    grade_id = "solution_" + id.replace(".", "_")
-    metadata = {"tags": ["solution"],
-                "nbgrader": {"grade": False, "grade_id": grade_id, "locked": False, "schema_version": 3,
-                             "solution": True, "task": False}}
-    return nbformat.v4.new_code_cell(f"{BEGIN_SOLUTION}\n{item.solution}\n{END_SOLUTION}", metadata=metadata)
+    cell.source = f"{cell.source.rstrip()}\n{BEGIN_SOLUTION}\n{item.solution}\n{END_SOLUTION}"
+    return cell
+
+
+def add_grading_metadata(nb, name):
+    """nbgrader's metadata on every exercise's answer and check cells (in place), as
+    :mod:`pendulum.course.grading` defines it; other metadata, sources and outputs are kept.
+
+    Parameters
+    ----------
+    nb : NotebookNode
+        A notebook of the series (student or instructor copy).
+    name : str
+        Its file name (for the lint and the messages).
+
+    Returns
+    -------
+    int
+        How many cells changed (0 when the metadata is there already).
+
+    Raises
+    ------
+    CourseError
+        If ``nb``'s exercise cells do not follow the convention (the lint's reasons).
+    """
+    instructor = any(BEGIN_SOLUTION in cell.source for cell in nb.cells)
+    report = exercise_cells(nb, name, require_outputs=False, instructor=instructor, grading=False)
+    if report.problems:
+        raise CourseError(f"{name}: the exercise cells do not follow the convention:\n" + "\n".join(report.problems))
+    changed = 0
+    for found in report.exercises:
+        for k, want in ((found.answer, answer_metadata(found.id)), (found.check, check_metadata(found.id))):
+            have = nb.cells[k].metadata.get("nbgrader", {})
+            # A lecturer's points are kept; everything else is the course's.
+            merged = {**have, **want, **({"points": have["points"]} if "points" in have and want["grade"] else {})}
+            if merged != have:
+                nb.cells[k].metadata["nbgrader"] = merged
+                changed += 1
+    return changed
+
+
+def write_grading_metadata(paths, log=print):
+    """:func:`add_grading_metadata` on notebook files, rewritten in place where something changed.
+
+    Parameters
+    ----------
+    paths : iterable of path-like
+        Notebooks, or folders whose ``NN-name.ipynb`` notebooks are meant.
+    log : callable or None
+        Receives one line per notebook.
+
+    Returns
+    -------
+    int
+        How many cells changed in all.
+    """
+    import nbformat
+
+    files = []
+    for path in map(Path, paths):
+        files += series(path) if path.is_dir() else [path]
+    total = 0
+    for path in files:
+        nb = _read(path)
+        changed = add_grading_metadata(nb, path.name)
+        if changed:
+            nbformat.write(nb, str(path))
+        total += changed
+        if log:
+            log(f"{path}: nbgrader metadata on {changed} cell(s)" if changed else f"{path}: up to date")
+    return total
 
 
 def _verdict_output(id, status):
@@ -83,8 +162,8 @@ def _verdict_output(id, status):
 
 
 def insert_solutions(nb, name):
-    """The instructor copy of one student notebook: a solution cell after each answer cell,
-    each check cell's stored output the "correct" verdict.
+    """The instructor copy of one student notebook: each answer cell ends in its solution,
+    each check cell's stored output is the "correct" verdict, nbgrader's metadata on both.
 
     Parameters
     ----------
@@ -96,20 +175,21 @@ def insert_solutions(nb, name):
     Returns
     -------
     (NotebookNode, int)
-        The copy and how many solution cells were inserted.
+        The copy and how many solutions were inserted.
 
     Raises
     ------
     CourseError
         If ``nb`` does not follow the student convention.
     """
-    report = exercise_cells(nb, name, require_outputs=False)
+    report = exercise_cells(nb, name, require_outputs=False, grading=False)
     if report.problems:
         raise CourseError(f"{name}: not a student notebook of the convention:\n" + "\n".join(report.problems))
     out = copy.deepcopy(nb)
-    for found in sorted(report.exercises, key=lambda e: e.answer, reverse=True):
+    add_grading_metadata(out, name)
+    for found in report.exercises:
         out.cells[found.check].outputs = [_verdict_output(found.id, "correct")]
-        out.cells.insert(found.answer + 1, solution_cell(found.id))
+        with_solution(out.cells[found.answer], found.id)
     return out, len(report.exercises)
 
 
@@ -129,7 +209,7 @@ def _copy_support_files(source, out):
 
 def _build_copy(source, out, transform, *, what, change, execute, timeout, kernel_name, log):
     """Write ``transform(notebook, name) -> (notebook, count)`` of every notebook of the series
-    to ``out``, then (``execute``) run each there in a fresh kernel; ``count`` solution cells
+    to ``out``, then (``execute``) run each there in a fresh kernel; ``count`` solutions
     were ``change`` (for the log)."""
     import nbformat
 
@@ -156,7 +236,7 @@ def _build_copy(source, out, transform, *, what, change, execute, timeout, kerne
                 raise CourseError(f"{target.name}: the {what} copy does not run:\n{exc}") from None
             nbformat.write(nb, str(target))
         if log:
-            log(f"{target}: {what} copy, {count} solution cell(s) {change}"
+            log(f"{target}: {what} copy, {count} solution(s) {change}"
                 + (f", executed in {time.perf_counter() - start:.1f} s" if execute else ""))
     return [target for target, _, _ in copies]
 
@@ -200,7 +280,8 @@ def make_instructor(source=DEFAULT_SOURCE, out=DEFAULT_INSTRUCTOR, *, execute=Fa
     """Write the instructor copy of the series (:func:`insert_solutions` on every notebook).
 
     Parameters and returns as :func:`make_student`; without ``execute`` the copy keeps the
-    student notebooks' stored outputs, with the check cells' set to "correct".
+    student notebooks' stored outputs, with the check cells' set to "correct". Its folder is
+    what nbgrader's ``source/<assignment>/`` holds (README, *Grading with nbgrader*).
 
     Raises
     ------
@@ -217,7 +298,3 @@ def make_instructor(source=DEFAULT_SOURCE, out=DEFAULT_INSTRUCTOR, *, execute=Fa
 def make_handout(source=DEFAULT_SOURCE, out=DEFAULT_HANDOUT, **options):
     """The student copy under its old name (:func:`make_student`)."""
     return make_student(source, out, **options)
-
-
-# --------------------------------------------------------------------------- exercise lint
-

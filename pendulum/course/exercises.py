@@ -609,9 +609,29 @@ def check(exercise_id, answer):
     """Check an answer and print the verdict, one line (see :func:`verdict`).
 
     Returns ``None``, so that a notebook shows the verdict once (no ``Out[...]``);
-    use :func:`verdict` for a value to test.
+    use :func:`verdict` for a value to test. Under nbgrader it raises instead
+    unless the answer is correct (:func:`_report`).
     """
-    print(verdict(exercise_id, answer).text)
+    _report(verdict(exercise_id, answer))
+
+
+#: Set by nbgrader while it autogrades (``"autograde"``) or validates (``"validate"``) a notebook.
+GRADING_ENV = "NBGRADER_EXECUTION"
+
+
+class NotCorrect(AssertionError):
+    """The verdict of a check run by nbgrader on an answer that is not correct. nbgrader scores a
+    test cell that raises at 0 and one that runs through at its points."""
+
+
+def _report(result):
+    """Print a check's verdict; under nbgrader (:data:`GRADING_ENV` set) raise it as
+    :class:`NotCorrect` instead, unless the answer is correct."""
+    import os
+
+    if not result.correct and os.environ.get(GRADING_ENV):
+        raise NotCorrect(result.text)
+    print(result.text)
 
 
 def solution(exercise_id):

@@ -1,8 +1,9 @@
 """The exercise lint: the exercise cells of a notebook follow CONTRIBUTING.md's convention.
 
 Each exercise is a question, an answer cell (``answer_NN_K = None``) and the
-check cell right after it; ``python -m pendulum.course lint`` runs :func:`lint`
-over the series.
+check cell right after it, both with nbgrader's metadata
+(:mod:`pendulum.course.grading`); ``python -m pendulum.course lint`` runs
+:func:`lint` over the series.
 """
 from __future__ import annotations
 
@@ -10,11 +11,12 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from pendulum.course.grading import GRADED_KEYS, answer_metadata, check_metadata
 from pendulum.course.series import cell_tags as _tags
 from pendulum.course.series import read_notebook as _read
 
 __all__ = ["ExerciseCells", "LintReport", "exercise_cells", "lint", "new_exercise", "referenced_ids",
-           "BEGIN_SOLUTION", "END_SOLUTION"]
+           "graded_metadata", "without_solution", "BEGIN_SOLUTION", "END_SOLUTION", "GRADING_FIX"]
 
 #: The nbgrader markers around a solution (nbgrader's ``ClearSolutions`` removes what is between them).
 BEGIN_SOLUTION, END_SOLUTION = "### BEGIN SOLUTION", "### END SOLUTION"
@@ -23,6 +25,30 @@ _CHECK_CALL = re.compile(r"""\bcheck\(\s*(['"])(?P<id>\d\d\.\d+)\1\s*,\s*(?P<var
 _ASSIGN = re.compile(r"^\s*(answer_\d\d_\d+)\s*(?:=(?!=)|\+=|-=|\*=|/=)", re.M)
 _STUB = re.compile(r"^(answer_\d\d_\d+)\s*=\s*(None|\.\.\.)\s*(#.*)?$", re.M)
 _NBVAL_MARKS = ("NBVAL_IGNORE_OUTPUT", "NBVAL_SKIP", "NBVAL_RAISES_EXCEPTION", "NBVAL_CHECK_OUTPUT")
+
+#: The command that writes nbgrader's metadata into the exercise cells (named by the lint's messages).
+GRADING_FIX = "python -m pendulum.course grading-metadata"
+
+
+def graded_metadata(cell):
+    """The part of a cell's ``nbgrader`` metadata that the course sets (:data:`GRADED_KEYS`), or ``None``."""
+    meta = cell.get("metadata", {}).get("nbgrader")
+    if not isinstance(meta, dict):
+        return None
+    return {key: meta[key] for key in GRADED_KEYS if key in meta}
+
+
+def without_solution(source):
+    """``source`` without its solution region (the lines from ``### BEGIN SOLUTION`` to ``### END SOLUTION``)."""
+    kept, inside = [], False
+    for line in source.split("\n"):
+        if BEGIN_SOLUTION in line:
+            inside = True
+        elif END_SOLUTION in line:
+            inside = False
+        elif not inside:
+            kept.append(line)
+    return "\n".join(kept)
 
 
 @dataclass
@@ -78,13 +104,15 @@ def _check_cell_problems(cell, id_, var, where, ex_mod, prefix, name):
     return problems
 
 
-def exercise_cells(nb, name, *, require_outputs=True, instructor=False, complete=False):
+def exercise_cells(nb, name, *, require_outputs=True, instructor=False, complete=False, grading=True):
     """The exercises of one notebook and the ways they break the cell convention.
 
     Student copy (the committed notebooks): the markdown question (``**Exercise NN.K.**``),
     immediately followed by the ``answer`` cell (``answer_NN_K = None``), immediately
-    followed by the check cell; no ``solution`` cell; no other cell assigns the answer.
-    Instructor copy: the same with the exercise's solution cell between answer and check.
+    followed by the check cell; no solution anywhere; no other cell assigns the answer.
+    Instructor copy: the same, with the exercise's solution at the end of its answer cell
+    (between nbgrader's markers), which is tagged ``solution`` too. Both: nbgrader's
+    metadata on the answer and check cells (:mod:`pendulum.course.grading`), on no other cell.
 
     Parameters
     ----------
@@ -98,6 +126,8 @@ def exercise_cells(nb, name, *, require_outputs=True, instructor=False, complete
         ``nb`` is an instructor copy.
     complete : bool
         Also require every registered exercise ``NN.K`` of the notebook's ``NN`` to be in it.
+    grading : bool
+        Also require nbgrader's metadata on the exercise cells (:data:`GRADING_FIX` writes it).
 
     Returns
     -------
@@ -115,17 +145,25 @@ def exercise_cells(nb, name, *, require_outputs=True, instructor=False, complete
         names = set(_ASSIGN.findall(cell.source)) if cell.cell_type == "code" else set()
         for var in names:
             assigns.setdefault(var, []).append(i)
-        for tag in ("answer", "solution"):
-            if tag in _tags(cell):
-                if not names:
-                    problems.append(f"{where(i)}: tagged {tag!r} but assigns no answer_NN_K variable")
-                for var in names:
-                    if (var, tag) in tagged:
-                        problems.append(f"{where(i)}: a second {tag!r} cell for {var}")
-                    tagged[(var, tag)] = i
-                if tag == "solution" and not instructor:
-                    problems.append(f"{where(i)}: a student notebook holds a solution cell; solutions live in "
-                                    "pendulum/course/bank/ (the instructor copy inserts them)")
+        if "answer" in _tags(cell):
+            if not names:
+                problems.append(f"{where(i)}: tagged 'answer' but assigns no answer_NN_K variable")
+            for var in names:
+                if (var, "answer") in tagged:
+                    problems.append(f"{where(i)}: a second 'answer' cell for {var}")
+                tagged[(var, "answer")] = i
+        if "solution" in _tags(cell):
+            problems.append(f"{where(i)}: a cell tagged 'solution': a solution belongs at the end of its answer "
+                            f"cell, between {BEGIN_SOLUTION!r} and {END_SOLUTION!r} (the instructor copy puts it "
+                            "there)")
+        if BEGIN_SOLUTION in cell.source:
+            if not instructor:
+                problems.append(f"{where(i)}: a student notebook holds a solution; solutions live in "
+                                "pendulum/course/bank/ (the instructor copy inserts them)")
+            elif "answer" not in _tags(cell):
+                problems.append(f"{where(i)}: a solution outside an answer cell")
+            for var in names:
+                tagged[(var, "solution")] = i
     checked = set()
     for i, cell in enumerate(nb.cells):
         if cell.cell_type != "code":
@@ -149,20 +187,20 @@ def exercise_cells(nb, name, *, require_outputs=True, instructor=False, complete
             if question is None or question.cell_type != "markdown" or f"Exercise {id_}" not in question.source:
                 problems.append(f"{where(a)}: the answer cell of {id_} must follow its markdown question "
                                 f"('**Exercise {id_}.** ...')")
-            between = a + 2 if instructor else a + 1
-            if i != between:
-                problems.append(f"{where(a)}: the answer cell of {id_} must be followed "
-                                + ("by its solution cell and then " if instructor else "immediately ")
-                                + f"by its check cell (cell {i})")
+            if i != a + 1:
+                problems.append(f"{where(a)}: the answer cell of {id_} must be followed immediately "
+                                f"by its check cell (cell {i})")
             if instructor:
                 code = ex_mod.REGISTRY[id_].solution if id_ in ex_mod.REGISTRY else None
-                if s is None or s != a + 1:
-                    problems.append(f"{where(a)}: the instructor copy needs the solution of {id_} right after "
+                source = nb.cells[a].source
+                if s != a:
+                    problems.append(f"{where(a)}: the instructor copy needs the solution of {id_} at the end of "
                                     "its answer cell")
-                elif not (code and code in nb.cells[s].source and BEGIN_SOLUTION in nb.cells[s].source
-                          and END_SOLUTION in nb.cells[s].source):
-                    problems.append(f"{where(s)}: the solution cell of {id_} is not the registry's solution "
+                elif not (code and source.rstrip().endswith(f"{BEGIN_SOLUTION}\n{code}\n{END_SOLUTION}")):
+                    problems.append(f"{where(a)}: the answer cell of {id_} must end in the registry's solution "
                                     f"between {BEGIN_SOLUTION!r} and {END_SOLUTION!r}")
+            if grading:
+                problems += _grading_problems(nb, a, i, id_, where)
             others = [j for j in assigns.get(var, []) if j not in (a, s if instructor else a)]
             for j in others:
                 problems.append(f"{where(j)}: only the answer cell may assign {var}" +
@@ -181,6 +219,12 @@ def exercise_cells(nb, name, *, require_outputs=True, instructor=False, complete
         id_ = var[len("answer_"):].replace("_", ".", 1)
         if id_ not in checked:
             problems.append(f"{where(i)}: {tag} cell for {var} but no check({id_!r}, {var}) cell")
+    exercise_cells_at = {k for found in report.exercises for k in (found.answer, found.check)}
+    for i, cell in enumerate(nb.cells):
+        meta = graded_metadata(cell)
+        if i not in exercise_cells_at and meta and (meta.get("grade") or meta.get("solution")):
+            problems.append(f"{where(i)}: nbgrader grades only the answer and check cells of an exercise; "
+                            "this cell is marked as nbgrader's " + ("test" if meta.get("grade") else "solution"))
     if complete:
         for id_ in ex_mod.ids():
             if id_[:2] == prefix and id_ not in checked:
@@ -188,13 +232,31 @@ def exercise_cells(nb, name, *, require_outputs=True, instructor=False, complete
     return report
 
 
-def lint(paths, *, require_outputs=True, instructor=False, complete=True):
+def _grading_problems(nb, answer, check, id_, where):
+    """What is wrong with nbgrader's metadata on exercise ``id_``'s answer and check cells."""
+    problems = []
+    for k, want, role in ((answer, answer_metadata(id_), "answer cell (nbgrader's solution cell)"),
+                          (check, check_metadata(id_), "check cell (nbgrader's autograded test)")):
+        have = graded_metadata(nb.cells[k])
+        if have is None:
+            problems.append(f"{where(k)}: the {role} of {id_} has no nbgrader metadata; run {GRADING_FIX}")
+        elif {key: value for key, value in have.items() if key != "points"} != \
+                {key: value for key, value in want.items() if key != "points"}:
+            problems.append(f"{where(k)}: the {role} of {id_} has the nbgrader metadata {have}, not {want}; "
+                            f"run {GRADING_FIX}")
+        elif want["grade"] and not (isinstance(have.get("points"), (int, float)) and have["points"] > 0):
+            problems.append(f"{where(k)}: the check cell of {id_} must be worth points > 0 "
+                            f"(nbgrader metadata 'points', got {have.get('points')!r})")
+    return problems
+
+
+def lint(paths, *, require_outputs=True, instructor=False, complete=True, grading=True):
     """:func:`exercise_cells` over several notebooks; also no id twice in the series.
 
     Parameters
     ----------
     paths : iterable of path-like
-    require_outputs, instructor, complete : bool
+    require_outputs, instructor, complete, grading : bool
         As for :func:`exercise_cells`.
 
     Returns
@@ -206,7 +268,7 @@ def lint(paths, *, require_outputs=True, instructor=False, complete=True):
     for path in paths:
         path = Path(path)
         report = exercise_cells(_read(path), path.name, require_outputs=require_outputs, instructor=instructor,
-                                complete=complete)
+                                complete=complete, grading=grading)
         for ex in report.exercises:
             if ex.id in seen and seen[ex.id] != path.name:
                 total.problems.append(f"{path.name}: exercise {ex.id} is also checked in {seen[ex.id]}")
@@ -231,7 +293,7 @@ def new_exercise(id, question, *, stub_comment="your answer"):
     Returns
     -------
     list of NotebookNode
-        Question (markdown), answer cell (tagged ``answer``) and check cell.
+        Question (markdown), answer cell (tagged ``answer``) and check cell, with nbgrader's metadata.
 
     Raises
     ------
@@ -250,8 +312,10 @@ def new_exercise(id, question, *, stub_comment="your answer"):
     v4 = nbformat.v4
     return [
         v4.new_markdown_cell(question),
-        v4.new_code_cell(f"{var} = None  # {stub_comment}", metadata={"tags": ["answer"]}),
-        v4.new_code_cell(f'import pendulum.course.exercises\n\npendulum.course.exercises.check("{id}", {var})'),
+        v4.new_code_cell(f"{var} = None  # {stub_comment}",
+                         metadata={"tags": ["answer"], "nbgrader": answer_metadata(id)}),
+        v4.new_code_cell(f'import pendulum.course.exercises\n\npendulum.course.exercises.check("{id}", {var})',
+                         metadata={"nbgrader": check_metadata(id)}),
     ]
 
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 from pathlib import Path
 
 __all__ = ["SERIES_GLOB", "DEFAULT_SOURCE", "CourseError", "series", "cell_tags", "read_notebook",
-           "execute_notebook"]
+           "kernel_config", "execute_notebook"]
 
 #: The notebooks of the series, in a source folder.
 SERIES_GLOB = "[0-9][0-9]-*.ipynb"
@@ -53,6 +53,24 @@ def read_notebook(path):
         raise CourseError(f"{path}: not a readable notebook ({exc})") from None
 
 
+def kernel_config():
+    """The kernel manager's configuration for the kernels the course starts (a traitlets ``Config``).
+
+    jupyter_client provisions CurveZMQ keys for a kernel whose kernelspec declares
+    support (ipykernel 7's does) when ``transport_encryption`` is ``"auto"``: the
+    kernel's messages are encrypted, and ipykernel 7 does not warn that it runs
+    over TCP without encryption. Empty where jupyter_client has no such option or
+    pyzmq no CurveZMQ (the kernel then runs as before).
+    """
+    import zmq
+    from jupyter_client.manager import KernelManager
+    from traitlets.config import Config
+
+    if zmq.has("curve") and "transport_encryption" in KernelManager.class_trait_names():
+        return Config({"KernelManager": {"transport_encryption": "auto"}})
+    return Config()
+
+
 def execute_notebook(nb, cwd, *, timeout=600, kernel_name=None):
     """Execute ``nb`` in place in a fresh kernel started in folder ``cwd``.
 
@@ -81,7 +99,7 @@ def execute_notebook(nb, cwd, *, timeout=600, kernel_name=None):
     from nbclient.exceptions import CellExecutionError, CellTimeoutError
 
     name = kernel_name or nb.metadata.get("kernelspec", {}).get("name") or "python3"
-    client = NotebookClient(nb, timeout=timeout, kernel_name=name,
+    client = NotebookClient(nb, timeout=timeout, kernel_name=name, config=kernel_config(),
                             resources={"metadata": {"path": str(cwd)}})
     try:
         client.execute()

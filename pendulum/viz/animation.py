@@ -120,10 +120,25 @@ def animate(sol, params=PAPER, *, fps=20, duration=None, trace=True, others=(),
 def animation_html(anim, embed_limit_mb=8):
     """The animation as an HTML widget (no ffmpeg needed), for ``IPython.display.HTML``.
 
+    Self-contained: matplotlib's player links the Font Awesome icon font from a
+    CDN for its buttons; here the link is left out and each icon is a text
+    symbol, so the animation shows and plays offline, in Jupyter and on the
+    book's pages alike.
+
     Mark the cell that shows it ``# NBVAL_IGNORE_OUTPUT``: the HTML holds
     random element ids.
     """
+    import re
+
     import matplotlib
 
     with matplotlib.rc_context({"animation.embed_limit": embed_limit_mb}):
-        return anim.to_jshtml(default_mode="once")
+        html = anim.to_jshtml(default_mode="once")
+    # Each button has its title and aria-label; the symbol is decoration (U+FE0E: text, not emoji).
+    symbols = {"minus": "\u2212", "plus": "+", "pause": "\u275a\u275a",
+               "play": "\u25b6\ufe0e", "play fa-flip-horizontal": "\u25c0\ufe0e",
+               "step-forward": "\u25b6\ufe0e|", "step-backward": "|\u25c0\ufe0e",
+               "fast-forward": "\u25b6\ufe0e\u25b6\ufe0e|", "fast-backward": "|\u25c0\ufe0e\u25c0\ufe0e"}
+    html = re.sub(r"<link\b[^>]*font-awesome[^>]*>\s*", "", html, flags=re.I)
+    return re.sub(r'<i class="fa fa-([\w -]+)"></i>',
+                  lambda m: f'<span aria-hidden="true">{symbols[m[1]]}</span>' if m[1] in symbols else m[0], html)

@@ -1,5 +1,6 @@
-"""pendulum.course.book on a tiny series made here (the pages, titles, buttons, offline assets) and the
-index summaries of the real series (issue 14). The browser check is tests/course/test_book_browser.py."""
+"""pendulum.course.book on a tiny series made here (the pages, titles, buttons, offline assets, the Markdown
+outputs rendered) and the index summaries of the real series (issue 14). The browser check is
+tests/course/test_book_browser.py."""
 import re
 from html.parser import HTMLParser
 from pathlib import Path
@@ -42,10 +43,50 @@ def _animation_html():
     return text
 
 
+# What pendulum.viz.tables prints: a pipe table with inline math (display(Markdown(...)) stores it as text/markdown).
+MARKDOWN_TABLE = ("| mode $\\lambda$ of $A$ | $\\sigma_{\\min}$ |\n| --- | --- |\n| +8.751 | 0.0975 |\n"
+                  "| $\\gamma_1 = \\pi$ | 0.1092 |\n")
+JUPYTER_NOTE = "*Run the cells (or trust the notebook: File → Trust) to see the figures.*"
+
+
+def raw_markdown(text):
+    """The lines of rendered text that are Markdown left unrendered: a pipe-table row, or ``$`` math."""
+    return [line for line in text.splitlines()
+            if re.fullmatch(r"\s*\|.*\|\s*", line) or re.search(r"(?<!\\)\$", line)]
+
+
+class _OutputText(HTMLParser):
+    """The text a reader sees in a page's cell outputs, outside code blocks (``<pre>``) and scripts."""
+
+    def __init__(self, html):
+        super().__init__()
+        self.text, self._stack = [], []
+        self.feed(html)
+
+    def handle_starttag(self, tag, attrs):
+        classes = (dict(attrs).get("class") or "").split()
+        inside = bool(self._stack) and self._stack[-1][1]
+        skip = bool(self._stack) and self._stack[-1][2]
+        if tag in ("br", "img", "input", "meta", "link", "hr"):
+            return
+        self._stack.append((tag, inside or "cell_output" in classes, skip or tag in ("pre", "script", "style")))
+
+    def handle_endtag(self, tag):
+        while self._stack:
+            if self._stack.pop()[0] == tag:
+                break
+
+    def handle_data(self, data):
+        if self._stack and self._stack[-1][1] and not self._stack[-1][2]:
+            self.text.append(data)
+
+
 def _series(folder):
-    """Three notebooks with stored outputs: an exercise, an animation and a slider, math in a heading."""
+    """Three notebooks with stored outputs: an exercise, an animation and a slider, math in a heading,
+    a Markdown table with math, the note for Jupyter's readers, a heading numbered with a dash."""
     folder.mkdir(parents=True)
-    cells = [v4.new_markdown_cell("# The system: Table 1 and Figure 1\n\nThree bodies, three coordinates.")]
+    cells = [v4.new_markdown_cell(f"# The system: Table 1 and Figure 1\n\n{JUPYTER_NOTE}\n\n"
+                                  "Three bodies, three coordinates.")]
     cells += new_exercise("00.1", "**Exercise 00.1.** Which way does the cart start to move?")
     cells[-1].outputs = [v4.new_output("stream", name="stdout", text="[00.1] no answer yet: ...\n")]
     # An instructor copy: the book must fold its solution cell.
@@ -58,9 +99,11 @@ def _series(folder):
             v4.new_output("display_data", data={"text/html": _animation_html(), "text/plain": "HTML"})]),
         v4.new_code_cell("# NBVAL_IGNORE_OUTPUT\nexplorer", execution_count=2,
                          outputs=[v4.new_output("display_data", data=widget)]),
+        v4.new_code_cell("display(Markdown(table))", execution_count=3, outputs=[
+            v4.new_output("display_data", data={"text/markdown": MARKDOWN_TABLE, "text/plain": "<Markdown>"})]),
     ])
     nb1.metadata["widgets"] = {"application/vnd.jupyter.widget-state+json": {"state": {}}}
-    nb7 = _notebook([v4.new_markdown_cell(r"# Beyond the paper: $n$ bars and $\gamma_2$"),
+    nb7 = _notebook([v4.new_markdown_cell(r"# 07 — Beyond the paper: $n$ bars and $\gamma_2$"),
                      v4.new_code_cell("1 + 1", execution_count=1,
                                       outputs=[v4.new_output("execute_result", data={"text/plain": "2"},
                                                              execution_count=1)])])
@@ -137,7 +180,7 @@ def test_pages_load_nothing_from_the_network(site):
 def test_browser_titles_are_plain_text(site):
     _, out = site
     title = _Page(out / "07-n-bars.html").title
-    assert title.startswith("Beyond the paper: n bars and γ2"), title
+    assert title.startswith("07 · Beyond the paper: n bars and γ2"), title
     assert _Page(out / "00-the-system.html").title.startswith("The system: Table 1 and Figure 1")
 
 
@@ -149,6 +192,52 @@ def test_solutions_are_collapsed_and_sliders_are_a_note(site):
     page1 = (out / "01-kinematics.html").read_text(encoding="utf-8")
     assert page1.count('class="pendulum-widget-note"') == 1 and "widget-state+json" not in page1
     assert "VBox()" not in page1 and "above this cell" in extension.WIDGET_NOTE
+
+
+def test_markdown_outputs_render_as_tables_and_math(site):
+    _, out = site
+    page = (out / "01-kinematics.html").read_text(encoding="utf-8")
+    shown = "".join(_OutputText(page).text)
+    assert raw_markdown(shown) == [], "the output's Markdown must be rendered, not shown"
+    # The table, with its formulas as MathJax's delimiters (MathJax 2 typesets \( \)).
+    table = re.search(r"<table.*?</table>", page, re.S)
+    assert table and table[0].count("<tr") == 3, "a header and two rows"
+    for tex in (r"\(\lambda\)", r"\(\sigma_{\min}\)", r"\(\gamma_1 = \pi\)"):
+        assert tex in table[0], tex
+    # The check itself finds what CommonMark would leave: the rows and the dollars.
+    assert len(raw_markdown(MARKDOWN_TABLE)) == 4
+    assert raw_markdown("a cost of 3 $ and | one pipe") == ["a cost of 3 $ and | one pipe"]
+    assert raw_markdown(r"\(x\) | y, and \$5") == []
+
+
+def test_notes_for_jupyter_are_left_out_and_headings_read_alike(site):
+    source, out = site
+    page = (out / "00-the-system.html").read_text(encoding="utf-8")
+    assert "Run the cells" not in page and "Three bodies, three coordinates." in page
+    assert JUPYTER_NOTE in (source / "00-the-system.ipynb").read_text(encoding="utf-8"), "the notebook keeps it"
+    index = (out / "index.html").read_text(encoding="utf-8")
+    assert "07 · Beyond the paper" in index and "07 —" not in index
+    assert "07 · Beyond the paper" in (out / "07-n-bars.html").read_text(encoding="utf-8")
+
+
+def test_animation_html_is_self_contained():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.animation import FuncAnimation
+
+    from pendulum.viz.animation import animation_html
+
+    fig, ax = plt.subplots(figsize=(1, 1), dpi=20)
+    (line,) = ax.plot([0, 1], [0, 0])
+    text = animation_html(FuncAnimation(fig, lambda i: line.set_data([0, 1], [0, i]), frames=2))
+    plt.close(fig)
+    # Nothing from another site (matplotlib's player links Font Awesome from a CDN), no icon-font classes left.
+    assert not re.search(r"https?:|//[a-z]|<link", text), "loads something from outside"
+    assert 'class="fa' not in text and "new Animation(" in text and "data:image/png;base64" in text
+    buttons = re.findall(r"<button\b[^>]*>\s*(.*?)</button>", text, re.S)
+    assert len(buttons) == 9 and all(re.fullmatch(r'<span aria-hidden="true">[^<]+</span>', b) for b in buttons)
 
 
 def test_launch_and_download_buttons(site):

@@ -1,5 +1,7 @@
 """The book of the real series in headless Chromium, offline: every page renders its math, with no
-console error; the animations' frames load; no request leaves the machine (issue 14).
+console error; the outputs' Markdown tables and formulas are rendered, not shown as pipes and dollars; the
+notes meant for Jupyter are not on the pages; the animations' frames load; no request leaves the machine
+(issues 14, 23).
 
 Needs Debian's ``chromium`` and ``chromium-driver`` (``/usr/bin/chromedriver``) and selenium (test
 extra); skipped, saying which is missing, where they are absent. Set ``PENDULUM_SCREENSHOTS`` to a
@@ -14,6 +16,7 @@ import pytest
 from pendulum.course import book
 from pendulum.course.book import extension
 from pendulum.course.series import read_notebook, series
+from test_book import raw_markdown  # tests/course/ is on sys.path (pytest's rootdir-relative import)
 
 pytestmark = pytest.mark.slow  # Chromium renders every page of the book: about 25 s
 
@@ -44,6 +47,14 @@ return {
   raw_tex: text.includes('\\\\(') || text.includes('\\\\['),
   frames: frames.map(img => img.naturalWidth),
   widget_notes: document.querySelectorAll('.pendulum-widget-note').length,
+  // What a reader sees of the cell outputs outside code blocks: rendered Markdown has no pipes or dollars left.
+  outputs: [...document.querySelectorAll('.cell_output')].map(out => {
+    const copy = out.cloneNode(true);
+    copy.querySelectorAll('pre, script, style').forEach(e => e.remove());
+    return copy.innerText;
+  }).join('\\n'),
+  tables: document.querySelectorAll('.cell_output table').length,
+  jupyter_note: text.includes('Run the cells'),
 };
 """
 
@@ -100,12 +111,18 @@ def test_every_page_renders_offline_with_math_and_no_console_error(site, browser
         if page in notebooks or page == "index":
             assert facts["typeset"] > 0, f"{page}: no formula was typeset"
         assert not facts["raw_tex"], f"{page}: TeX delimiters left in the visible text (math not typeset)"
+        assert raw_markdown(facts["outputs"]) == [], f"{page}: Markdown shown raw in an output"
+        assert not facts["jupyter_note"], f"{page}: a note for Jupyter's readers ('Run the cells ...')"
         assert all(width > 0 for width in facts["frames"]), f"{page}: an animation frame did not load"
         if page in notebooks:
             stored = extension.offline_outputs(read_notebook(ROOT / "notebooks" / f"{page}.ipynb"))
             widgets = sum(extension.WIDGET_NOTE in o.get("data", {}).get("text/html", "")
                           for c in stored.cells for o in c.get("outputs", []))
             assert facts["widget_notes"] == widgets, page
+            # Every Markdown table a notebook prints is a table on its page.
+            printed = sum(o.get("data", {}).get("text/markdown", "").lstrip().startswith("|")
+                          for c in stored.cells for o in c.get("outputs", []))
+            assert facts["tables"] >= printed, (page, facts["tables"], printed)
     assert len(list(shots.glob("*.png"))) == len(_pages(site))
 
 

@@ -1,5 +1,6 @@
-"""pendulum.course on a tiny series made here: the student and instructor copies, and the
-lint finds broken exercise cells (the book: test_book.py)."""
+"""pendulum.course on a tiny series made here: the student and instructor copies, nbgrader's metadata,
+and the lint finds broken exercise cells (the book: test_book.py; nbgrader itself: test_nbgrader.py)."""
+import re
 
 import nbformat
 import pytest
@@ -8,7 +9,7 @@ from pendulum.course.cli import main
 from pendulum.course.copies import insert_solutions, make_instructor, make_student, strip_solutions
 from pendulum.course.lint import exercise_cells, lint, new_exercise
 from pendulum.course.series import CourseError
-from pendulum.course import exercises
+from pendulum.course import exercises, grading
 
 v4 = nbformat.v4
 
@@ -37,16 +38,23 @@ def _exercise_notebook(check_output=None):
 
 def test_insert_and_strip_solutions():
     nb = _exercise_notebook(NO_ANSWER)
+    for cell in nb.cells[3:5]:
+        del cell.metadata["nbgrader"]  # the copy writes nbgrader's metadata itself where it is missing
     copy, inserted = insert_solutions(nb, "00-the-system.ipynb")
-    assert inserted == 1 and len(copy.cells) == len(nb.cells) + 1 and len(nb.cells) == 5, "the original is left alone"
-    answer, solution, check = copy.cells[3:6]
-    assert "answer" in answer.metadata.tags and solution.metadata.tags == ["solution"]
-    # nbgrader's markers and cell metadata, around the registry's solution; no stored output.
-    lines = solution.source.splitlines()
-    assert lines[0] == "### BEGIN SOLUTION" and lines[-1] == "### END SOLUTION"
-    assert "\n".join(lines[1:-1]) == exercises.REGISTRY["00.1"].solution
-    assert solution.metadata.nbgrader["solution"] is True and solution.metadata.nbgrader["grade"] is False
-    assert solution.outputs == []
+    assert inserted == 1 and len(copy.cells) == len(nb.cells) == 5, "no cell added"
+    assert "nbgrader" not in nb.cells[3].metadata, "the original is left alone"
+    answer, check = copy.cells[3:5]
+    assert answer.metadata.tags == ["answer"]
+    # The student's line, then the registry's solution between nbgrader's markers; no stored output.
+    lines = answer.source.splitlines()
+    assert lines[0] == nb.cells[3].source and lines[1] == "### BEGIN SOLUTION" and lines[-1] == "### END SOLUTION"
+    assert "\n".join(lines[2:-1]) == exercises.REGISTRY["00.1"].solution
+    assert answer.outputs == []
+    # nbgrader's metadata: the answer is its solution cell, the check an autograded test worth points.
+    assert answer.metadata.nbgrader == grading.answer_metadata("00.1")
+    assert answer.metadata.nbgrader["solution"] is True and answer.metadata.nbgrader["grade"] is False
+    assert check.metadata.nbgrader == grading.check_metadata("00.1")
+    assert check.metadata.nbgrader["grade"] is True and check.metadata.nbgrader["points"] > 0
     assert [o.text for o in check.outputs] == ["[00.1] correct.\n"]
     stripped, removed = strip_solutions(copy)
     assert removed == 1 and [c.source for c in stripped.cells] == [c.source for c in nb.cells]
@@ -55,6 +63,57 @@ def test_insert_and_strip_solutions():
     del broken.cells[3]  # the answer cell
     with pytest.raises(CourseError, match="no cell tagged 'answer'"):
         insert_solutions(broken, "00-the-system.ipynb")
+
+
+def test_grading_metadata_is_written_once_and_keeps_everything_else(tmp_path, capsys):
+    nb = _exercise_notebook(NO_ANSWER)
+    for cell in nb.cells[3:5]:
+        del cell.metadata["nbgrader"]  # a notebook from before the grading metadata
+    path = tmp_path / "00-the-system.ipynb"
+    nbformat.write(nb, str(path))
+    assert "has no nbgrader metadata; run python -m pendulum.course grading-metadata" in _problems(nb)
+    assert main(["grading-metadata", str(tmp_path)]) == 0
+    assert "nbgrader metadata on 2 cell(s)" in capsys.readouterr().out
+    fixed = nbformat.read(str(path), as_version=4)
+    assert exercise_cells(fixed, path.name).problems == []
+    for before, after in zip(nb.cells, fixed.cells):
+        assert before.source == after.source and before.get("outputs") == after.get("outputs")
+        assert {k: v for k, v in after.metadata.items() if k != "nbgrader"} == dict(before.metadata)
+    # A lecturer's points stay; a second run changes nothing.
+    fixed.cells[4].metadata.nbgrader["points"] = 3
+    nbformat.write(fixed, str(path))
+    text = path.read_bytes()
+    assert main(["grading-metadata", str(path)]) == 0 and path.read_bytes() == text
+    assert "up to date" in capsys.readouterr().out
+
+
+def test_the_lint_finds_wrong_grading_metadata():
+    nb = _exercise_notebook(NO_ANSWER)
+    nb.cells[4].metadata.nbgrader["grade"] = False
+    assert "the check cell (nbgrader's autograded test) of 00.1 has the nbgrader metadata" in _problems(nb)
+    nb = _exercise_notebook(NO_ANSWER)
+    nb.cells[4].metadata.nbgrader["points"] = 0
+    assert "must be worth points > 0" in _problems(nb)
+    nb = _exercise_notebook(NO_ANSWER)
+    nb.cells[1].metadata["nbgrader"] = grading.check_metadata("00.9")
+    assert "nbgrader grades only the answer and check cells" in _problems(nb)
+    nb = _exercise_notebook(NO_ANSWER)
+    nb.cells[4].metadata.nbgrader["checksum"] = "abc"  # nbgrader's own key, in its release: no problem
+    assert _problems(nb) == ""
+
+
+def test_check_raises_under_nbgrader_unless_correct(monkeypatch, capsys):
+    right = exercises.expected("00.1")
+    monkeypatch.delenv(exercises.GRADING_ENV, raising=False)
+    exercises.check("00.1", None)  # a student's Run All: the verdict, no exception
+    assert capsys.readouterr().out.startswith("[00.1] no answer yet")
+    for mode in ("autograde", "validate"):  # nbgrader's values
+        monkeypatch.setenv(exercises.GRADING_ENV, mode)
+        for answer, status in ((None, "no answer yet"), ("stays" if right != "stays" else "+x", "not yet")):
+            with pytest.raises(exercises.NotCorrect, match=re.escape(f"[00.1] {status}")):
+                exercises.check("00.1", answer)
+        exercises.check("00.1", right)
+        assert capsys.readouterr().out == "[00.1] correct.\n", "a right answer prints its verdict, once"
 
 
 def test_student_and_instructor_copies_execute(tmp_path):
@@ -127,7 +186,10 @@ def test_lint_finds_broken_exercises():
     solved = _exercise_notebook(NO_ANSWER)
     solved.cells.insert(4, v4.new_code_cell('answer_00_1 = "+x"', metadata={"tags": ["solution"]}))
     text = _problems(solved)
-    assert "holds a solution cell" in text and "followed immediately by its check" in text
+    assert "a cell tagged 'solution'" in text and "followed immediately by its check" in text
+    solved = _exercise_notebook(NO_ANSWER)
+    solved.cells[3].source += '\n### BEGIN SOLUTION\nanswer_00_1 = "+x"\n### END SOLUTION'
+    assert "a student notebook holds a solution" in _problems(solved)
 
     overwritten = _exercise_notebook(NO_ANSWER)
     overwritten.cells.insert(1, v4.new_code_cell('answer_00_1 = "+x"'))  # before the question, untagged
@@ -154,8 +216,10 @@ def test_lint_finds_broken_exercises():
     # The instructor copy: the solution must be the registry's, between answer and check.
     instructor, _ = insert_solutions(nb, "00-the-system.ipynb")
     assert _problems(instructor, instructor=True, require_outputs=False) == ""
-    instructor.cells[4].source = 'answer_00_1 = "+x"'
-    assert "is not the registry's solution" in _problems(instructor, instructor=True, require_outputs=False)
+    instructor.cells[3].source = 'answer_00_1 = None\n### BEGIN SOLUTION\nanswer_00_1 = "+x"\n### END SOLUTION'
+    assert "must end in the registry's solution" in _problems(instructor, instructor=True, require_outputs=False)
+    instructor.cells[3].source = "answer_00_1 = None"
+    assert "needs the solution of 00.1" in _problems(instructor, instructor=True, require_outputs=False)
 
 
 def test_lint_finds_an_id_checked_in_two_notebooks(tmp_path):

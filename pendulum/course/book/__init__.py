@@ -253,6 +253,8 @@ def build_site(source=DEFAULT_SOURCE, out=DEFAULT_SITE, *, execute=False, timeou
     import nbformat
     from sphinx.cmd.build import build_main
 
+    from pendulum.course.book.extension import for_the_book
+
     paths = series(source)
     if not paths:
         raise ValueError(f"no {SERIES_GLOB} notebooks in {str(source)!r}")
@@ -269,7 +271,8 @@ def build_site(source=DEFAULT_SOURCE, out=DEFAULT_SITE, *, execute=False, timeou
                 nbformat.write(nb, str(src / path.name))
             else:
                 shutil.copy2(path, src / path.name)
-            notebooks.append((path.stem, nb))
+            # The index names each notebook as its page does.
+            notebooks.append((path.stem, for_the_book(nb)))
         extra = _extra_page_sources(source)
         for page, path in extra.items():
             shutil.copy2(path, src / f"{page}.md")

@@ -23,6 +23,9 @@ suppress_warnings = ["myst.header"]
 
 # The notebooks are committed executed: render their stored outputs, never run them here.
 nb_execution_mode = "off"
+# Tables and formulas in the outputs (pendulum.viz.tables prints Markdown with $...$ math) are parsed as
+# the pages are: MyST with dollarmath, not CommonMark, which has neither tables nor math.
+nb_render_markdown_format = "myst"
 # Read each notebook through the extension's offline pass (widget outputs to notes, no CDN links).
 nb_custom_formats = {".ipynb": "pendulum.course.book.extension.read_notebook"}
 # No ipywidgets manager from a CDN: a widget needs a kernel; its output is a note (see the extension).

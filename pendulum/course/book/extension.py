@@ -1,7 +1,8 @@
 """What Sphinx, MyST-NB and sphinx-book-theme do not do for the book (see :mod:`pendulum.course.book.conf`).
 
 * :func:`read_notebook`, the notebook reader (``nb_custom_formats``): makes
-  the stored outputs display without a network and collapses the solutions.
+  the stored outputs display without a network, collapses the solutions and
+  leaves out what is said to Jupyter's users only (:func:`for_the_book`).
   The file itself is left as it is, so "download" gives the notebook.
 * MathJax 2 is copied into ``_static/mathjax`` from ``jupyter-server-mathjax``
   (Sphinx only links ``mathjax_path``), and loaded on every page: the sidebar
@@ -19,7 +20,7 @@ from pathlib import Path
 
 import nbformat
 
-__all__ = ["WIDGET_NOTE", "offline_outputs", "read_notebook", "tex_to_text", "setup"]
+__all__ = ["WIDGET_NOTE", "offline_outputs", "for_the_book", "read_notebook", "tex_to_text", "setup"]
 
 WIDGET_MIME = "application/vnd.jupyter.widget-view+json"
 WIDGET_NOTE = (
@@ -38,13 +39,15 @@ def offline_outputs(nb):
     A widget's output becomes :data:`WIDGET_NOTE` (a widget cannot work
     without a kernel, and its renderer would come from a CDN), the saved widget
     state is dropped, and the animations' icon-font link is removed. Cells
-    tagged ``solution`` are tagged ``hide-input`` too, which MyST-NB renders
-    collapsed.
+    holding a solution (an instructor copy's answer cells) are tagged
+    ``hide-input``, which MyST-NB renders collapsed.
     """
+    from pendulum.course.lint import BEGIN_SOLUTION
+
     nb.metadata.pop("widgets", None)
     for cell in nb.cells:
         tags = cell.get("metadata", {}).get("tags", [])
-        if "solution" in tags and "hide-input" not in tags:
+        if BEGIN_SOLUTION in cell.source and "hide-input" not in tags:
             cell.metadata["tags"] = [*tags, "hide-input"]
         for output in cell.get("outputs", []):
             data = output.get("data")
@@ -58,9 +61,35 @@ def offline_outputs(nb):
     return nb
 
 
+# A notebook's note to readers in Jupyter ("*Run the cells (or trust the notebook) to see the figures.*"): on the
+# book's pages every output is there already.
+_JUPYTER_NOTE = re.compile(r"\A\*Run the cells\b")
+# "NN · Title" is the series' heading; a dash in place of the dot is the same heading.
+_NUMBER_SEPARATOR = re.compile(r"^(#\s+\d\d)\s+[\u2014\u2013-]\s+", re.M)
+
+
+def for_the_book(nb):
+    """Make ``nb``'s Markdown read as a page of the book (in place); returns ``nb``.
+
+    The paragraphs that speak to a reader in Jupyter (an italic paragraph that
+    begins "Run the cells") are left out, and a heading ``NN — Title`` is
+    written ``NN · Title``, as every notebook of the series is named.
+    """
+    for cell in nb.cells:
+        if cell.cell_type != "markdown":
+            continue
+        paragraphs = re.split(r"(\n[ \t]*\n)", cell.source)
+        kept = [p for p in paragraphs[::2] if not _JUPYTER_NOTE.match(p.strip())]
+        if len(kept) < len(paragraphs[::2]):
+            cell.source = "\n\n".join(p.strip("\n") for p in kept)
+        cell.source = _NUMBER_SEPARATOR.sub("\\1 \u00b7 ", cell.source)
+    return nb
+
+
 def read_notebook(text):
-    """MyST-NB's reader for ``.ipynb`` files: :func:`nbformat.reads`, then :func:`offline_outputs`."""
-    return offline_outputs(nbformat.reads(text, as_version=4))
+    """MyST-NB's reader for ``.ipynb`` files: :func:`nbformat.reads`, then :func:`offline_outputs`
+    and :func:`for_the_book`."""
+    return for_the_book(offline_outputs(nbformat.reads(text, as_version=4)))
 
 
 _MATH_SPAN = re.compile(r'<span class="math[^"]*">\\\((.*?)\\\)</span>', re.S)
