@@ -46,7 +46,9 @@ def _animation_html():
 # What pendulum.viz.tables prints: a pipe table with inline math (display(Markdown(...)) stores it as text/markdown).
 MARKDOWN_TABLE = ("| mode $\\lambda$ of $A$ | $\\sigma_{\\min}$ |\n| --- | --- |\n| +8.751 | 0.0975 |\n"
                   "| $\\gamma_1 = \\pi$ | 0.1092 |\n")
+# The series words its note for Jupyter's readers in two ways.
 JUPYTER_NOTE = "*Run the cells (or trust the notebook: File → Trust) to see the figures.*"
+JUPYTER_NOTE_2 = "*Figures and the animation appear once the cells have run (Run All), or in a trusted notebook.*"
 
 
 def raw_markdown(text):
@@ -94,7 +96,8 @@ def _series(folder):
     widget = {"application/vnd.jupyter.widget-view+json": {"model_id": "0", "version_major": 2,
                                                            "version_minor": 0}, "text/plain": "VBox()"}
     nb1 = _notebook([
-        v4.new_markdown_cell("# Kinematics: eqs. (2)-(13), Table 2\n\nVelocities $v_{CM1}$ follow:"),
+        v4.new_markdown_cell(f"# Kinematics: eqs. (2)-(13), Table 2\n\n{JUPYTER_NOTE_2}\n\nVelocities $v_{{CM1}}$ "
+                             "follow:\n\n*Run All, an italic paragraph of the lesson that stays:* kept."),
         v4.new_code_cell("anim", execution_count=1, outputs=[
             v4.new_output("display_data", data={"text/html": _animation_html(), "text/plain": "HTML"})]),
         v4.new_code_cell("# NBVAL_IGNORE_OUTPUT\nexplorer", execution_count=2,
@@ -214,6 +217,8 @@ def test_notes_for_jupyter_are_left_out_and_headings_read_alike(site):
     source, out = site
     page = (out / "00-the-system.html").read_text(encoding="utf-8")
     assert "Run the cells" not in page and "Three bodies, three coordinates." in page
+    page = (out / "01-kinematics.html").read_text(encoding="utf-8")
+    assert "trusted notebook" not in page and "Velocities" in page and "that stays:</em> kept." in page
     assert JUPYTER_NOTE in (source / "00-the-system.ipynb").read_text(encoding="utf-8"), "the notebook keeps it"
     index = (out / "index.html").read_text(encoding="utf-8")
     assert "07 · Beyond the paper" in index and "07 —" not in index

@@ -54,7 +54,7 @@ return {
     return copy.innerText;
   }).join('\\n'),
   tables: document.querySelectorAll('.cell_output table').length,
-  jupyter_note: text.includes('Run the cells'),
+  jupyter_note: /Run the cells|trust the notebook|trusted notebook/i.test(text),
 };
 """
 

@@ -116,13 +116,16 @@ def test_check_raises_under_nbgrader_unless_correct(monkeypatch, capsys):
         assert capsys.readouterr().out == "[00.1] correct.\n", "a right answer prints its verdict, once"
 
 
-def test_student_and_instructor_copies_execute(tmp_path):
+def test_student_and_instructor_copies_execute(tmp_path, capfd):
     src = tmp_path / "notebooks"
     src.mkdir()
     nbformat.write(_exercise_notebook(), str(src / "00-the-system.ipynb"))
     (src / "sanitize.cfg").write_text("[x]\nregex: a\nreplace: b\n")
     student = make_student(src, tmp_path / "student", execute=True, timeout=120, log=None)
     instructor = make_instructor(src, tmp_path / "instructor", execute=True, timeout=120, log=None)
+    # The kernels' log goes to this process's stderr: ipykernel 7 warns there of a kernel on plain TCP;
+    # the course's kernels get CurveZMQ keys (pendulum.course.series.kernel_config) and say nothing.
+    assert "without encryption" not in capfd.readouterr().err
     assert student == [tmp_path / "student" / "00-the-system.ipynb"]
     assert (tmp_path / "instructor" / "sanitize.cfg").exists(), "support files travel with the notebooks"
     for path, instructor_copy, start in ((student[0], False, "[00.1] no answer yet"),

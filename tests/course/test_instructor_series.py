@@ -1,8 +1,8 @@
 """The instructor copy of the real series passes strict nbval (issue 16).
 
 The copy is built from the committed, executed student notebooks without running
-them: each exercise gets its solution cell (no stored output) and each check cell
-the stored output "[NN.K] correct.". One strict nbval pass over the copy then
+them: each answer cell ends in its solution (which prints nothing) and each check
+cell gets the stored output "[NN.K] correct.". One strict nbval pass over the copy then
 proves that every solution runs in its notebook, prints nothing, and passes its
 check, and that no other output changes (a solution that overwrote a variable
 the notebook uses later would change it). The student copy itself, whose checks

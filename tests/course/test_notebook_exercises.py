@@ -58,9 +58,9 @@ def test_instructor_copy_of_the_series_follows_its_convention():
         copy, inserted = insert_solutions(nb, path.name)
         report = exercise_cells(copy, path.name, instructor=True, complete=True)
         assert report.problems == [], "\n".join(report.problems)
-        assert inserted == len(report.exercises) == len(copy.cells) - len(nb.cells)
+        assert inserted == len(report.exercises) and len(copy.cells) == len(nb.cells)
         for found in report.exercises:
-            assert found.answer + 1 == found.solution == found.check - 1
+            assert found.answer == found.solution == found.check - 1  # the solution ends the answer cell
             assert found.output == exercises.verdict_text(found.id, "correct") + "\n"
         stripped, removed = strip_solutions(copy)
         assert removed == inserted and [c.source for c in stripped.cells] == [c.source for c in nb.cells]
@@ -125,7 +125,7 @@ def test_the_series_check_can_fail(tmp_path):
     cells = _stored(new_exercise("03.1", "**Exercise 03.1.** Energy?"), empty)
     cells.insert(2, nbformat.v4.new_code_cell("answer_03_1 = -9.98", metadata={"tags": ["solution"]}))
     _write(tmp_path / "solved", cells)
-    with pytest.raises(AssertionError, match="holds a solution cell"):
+    with pytest.raises(AssertionError, match="a cell tagged .solution."):
         check_series_exercises(tmp_path / "solved", complete=False)
 
     # The tiny series lacks 03.2 and 03.3, which a complete series must have.

@@ -61,9 +61,10 @@ def offline_outputs(nb):
     return nb
 
 
-# A notebook's note to readers in Jupyter ("*Run the cells (or trust the notebook) to see the figures.*"): on the
-# book's pages every output is there already.
-_JUPYTER_NOTE = re.compile(r"\A\*Run the cells\b")
+# A notebook's note to readers in Jupyter, one italic paragraph ("*Run the cells (or trust the notebook) to see the
+# figures.*", "*Figures appear once the cells have run (Run All), or in a trusted notebook.*"): on the book's
+# pages every output is there already.
+_JUPYTER_NOTE = re.compile(r"\A\*(?!\*)(?=[^*]*\b(?:run all|run the cells|trust(?:ed)?)\b)[^*]*\*\Z", re.I)
 # "NN · Title" is the series' heading; a dash in place of the dot is the same heading.
 _NUMBER_SEPARATOR = re.compile(r"^(#\s+\d\d)\s+[\u2014\u2013-]\s+", re.M)
 
@@ -71,9 +72,9 @@ _NUMBER_SEPARATOR = re.compile(r"^(#\s+\d\d)\s+[\u2014\u2013-]\s+", re.M)
 def for_the_book(nb):
     """Make ``nb``'s Markdown read as a page of the book (in place); returns ``nb``.
 
-    The paragraphs that speak to a reader in Jupyter (an italic paragraph that
-    begins "Run the cells") are left out, and a heading ``NN — Title`` is
-    written ``NN · Title``, as every notebook of the series is named.
+    The paragraphs that speak to a reader in Jupyter (an italic paragraph about
+    running the cells or trusting the notebook) are left out, and a heading
+    ``NN — Title`` is written ``NN · Title``, as every notebook of the series is named.
     """
     for cell in nb.cells:
         if cell.cell_type != "markdown":
