@@ -6,7 +6,7 @@ CourseDirectory.root to keep it elsewhere.
 """
 import os
 
-import zmq
+from pendulum.course.series import kernel_config
 
 c = get_config()  # noqa: F821 (nbgrader's config loader defines it)
 
@@ -21,7 +21,6 @@ c.ClearSolutions.code_stub = {"python": ""}
 # A cell may take as long as in `python -m pendulum.course student --execute` (nbgrader's default: 30 s).
 c.Execute.timeout = 600
 
-# Provision CurveZMQ keys for the kernels nbgrader starts (their kernelspec declares support), so that
-# ipykernel 7 does not warn that it runs over TCP without encryption.
-if zmq.has("curve"):
-    c.KernelManager.transport_encryption = "auto"
+# The kernels nbgrader starts get CurveZMQ keys, as the course's own do: ipykernel 7 then does not warn that it
+# runs over TCP without encryption.
+c.merge(kernel_config())
