@@ -5,7 +5,7 @@ The book (the static site) is built by :mod:`pendulum.course.book`; this module'
 Commands (``python -m pendulum.course --help``)::
 
     python -m pendulum.course student      # notebooks/ -> build/student/: the student copy (``handout`` too)
-    python -m pendulum.course instructor   # notebooks/ -> build/instructor/: with a solution cell per exercise
+    python -m pendulum.course instructor   # notebooks/ -> build/instructor/: each answer cell ends in its solution
     python -m pendulum.course site         # notebooks/ -> build/site/index.html: the book (Sphinx)
     python -m pendulum.course lint         # the exercise cells follow CONTRIBUTING.md's convention
     python -m pendulum.course grading-metadata notebooks   # nbgrader's metadata into the exercise cells
@@ -37,8 +37,8 @@ def main(argv=None):
     for command, out, text in (
             ("student", DEFAULT_STUDENT, "the student copy: the committed notebooks, no solutions"),
             ("handout", DEFAULT_HANDOUT, "the same as 'student' (its old name)"),
-            ("instructor", DEFAULT_INSTRUCTOR, "the instructor copy: a solution cell (nbgrader markers) "
-                                               "between each answer and its check")):
+            ("instructor", DEFAULT_INSTRUCTOR, "the instructor copy: each answer cell ends in its solution "
+                                               "(between nbgrader's markers)")):
         p = sub.add_parser(command, help=text)
         p.add_argument("--source", default=str(DEFAULT_SOURCE), help="folder of the series (default: %(default)s)")
         p.add_argument("--out", default=str(out), help="output folder (default: %(default)s)")
@@ -53,7 +53,7 @@ def main(argv=None):
     p = sub.add_parser("lint", help="check the exercise cells against CONTRIBUTING.md's convention")
     p.add_argument("notebooks", nargs="*", help=f"notebooks (default: {DEFAULT_SOURCE}/{SERIES_GLOB})")
     p.add_argument("--instructor", action="store_true",
-                   help="the notebooks are an instructor copy: solution cells, checks say 'correct'")
+                   help="the notebooks are an instructor copy: solutions in the answer cells, checks say 'correct'")
     p.add_argument("--no-outputs", action="store_true", help="do not look at the stored check outputs")
     p = sub.add_parser("grading-metadata",
                        help="write nbgrader's metadata into the exercise cells (answer: solution cell, check: "

@@ -111,8 +111,8 @@ def exercise_cells(nb, name, *, require_outputs=True, instructor=False, complete
     immediately followed by the ``answer`` cell (``answer_NN_K = None``), immediately
     followed by the check cell; no solution anywhere; no other cell assigns the answer.
     Instructor copy: the same, with the exercise's solution at the end of its answer cell
-    (between nbgrader's markers), which is tagged ``solution`` too. Both: nbgrader's
-    metadata on the answer and check cells (:mod:`pendulum.course.grading`), on no other cell.
+    (between nbgrader's markers). Both: nbgrader's metadata on the answer and check
+    cells (:mod:`pendulum.course.grading`), on no other cell; no cell tagged ``solution``.
 
     Parameters
     ----------
@@ -201,10 +201,9 @@ def exercise_cells(nb, name, *, require_outputs=True, instructor=False, complete
                                     f"between {BEGIN_SOLUTION!r} and {END_SOLUTION!r}")
             if grading:
                 problems += _grading_problems(nb, a, i, id_, where)
-            others = [j for j in assigns.get(var, []) if j not in (a, s if instructor else a)]
-            for j in others:
-                problems.append(f"{where(j)}: only the answer cell may assign {var}" +
-                                (" (and the solution cell, in the instructor copy)" if instructor else ""))
+            for j in assigns.get(var, []):
+                if j != a:
+                    problems.append(f"{where(j)}: only the answer cell may assign {var}")
             shown = [o.get("output_type") for o in cell.get("outputs", []) if o.get("output_type") != "stream"]
             if require_outputs and shown:
                 problems.append(f"{where(i)}: the check of {id_} shows {', '.join(shown)} besides its verdict: "
