@@ -1,13 +1,14 @@
-"""The course's command line: ``python -m pendulum.course {student,handout,instructor,site,lint}``.
+"""The course's command line: ``python -m pendulum.course {student,handout,instructor,site,lint,grading-metadata}``.
 
 The book (the static site) is built by :mod:`pendulum.course.book`; this module's command line runs it too.
 
 Commands (``python -m pendulum.course --help``)::
 
     python -m pendulum.course student      # notebooks/ -> build/student/: the student copy (``handout`` too)
-    python -m pendulum.course instructor   # notebooks/ -> build/instructor/: with a solution cell per exercise
+    python -m pendulum.course instructor   # notebooks/ -> build/instructor/: each answer cell ends in its solution
     python -m pendulum.course site         # notebooks/ -> build/site/index.html: the book (Sphinx)
     python -m pendulum.course lint         # the exercise cells follow CONTRIBUTING.md's convention
+    python -m pendulum.course grading-metadata notebooks   # nbgrader's metadata into the exercise cells
 
 The series is every ``NN-name.ipynb`` in the source folder, in the order of
 the names. The copies are made by :mod:`pendulum.course.copies`, the lint by
@@ -19,7 +20,8 @@ import argparse
 import sys
 
 from pendulum.course.book import DEFAULT_SITE, build_site
-from pendulum.course.copies import DEFAULT_HANDOUT, DEFAULT_INSTRUCTOR, DEFAULT_STUDENT, make_instructor, make_student
+from pendulum.course.copies import (DEFAULT_HANDOUT, DEFAULT_INSTRUCTOR, DEFAULT_STUDENT, make_instructor,
+                                    make_student, write_grading_metadata)
 from pendulum.course.lint import lint
 from pendulum.course.series import DEFAULT_SOURCE, SERIES_GLOB, CourseError, series
 
@@ -27,15 +29,16 @@ __all__ = ["main"]
 
 
 def main(argv=None):
-    """``python -m pendulum.course {student,handout,instructor,site,lint}``; returns the exit status."""
+    """``python -m pendulum.course {student,handout,instructor,site,lint,grading-metadata}``; returns the exit
+    status."""
     parser = argparse.ArgumentParser(prog="python -m pendulum.course",
                                      description="Build the course from the notebook series.")
     sub = parser.add_subparsers(dest="command", required=True)
     for command, out, text in (
             ("student", DEFAULT_STUDENT, "the student copy: the committed notebooks, no solutions"),
             ("handout", DEFAULT_HANDOUT, "the same as 'student' (its old name)"),
-            ("instructor", DEFAULT_INSTRUCTOR, "the instructor copy: a solution cell (nbgrader markers) "
-                                               "between each answer and its check")):
+            ("instructor", DEFAULT_INSTRUCTOR, "the instructor copy: each answer cell ends in its solution "
+                                               "(between nbgrader's markers)")):
         p = sub.add_parser(command, help=text)
         p.add_argument("--source", default=str(DEFAULT_SOURCE), help="folder of the series (default: %(default)s)")
         p.add_argument("--out", default=str(out), help="output folder (default: %(default)s)")
@@ -50,13 +53,19 @@ def main(argv=None):
     p = sub.add_parser("lint", help="check the exercise cells against CONTRIBUTING.md's convention")
     p.add_argument("notebooks", nargs="*", help=f"notebooks (default: {DEFAULT_SOURCE}/{SERIES_GLOB})")
     p.add_argument("--instructor", action="store_true",
-                   help="the notebooks are an instructor copy: solution cells, checks say 'correct'")
+                   help="the notebooks are an instructor copy: solutions in the answer cells, checks say 'correct'")
     p.add_argument("--no-outputs", action="store_true", help="do not look at the stored check outputs")
+    p = sub.add_parser("grading-metadata",
+                       help="write nbgrader's metadata into the exercise cells (answer: solution cell, check: "
+                            "autograded test), in place; nothing else changes")
+    p.add_argument("notebooks", nargs="+", help=f"notebooks, or folders of {SERIES_GLOB} notebooks")
     args = parser.parse_args(argv)
     try:
         if args.command in ("student", "handout", "instructor"):
             make = make_instructor if args.command == "instructor" else make_student
             make(args.source, args.out, execute=args.execute, timeout=args.timeout)
+        elif args.command == "grading-metadata":
+            write_grading_metadata(args.notebooks)
         elif args.command == "site":
             index = build_site(args.source, args.out, execute=args.execute, timeout=args.timeout)
             print(f"open {index.resolve().as_uri()}")
