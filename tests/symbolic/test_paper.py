@@ -373,3 +373,9 @@ def test_paper_eq21_loads_needs_no_motor_torque():
     np.testing.assert_allclose(extra, [0.0, 0.0, pd.PAPER.l2 / 2 * math.cos(0.7)], atol=1e-12)
     with pytest.raises(ValueError, match="n = 3"):
         paper_eq21_loads(pd.Loads(Fex=1.0), pd.paper_bars(3))
+
+
+def test_table1_package_names_are_code_spans():
+    # "k1*gamma1 + b1*gamma1dot" outside a code span renders "*gamma1 + b1*" in italics.
+    for row in P.table1_rows(pd.PAPER):
+        assert row[4].startswith("`") and row[4].endswith("`"), row

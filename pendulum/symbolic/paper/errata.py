@@ -90,13 +90,13 @@ ERRATA = [
         printed="H'_CM = J_CM * gamma_dot",
         derived="H'_CM = J_CM * gamma_ddot (eq. 15 itself says J * omega')",
         consequence="Typesetting; as printed, the bars' rotary inertia would drop out of the mass matrix "
-                    "(M[1,1] = m1 l1^2/4 + m2 l1^2 instead of m1 l1^2/3 + m2 l1^2) and come back as a "
+                    "(M_gamma1gamma1 = m1 l1^2/4 + m2 l1^2 instead of m1 l1^2/3 + m2 l1^2) and come back as a "
                     "velocity term J gamma_dot of the wrong dimension (kg m^2/s, not N m).",
         shown_in="02-gibbs-appell-equations",
         printed_tex=r"$H'_{CM} = J_{CM}\,\dot\gamma$",
         derived_tex=r"$H'_{CM} = J_{CM}\,\ddot\gamma$ (eq. 15 itself says $J\omega'$)",
         consequence_tex=r"Typesetting; as printed, the bars' rotary inertia would drop out of the "
-                        r"mass matrix ($M_{22} = m_1 l_1^2/4 + m_2 l_1^2$ instead of $m_1 l_1^2/3 + "
+                        r"mass matrix ($M_{\gamma_1\gamma_1} = m_1 l_1^2/4 + m_2 l_1^2$ instead of $m_1 l_1^2/3 + "
                         r"m_2 l_1^2$) and come back as a velocity term $J\dot\gamma$ of the wrong "
                         r"dimension ($\mathrm{kg\,m^2/s}$, not $\mathrm{N\,m}$).",
     ),

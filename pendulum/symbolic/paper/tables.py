@@ -66,7 +66,8 @@ def table1_rows(params):
             value = "NA (per case)"
         else:
             value = "NA (from k, b)"
-        where = f"{kind}.{name}" if kind != "model" else name
+        # A code span, so Markdown does not read the products' "*" as emphasis.
+        where = f"`{kind}.{name}`" if kind != "model" else f"`{name}`"
         rows.append([symbol, meaning, value, unit, where])
     return rows
 
