@@ -73,3 +73,46 @@ def textbook_cart_pole_rhs(t, y, params, Fk=0.0):
     return np.array([y[2], y[3], xdd, gdd])
 
 
+
+
+def chain_accelerations(y, Fk, g, ma, m, l):
+    """``qddot`` of a cart with ``n`` uniform bars, by Lagrange's equations written out by hand.
+
+    Absolute angles from the downward vertical, the centre of bar ``j`` at
+    ``P_{j-1} + (l_j / 2) (sin gamma_j, -cos gamma_j)``, ``P_0`` the cart. With
+    ``a_j = l_j (m_j / 2 + sum_{i > j} m_i)`` and ``c_jk = l_j l_k (m_k / 2 + sum_{i > k} m_i)``
+    (``j < k``), ``c_jj = l_j^2 (m_j / 3 + sum_{i > j} m_i)``:
+
+    ``(ma + sum m) x'' + sum_j a_j (cos g_j g_j'' - sin g_j g_j'^2) = Fk``,
+    ``a_j cos g_j x'' + sum_k c_jk (cos(g_j - g_k) g_k'' + sin(g_j - g_k) g_k'^2) + g a_j sin g_j = 0``.
+    No springs, dampers or joint torques. Not the package's code.
+    """
+    m = np.asarray(m, dtype=float)
+    l = np.asarray(l, dtype=float)
+    n = m.size
+    q, qd = np.asarray(y[:n + 1], dtype=float), np.asarray(y[n + 1:], dtype=float)
+    gam, gd = q[1:], qd[1:]
+    beyond = np.array([m[j + 1:].sum() for j in range(n)])
+    a = l * (m / 2 + beyond)
+    c = np.empty((n, n))
+    for j in range(n):
+        for k in range(n):
+            lo, hi = min(j, k), max(j, k)
+            c[j, k] = l[j] ** 2 * (m[j] / 3 + beyond[j]) if j == k else l[lo] * l[hi] * (m[hi] / 2 + beyond[hi])
+    M = np.zeros((n + 1, n + 1))
+    M[0, 0] = ma + m.sum()
+    M[0, 1:] = M[1:, 0] = a * np.cos(gam)
+    diff = gam[:, None] - gam[None, :]
+    M[1:, 1:] = c * np.cos(diff)
+    rhs = np.empty(n + 1)
+    rhs[0] = Fk + np.sum(a * np.sin(gam) * gd ** 2)
+    rhs[1:] = -(c * np.sin(diff)) @ gd ** 2 - g * a * np.sin(gam)
+    return np.linalg.solve(M, rhs)
+
+
+def chain_rhs(t, y, params, Fk=0.0):
+    """``dy/dt`` of :func:`chain_accelerations` for a :class:`pendulum.Parameters` (``Fk`` a number
+    or ``Fk(t, y)``)."""
+    F = Fk(t, y) if callable(Fk) else Fk
+    n = len(params.m)
+    return np.concatenate([y[n + 1:], chain_accelerations(y, F, params.g, params.ma, params.m, params.l)])
