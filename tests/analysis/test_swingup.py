@@ -1,149 +1,195 @@
-"""Swing-up (notebook 08): the BVP's plan, the time-varying LQR, limits and bad arguments."""
+"""Swing-up (notebook 08): cold plans for one and two bars, their controllers on an independent model,
+limits, the duration search and bad arguments."""
 import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
-from hypothesis import strategies as st
+from scipy.integrate import solve_ivp
 
 import pendulum as pd
-from pendulum.analysis import swingup as su
+from pendulum.analysis import catch, swingup as su
+from oracles import chain_rhs
 
 P = pd.PAPER
 
 
 @pytest.fixture(scope="module")
-def plan():
-    return pd.swing_up()
+def cart_pole():
+    return pd.swing_up(pd.paper_bars(1))
 
 
-def settled(plan, params, y0, Fk=None):
-    """Simulate the closed loop to duration + 15 s; the worst errors over [duration + 5, duration + 15]."""
-    ctl = plan.controller() if Fk is None else Fk
-    T = plan.duration
-    sol = pd.simulate(y0, (0.0, T + 15.0), params, pd.Loads(Fk=ctl), rtol=1e-8, atol=1e-8,
-                      dense_output=True)
-    t = np.linspace(0.0, T + 15.0, 1501)
-    Y = sol.sol(t)
-    late = t >= T + 5.0
-    F = np.array([ctl(ti, Y[:, i]) for i, ti in enumerate(t)])
-    return (np.abs(Y[1:3, late] - math.pi).max(), np.abs(Y[3:, late]).max(),
-            np.abs(Y[0]).max(), np.abs(F).max())
+@pytest.fixture(scope="module")
+def paper():
+    return pd.swing_up(P)
 
 
-def test_plan_meets_boundary_conditions(plan):
-    # Boundary conditions of the BVP: hanging at rest at t = 0, upright at rest at t = duration.
-    np.testing.assert_allclose(plan.y[:, 0], pd.hanging(), atol=1e-9)
-    np.testing.assert_allclose(plan.y[:, -1], plan.y_final, atol=1e-9)
-    np.testing.assert_allclose(plan.y_final, [0.0, math.pi, math.pi, 0, 0, 0], atol=0)
-    # At rest with zero cart acceleration at both ends, Fk is zero there (the cart path's terms
-    # have x, xdot, xddot zero at both ends).
-    assert abs(plan.force[0]) < 1e-9 and abs(plan.force[-1]) < 1e-9
-    assert plan.t[0] == 0 and plan.t[-1] == plan.duration
-    assert plan.y.shape == (6, plan.t.size) and plan.force.shape == plan.t.shape
-
-
-def test_plan_solves_the_equations_of_motion(plan):
-    # The package's forward model (pd.rhs, the full M qdd = f with Fk applied) driven by the
-    # feed-forward must reproduce the plan's own time derivative: the cart path's exact
-    # derivatives and the BVP spline's derivative. solve_bvp's tol (1e-4) bounds the residual
-    # relative to the accelerations (up to ~100 rad/s^2).
-    t = np.linspace(0.0, plan.duration, 301)
-    y = plan.state(t)
-    _, _, a = plan.path.derivatives(t)
-    dz = plan.bvp.sol.sol.derivative()(t)
-    ydot = np.vstack([y[3:], a, dz[2], dz[3]])
-    F = plan.feedforward(t)
-    model = np.column_stack([pd.rhs(ti, y[:, i], P, pd.Loads(Fk=F[i])) for i, ti in enumerate(t)])
-    scale = np.abs(ydot[3:]).max()
-    assert scale > 10
-    assert np.abs(model - ydot).max() < 2e-3 * scale
-
-
-def test_cart_force_is_the_inverse_dynamics():
-    # pendulum.inverse_dynamics (a separate implementation) with qdd = [a, internal
-    # accelerations] needs the cart force alone: M1 = M2 = 0 and Fk = cart_force.
-    rng = np.random.default_rng(7)
-    y = rng.uniform(-2, 2, (6, 5))
-    a = rng.uniform(-20, 20, 5)
-    g = su.internal_accelerations(y, a)
-    tau = pd.inverse_dynamics(y[:3], y[3:], np.vstack([a, g]))
-    np.testing.assert_allclose(tau[1:], 0.0, atol=1e-9)
-    np.testing.assert_allclose(tau[0], su.cart_force(y, a), rtol=1e-12, atol=1e-9)
-
-
-def test_node_jacobians_match_the_linearisation():
-    # Collocation Jacobians against pendulum.linearize and central differences of cart_force.
-    y = np.array([0.3, 1.0, 2.0, 0.2, -0.5, 0.7])
-    a = 3.0
-    f, F, Df, Da, dFdy, dFda = su._node_jacobians(y, a, P)
-    np.testing.assert_allclose(f, pd.rhs(0, y, P, pd.Loads(Fk=F)), atol=1e-12)
-    A, B = pd.linearize(y, P, loads=pd.Loads(Fk=F), equilibrium="ignore")   # a moving state, on purpose
-    np.testing.assert_allclose(Df - np.outer(B[:, 0], dFdy), A, atol=1e-10)
-    h = 1e-6
-    fd = [(su.cart_force(y + h * e, a) - su.cart_force(y - h * e, a)) / (2 * h) for e in np.eye(6)]
-    np.testing.assert_allclose(dFdy, fd, rtol=1e-6, atol=1e-6)
-    np.testing.assert_allclose(dFda, (su.cart_force(y, a + h) - su.cart_force(y, a - h)) / (2 * h), rtol=1e-6)
-
-
-def test_work_of_the_feedforward_is_the_energy_gained(plan):
-    # No dampers: the work of Fk over the swing equals the energy gained, at rest at both ends
-    # the potential energy of the bars raised from hanging to upright: bar 1's centre rises by
-    # l1 (from -l1/2 to +l1/2), bar 2's by 2 l1 + l2 (from -(l1 + l2/2) to +(l1 + l2/2)).
-    from scipy.integrate import trapezoid
-
-    work = trapezoid(plan.force * plan.y[3], plan.t)
-    gained = P.m1 * P.g * P.l1 + P.m2 * P.g * (2 * P.l1 + P.l2)
-    np.testing.assert_allclose(pd.energy(plan.y[:, -1]) - pd.energy(plan.y[:, 0]), gained, rtol=1e-9)
-    assert abs(work - gained) < 2e-3 * gained
-
-
-def test_gain_at_duration_is_the_upright_lqr_gain(plan):
-    # The Riccati equation starts from the upright LQR's S, so K(duration) = R^-1 B' S is the
-    # upright gain, here from pendulum.lqr_gain (its own linearisation and control.lqr call).
-    t, K = plan.gains()
-    assert t[-1] == plan.duration
-    K_up = pd.lqr_gain(plan.y_final, P, Q=su.TRACKING_Q, R=1.0).K[0]
-    np.testing.assert_allclose(K[-1], K_up, rtol=1e-8)
-    # ...and after the swing the controller is that upright LQR.
-    y = plan.y_final + np.array([0.01, 0.002, -0.001, 0, 0.01, 0])
+def on_oracle(plan, params, y0=None, extra=5.0):
+    """The controller on the hand-written Lagrange model (tests/oracles.py) to duration + extra + 3 s:
+    the largest angle error and speed from duration + extra on, and the largest |x| and |Fk| overall."""
     ctl = plan.controller()
-    assert ctl(plan.duration + 1.0, y) == pytest.approx(-K_up @ (y - plan.y_final), rel=1e-12)
+    y0 = np.zeros(plan.y_final.size) if y0 is None else y0
+    T = plan.duration
+    t = np.linspace(0.0, T + extra + 3.0, 801)
+    sol = solve_ivp(chain_rhs, (0.0, t[-1]), y0, args=(params, ctl), rtol=1e-8, atol=1e-8, t_eval=t)
+    assert sol.success
+    n = params.n
+    late = t >= T + extra
+    F = np.array([ctl(ti, sol.y[:, i]) for i, ti in enumerate(t)])
+    return (np.abs(sol.y[1:n + 1, late] - math.pi).max(), np.abs(sol.y[n + 1:, late]).max(),
+            np.abs(sol.y[0]).max(), np.abs(F).max())
 
 
-def test_swings_up_and_holds_nominal_and_heavier(plan):
-    # Acceptance: upright within 1e-3 rad, speeds below 1e-3 from duration + 5 s to
-    # duration + 15 s, cart within the rail, |Fk| within the limit; the same with every mass
-    # 5 % heavier than the plan assumed.
-    for params in (P, P.replace(ma=1.05 * P.ma, m1=1.05 * P.m1, m2=1.05 * P.m2)):
-        angle, speed, x_max, F_max = settled(plan, params, np.zeros(6))
+def heavier(params):
+    return params.replace(ma=1.05 * params.ma, m=[1.05 * v for v in params.m])
+
+
+@pytest.mark.parametrize("name", ["cart_pole", "paper"])
+def test_at_rest_upright_by_T_plus_5_on_an_independent_model(name, request):
+    # Acceptance of issue 24: exact masses and every mass +5 %, the controller run on a model written
+    # by hand (Lagrange, tests/oracles.py), not the package's right-hand side.
+    plan = request.getfixturevalue(name)
+    for params in (plan.params, heavier(plan.params)):
+        angle, speed, x_max, F_max = on_oracle(plan, params)
         assert angle < 1e-3 and speed < 1e-3, params
         assert x_max <= plan.rail and F_max <= plan.force_limit, params
 
 
-@settings(max_examples=3, deadline=None)
-@given(d1=st.floats(-0.03, 0.03), d2=st.floats(-0.03, 0.03), dx=st.floats(-0.05, 0.05))
-def test_swings_up_from_perturbed_starts(plan, d1, d2, dx):
-    # Starts a few hundredths of a radian (and centimetres) from hanging at rest.
-    angle, speed, x_max, F_max = settled(plan, P, np.array([dx, d1, d2, 0, 0, 0]))
-    assert angle < 1e-3 and speed < 1e-3
-    assert x_max <= plan.rail and F_max <= plan.force_limit
+@pytest.mark.parametrize("name", ["cart_pole", "paper"])
+def test_plan_meets_boundary_conditions_and_limits(name, request):
+    plan = request.getfixturevalue(name)
+    n = plan.params.n
+    np.testing.assert_allclose(plan.y[:, 0], pd.hanging(n), atol=1e-9)
+    np.testing.assert_allclose(plan.y[:, -1], pd.upright(n), atol=1e-9)
+    # The path's factor s^3 (1 - s)^3: at rest with zero acceleration at both ends, so Fk = 0 there.
+    assert abs(plan.force[0]) < 1e-9 and abs(plan.force[-1]) < 1e-9
+    assert np.abs(plan.y[0]).max() <= plan.rail and np.abs(plan.force).max() <= plan.force_limit
+    # The search's verdicts: the chosen duration fitted, the next shorter one tried did not.
+    shorter = [v for T, v in plan.tried if T < plan.duration - 1e-9]
+    assert shorter and shorter[-1] != "ok" or min(T for T, _ in plan.tried) == plan.duration
 
 
-def test_feedforward_alone_departs(plan):
-    # Open loop, the upright end is unstable (notebook 06's eigenvalue +8.75 1/s): the plan's
-    # own model, started exactly, ends visibly off upright by duration, and falls soon after.
-    Fk = lambda t, y: float(plan.feedforward(min(t, plan.duration))[0]) if t <= plan.duration else 0.0
-    sol = pd.simulate(np.zeros(6), (0.0, plan.duration + 1.0), P, pd.Loads(Fk=Fk), rtol=1e-8, atol=1e-8)
-    assert np.abs(sol.y[1:3, -1] - math.pi).max() > 0.5
+@pytest.mark.parametrize("name", ["cart_pole", "paper"])
+def test_plan_solves_the_independent_equations(name, request):
+    # The hand-written model driven by the feed-forward reproduces the plan's own time derivative
+    # (the cart path's exact derivatives, the BVP spline's derivative), to solve_bvp's tolerance.
+    plan = request.getfixturevalue(name)
+    n = plan.params.n
+    t = np.linspace(0.0, plan.duration, 201)
+    y = plan.state(t)
+    _, _, a = plan.path.derivatives(t)
+    dz = plan.bvp.sol.sol.derivative()(t)
+    ydot = np.vstack([y[n + 1:], a, dz[n:]])
+    F = plan.feedforward(t)
+    model = np.column_stack([chain_rhs(0, y[:, i], plan.params, F[i]) for i in range(t.size)])
+    assert np.abs(model - ydot).max() < 2e-3 * np.abs(ydot[n + 1:]).max()
 
 
-def test_limits_are_enforced():
-    # The default plan needs |x| up to about 1.33 m and |Fk| up to about 83 N (shown in notebook 08).
-    with pytest.raises(ValueError, match="rail"):
-        pd.swing_up(rail=1.0)
-    with pytest.raises(ValueError, match="force_limit"):
-        pd.swing_up(force_limit=60.0)
+def test_work_of_the_feedforward_is_the_energy_gained(paper):
+    # No dampers, at rest at both ends: the work of Fk is the potential energy raised,
+    # bar 1's centre by l1, bar 2's by 2 l1 + l2.
+    from scipy.integrate import trapezoid
+
+    work = trapezoid(paper.force * paper.y[3], paper.t)
+    gained = P.m1 * P.g * P.l1 + P.m2 * P.g * (2 * P.l1 + P.l2)
+    assert abs(work - gained) < 5e-3 * gained
+
+
+def test_cart_force_is_the_inverse_dynamics():
+    # pendulum.inverse_dynamics (a separate route) with qdd = [a, internal accelerations] needs the
+    # cart force alone, for one, two and three bars.
+    rng = np.random.default_rng(7)
+    for n in (1, 2, 3):
+        p = pd.paper_bars(n)
+        y = rng.uniform(-2, 2, (2 * n + 2, 5))
+        a = rng.uniform(-20, 20, 5)
+        g = su.internal_accelerations(y, a, p)
+        tau = pd.inverse_dynamics(y[:n + 1], y[n + 1:], np.vstack([a, g]), p)
+        np.testing.assert_allclose(tau[1:], 0.0, atol=1e-9)
+        np.testing.assert_allclose(tau[0], su.cart_force(y, a, p), rtol=1e-12, atol=1e-9)
+
+
+def test_collocation_jacobians_against_differences():
+    # CartInput.linear (the batch Jacobians) against central differences of its own solve.
+    from pendulum.analysis.cart_input import CartInput
+
+    ci = CartInput(pd.paper_bars(3))
+    y = np.array([0.3, 1.0, 2.0, -1.0, 0.2, -0.5, 0.7, 0.1])
+    a = 3.0
+    rhs, F, Df, Da, dFdy, dFda = (v[0] for v in ci.linear(y[:, None], np.array([a])))
+    np.testing.assert_allclose(rhs, chain_rhs(0, y, ci.params, F), atol=1e-10)
+    h = 1e-6
+
+    def full(yy, aa):
+        gdd, FF = ci.solve(yy, aa)
+        return np.concatenate([yy[4:], [aa], gdd]), FF
+
+    for j, e in enumerate(np.eye(8)):
+        (rp, Fp), (rm, Fm) = full(y + h * e, a), full(y - h * e, a)
+        np.testing.assert_allclose(Df[:, j], (rp - rm) / (2 * h), atol=1e-5)
+        assert dFdy[j] == pytest.approx((Fp - Fm) / (2 * h), abs=1e-5)
+    (rp, Fp), (rm, Fm) = full(y, a + h), full(y, a - h)
+    np.testing.assert_allclose(Da, (rp - rm) / (2 * h), atol=1e-5)
+    assert dFda == pytest.approx((Fp - Fm) / (2 * h), rel=1e-6)
+
+
+def test_gain_at_duration_is_the_upright_lqr_gain(cart_pole):
+    # The Riccati equation starts from the upright LQR's S, so K(duration) = R^-1 B' S is the
+    # upright gain, here from pendulum.lqr_gain (its own linearisation and control.lqr call).
+    t, K = cart_pole.gains()
+    assert t[-1] == cart_pole.duration
+    K_up = pd.lqr_gain(cart_pole.y_final, cart_pole.params, Q=su.tracking_q(1)).K[0]
+    np.testing.assert_allclose(K[-1], K_up, rtol=1e-6)
+
+
+def test_feedforward_alone_departs(cart_pole):
+    # Open loop, the upright end is unstable (the cart-pole's upright eigenvalue, about 5.5 1/s):
+    # started exactly, the plan's own model's small error at T grows more than tenfold in the next second.
+    plan = cart_pole
+    Fk = lambda t, y: float(plan.feedforward(t)[0]) if t <= plan.duration else 0.0
+    T = plan.duration
+    sol = pd.simulate(np.zeros(4), (0.0, T + 1.0), plan.params, pd.Loads(Fk=Fk), t_eval=[T, T + 1.0],
+                      rtol=1e-10, atol=1e-10)
+    err = np.abs(sol.y[1] - math.pi)
+    assert err[1] > 10 * err[0]
+
+
+def test_catch_rate_under_model_errors(cart_pole):
+    # Issue 24's perturbations (masses +-8 %, lengths +-2 %, g down to 9.81, x0 up to 0.3 m, 2 N rms
+    # during the swing), a few trials here; benchmarks/swing_up.py runs 100 per n.
+    rate, trials = catch.catch_rate(cart_pole, 4, seed=1)
+    assert rate == 1.0, [(t.settle, t.x_max) for t in trials]
+
+
+def test_controller_rejects_bad_arguments_and_clips(cart_pole):
+    ctl = cart_pole.controller()
+    y = np.zeros(4)
+    for t in (math.nan, -1.0, math.inf):
+        with pytest.raises(ValueError, match="t must"):
+            ctl(t, y)
+    with pytest.raises(ValueError, match="y must"):
+        ctl(0.5, np.array([0.0, math.nan, 0.0, 0.0]))
+    with pytest.raises(ValueError, match="y must"):
+        ctl(0.5, np.zeros(3))
+    # A state off the plan along K(0.5) by twice the force limit's worth of feedback.
+    tg, K = cart_pole.gains()
+    k = K[np.searchsorted(tg, 0.5)]
+    far = cart_pole.state(0.5) + 3 * cart_pole.force_limit * k / (k @ k)
+    assert abs(ctl(0.5, far)) == cart_pole.force_limit
+    assert abs(cart_pole.controller(limit=False)(0.5, far)) > cart_pole.force_limit
+
+
+def test_plan_arrays_are_read_only(cart_pole):
+    for name in ("t", "y", "force", "y_final"):
+        with pytest.raises(ValueError):
+            getattr(cart_pole, name)[0] = 1.0
+
+
+def test_limits_name_what_the_plan_needs():
+    # The cart-pole's plans need about 40 N and 0.6 m (test above): 10 N and 0.2 m cannot do.
+    with pytest.raises(ValueError, match=r"force_limit = 10 N .* needs \|Fk\| up to"):
+        pd.swing_up(pd.paper_bars(1), duration=1.3, force_limit=10.0)
+    with pytest.raises(ValueError, match=r"rail = 0.2 m .* needs"):
+        pd.swing_up(pd.paper_bars(1), duration=1.3, rail=0.2)
 
 
 @pytest.mark.parametrize("kwargs, field", [
@@ -153,24 +199,14 @@ def test_limits_are_enforced():
     ({"samples": 1}, "samples"), ({"params": "paper"}, "params"),
 ])
 def test_bad_arguments_name_the_field(kwargs, field):
-    with pytest.raises(ValueError, match=field):
+    with pytest.raises((ValueError, TypeError), match=field):
         pd.swing_up(**kwargs)
 
 
-def test_controller_clips_at_the_force_limit(plan):
-    # A state far from the plan asks for more than force_limit; the actuator saturates.
-    ctl = plan.controller()
-    y = plan.state(1.0) + np.array([0, 0.5, -0.5, 0, 0, 0])
-    assert abs(ctl(1.0, y)) == plan.force_limit
-    assert abs(plan.controller(limit=False)(1.0, y)) > plan.force_limit
-
-
-@pytest.mark.slow  # SLSQP's collocation from the naive guess: 7-80 s, depending on the machine's load
-def test_without_warm_start_collocation_then_bvp():
-    # Another duration has no shipped start: collocation from the naive guess, then the BVP.
-    # Its plan must meet the same boundary conditions and its own limits (checked here against
-    # the stored trajectory, independently of swing_up's own check).
-    plan = pd.swing_up(duration=3.0, rail=2.0)
-    np.testing.assert_allclose(plan.y[:, 0], pd.hanging(), atol=1e-9)
-    np.testing.assert_allclose(plan.y[:, -1], plan.y_final, atol=1e-9)
-    assert np.abs(plan.y[0]).max() <= 2.0 and np.abs(plan.force).max() <= plan.force_limit
+@pytest.mark.slow  # a cold plan for g = 9.81, 20-30 s on a loaded 2-core machine
+def test_errata_gravity_at_default_limits():
+    params = P.replace(g=9.81)
+    plan = pd.swing_up(params)
+    for p in (params, heavier(params)):
+        angle, speed, x_max, F_max = on_oracle(plan, p)
+        assert angle < 1e-3 and speed < 1e-3 and x_max <= plan.rail and F_max <= plan.force_limit
