@@ -1,37 +1,59 @@
-"""Solve time of the swing-up plan, beside a baseline timed in the same run.
+"""Cold planning time of the swing-up and its catch rate, beside a baseline timed in the same run.
 
-Run: ``python benchmarks/swing_up.py``. Machines here vary about 3x, so each
-figure is quoted next to one ``pd.simulate`` of the paper's free motion over
-20 s (DOP853, rtol = atol = 1e-10), timed in the same process.
+Run: ``python benchmarks/swing_up.py [--trials 100] [--n 1 2] [--n3]``. Machines here vary about 3x,
+so each time is quoted next to one ``pd.simulate`` of the paper's free motion over 20 s (DOP853,
+rtol = atol = 1e-10), timed in the same process just before it. The catch rate is the share of
+``--trials`` random perturbed plants (``pendulum.analysis.catch``: masses +-8 %, lengths +-2 %,
+g down to 9.81, x0 up to 0.3 m, 2 N rms during the swing) at rest upright by T + 5 s.
 """
+import argparse
 import time
 
 import numpy as np
 
 import pendulum as pd
-from pendulum.analysis import swingup
+from pendulum.analysis import catch
 
 from _timing import best  # benchmarks/_timing.py, next to this script
 
+Y0 = np.array([0.0, 2.0, 1.0, 0.0, 0.0, 0.0])
+
+
+def baseline():
+    return best(lambda: pd.simulate(Y0, (0, 20), pd.PAPER), repeat=3)
+
 
 def main():
-    y0 = np.array([0.0, 2.0, 1.0, 0.0, 0.0, 0.0])
-    pd.simulate(y0, (0, 1), pd.PAPER)  # warm up (compile the generated code)
-    base = best(lambda: pd.simulate(y0, (0, 20), pd.PAPER), repeat=3)
-    plan_time = best(pd.swing_up, repeat=3)
-    plan = pd.swing_up()
-    gains_time = best(lambda: pd.swing_up().gains(), repeat=3)
-    print(f"baseline: pd.simulate, free motion over 20 s     {base:6.2f} s")
-    print(f"pd.swing_up() (BVP from the warm start)           {plan_time:6.2f} s  "
-          f"({plan_time / base:.1f} baselines; {plan.bvp.nodes} mesh nodes)")
-    print(f"pd.swing_up() + time-varying LQR (Riccati)        {gains_time:6.2f} s  "
-          f"({gains_time / base:.1f} baselines)")
-    if "--collocation" in __import__("sys").argv:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--trials", type=int, default=100)
+    ap.add_argument("--n3", action="store_true", help="also the triple (slow)")
+    args = ap.parse_args()
+    pd.simulate(Y0, (0, 1), pd.PAPER)  # warm up (compile the generated code)
+    cases = [("n = 1, paper_bars(1)", pd.paper_bars(1), {}),
+             ("n = 2, PAPER", pd.PAPER, {}),
+             ("n = 2, PAPER, g = 9.81", pd.PAPER.replace(g=9.81), {})]
+    if args.n3:
+        cases.append(("n = 3, paper_bars(3)", pd.paper_bars(3), dict(rail=3.0, force_limit=200.0)))
+    for label, params, limits in cases:
+        base = baseline()
         t0 = time.perf_counter()
-        col = swingup.collocate(pd.PAPER)
-        dt = time.perf_counter() - t0
-        print(f"collocate() from the naive guess (50 intervals)  {dt:6.2f} s  "
-              f"({dt / base:.1f} baselines; {col.iterations} SLSQP iterations, success {col.success})")
+        plan = pd.swing_up(params, **limits)
+        t_plan = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        ctl = plan.controller()
+        t_ctl = time.perf_counter() - t0
+        print(f"{label}: baseline {base:.2f} s; cold plan {t_plan:.2f} s = {t_plan / base:.1f} baselines "
+              f"(durations tried {', '.join(f'{T:.2f} {v}' for T, v in plan.tried)}); TVLQR {t_ctl:.2f} s "
+              f"= {t_ctl / base:.1f} baselines")
+        print(f"   plan: duration {plan.duration:.2f} s, |x| <= {np.abs(plan.y[0]).max():.2f} m of {plan.rail:g}, "
+              f"|Fk| <= {np.abs(plan.force).max():.1f} N of {plan.force_limit:g}")
+        if args.trials:
+            t0 = time.perf_counter()
+            rate, trials = catch.catch_rate(plan, args.trials, controller=ctl)
+            settles = [tr.settle for tr in trials if tr.caught]
+            print(f"   catch rate {rate:.0%} of {args.trials} perturbed plants; slowest settle "
+                  f"{max(settles):.2f} s after T; largest |x| {max(tr.x_max for tr in trials):.2f} m "
+                  f"({time.perf_counter() - t0:.0f} s)", flush=True)
 
 
 if __name__ == "__main__":

@@ -7,18 +7,20 @@ from scipy.linalg import expm
 
 import pendulum as pd
 from pendulum.course import exercises as ex
-from pendulum.analysis import swingup
 
 P = pd.PAPER
 
 
-def test_08_1_work_is_the_energy_gained():
-    # pd.energy (the generated T + V) at upright and hanging at rest, and the plan's feed-forward work.
-    gained = pd.energy(np.array([0, math.pi, math.pi, 0, 0, 0]), P) - pd.energy(np.zeros(6), P)
-    assert math.isclose(ex.expected("08.1"), gained, rel_tol=1e-12)
-    assert ex.verdict("08.1", gained).correct
-    # the mistake of raising bar 2 by l2 only is recognised as wrong
-    assert not ex.verdict("08.1", P.g * (P.m1 * P.l1 + P.m2 * P.l2)).correct
+def test_08_1_pivot_rate_against_the_linearisation():
+    # The cart-pole's bar row with the cart held (x'' = 0): the package's linearisation at upright gives
+    # M qdd = (M A[2:, :2]) q; the bar's rate is sqrt(stiffness / inertia) from its (bar, bar) entries.
+    p = pd.paper_bars(1)
+    M = np.asarray(pd.mass_matrix(pd.upright(1)[:2], p), dtype=float)
+    A, _ = pd.linearize(pd.upright(1), p)
+    stiff = (M @ A[2:, :2])[1, 1]
+    assert math.isclose(ex.expected("08.1"), math.sqrt(stiff / M[1, 1]), rel_tol=1e-9)
+    assert ex.verdict("08.1", math.sqrt(1.5 * p.g)).correct
+    assert not ex.verdict("08.1", math.sqrt(p.g)).correct      # the point mass at the tip
 
 
 def test_08_2_growth_time_against_the_linearised_model():
@@ -36,10 +38,10 @@ def test_08_2_growth_time_against_the_linearised_model():
     assert not ex.verdict("08.2", math.log(1e8)).correct
 
 
-def test_08_3_terminal_cart_gain_from_the_riccati_integration():
-    # The Riccati equation integrated backwards gives K(duration); its x entry is sqrt(Q_xx / R).
-    _, K = pd.swing_up().gains()
-    assert math.isclose(K[-1, 0], ex.expected("08.3"), rel_tol=1e-8)
-    assert ex.verdict("08.3", 10.0).correct
-    assert not ex.verdict("08.3", -10.0).correct and not ex.verdict("08.3", 100.0).correct
-    assert swingup.TRACKING_Q[0, 0] == 100.0
+def test_08_3_work_is_the_energy_gained():
+    # pd.energy (the generated T + V) at upright and hanging at rest.
+    gained = pd.energy(pd.upright(), P) - pd.energy(pd.hanging(), P)
+    assert math.isclose(ex.expected("08.3"), gained, rel_tol=1e-12)
+    assert ex.verdict("08.3", gained).correct
+    # the mistake of raising bar 2 by l2 only is recognised as wrong
+    assert not ex.verdict("08.3", P.g * (P.m1 * P.l1 + P.m2 * P.l2)).correct

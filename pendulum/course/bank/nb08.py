@@ -14,25 +14,33 @@ from pendulum.course.exercises import exercise
 # 08 -- swing-up (beyond the paper)
 
 
-@exercise("08.1", "number", unit="J", rtol=1e-6,
-          hint="no dampers, and at rest at both ends: the work of Fk is the change of potential energy. "
-               "How far does each bar's centre rise?",
-          mistakes=((lambda: _paper().g * (_paper().m1 * _paper().l1 + _paper().m2 * _paper().l2),
-                     "bar 2's centre rises by more than l2: it is carried up by bar 1 too, "
-                     "from -(l1 + l2/2) to +(l1 + l2/2)"),),
-          explanation="Without dampers E changes only by the work of the loads, and at rest at both ends "
-                      "E is potential only. Bar 1's centre rises from -l1/2 to +l1/2, bar 2's from "
-                      "-(l1 + l2/2) to +(l1 + l2/2): W = m1 g l1 + m2 g (2 l1 + l2).",
+def _one_bar():
+    import pendulum as pd
+
+    return pd.paper_bars(1)
+
+
+@exercise("08.1", "number", unit="1/s", rtol=1e-6,
+          hint="with the cart's motion prescribed the bar is a pendulum on a fixed pivot: "
+               "I = m l^2 / 3 about the pivot, gravity's torque m g (l/2) sin(theta) near upright.",
+          mistakes=((lambda: math.sqrt(_one_bar().g / _one_bar().l1),
+                     "that is a point mass at the tip; the uniform bar's inertia is m l^2 / 3 and its "
+                     "weight acts at l/2"),
+                    (lambda: math.sqrt(_one_bar().g / (_one_bar().l1 / 2)),
+                     "a point mass at the centre ignores the bar's inertia about its own centre")),
+          explanation="About the pivot, (m l^2 / 3) theta'' = m g (l / 2) theta near upright, so the "
+                      "error grows like exp(lambda t) with lambda = sqrt(3 g / (2 l)) = 3.87 1/s "
+                      "for l = 1 m and g = 9.98.",
           solution="""
-# Work = change of potential energy (no dampers, at rest at both ends).
-answer_08_1 = p.m1 * p.g * p.l1 + p.m2 * p.g * (2 * p.l1 + p.l2)
-assert np.isclose(answer_08_1, pd.energy(plan.y_final, p) - pd.energy(pd.hanging(), p))
+# A uniform bar on a fixed pivot near upright: lambda = sqrt(m g l/2 / (m l^2 / 3)).
+bar = pd.paper_bars(1)
+answer_08_1 = np.sqrt(3 * bar.g / (2 * bar.l1))
 """)
-def _swing_up_work():
-    """The work Fk does from hanging at rest to upright at rest [J]."""
-    # tests/course/test_exercises_08.py holds it against pd.energy at both ends and the plan's feed-forward work.
-    p = _paper()
-    return p.m1 * p.g * p.l1 + p.m2 * p.g * (2 * p.l1 + p.l2)
+def _pivot_rate():
+    """The cart-pole's internal dynamics near upright, cart motion prescribed: the growth rate [1/s]."""
+    # tests/course/test_exercises_08.py holds it against the package's linearisation (the bar row).
+    p = _one_bar()
+    return math.sqrt(3 * p.g / (2 * p.l1))
 
 
 def _fastest_upright_rate():
@@ -51,7 +59,7 @@ def _fastest_upright_rate():
                       "t = ln(1e8) / lambda, about 2.1 s.",
           solution="""
 # exp(lambda t) = 0.1 / 1e-9 with lambda the largest eigenvalue of the upright linearisation.
-A_up, _ = pd.linearize(plan.y_final, p)
+A_up, _ = pd.linearize(pd.upright(), p)
 answer_08_2 = np.log(0.1 / 1e-9) / np.linalg.eigvals(A_up).real.max()
 """)
 def _time_to_grow():
@@ -60,21 +68,22 @@ def _time_to_grow():
     return math.log(0.1 / 1e-9) / _fastest_upright_rate()
 
 
-@exercise("08.3", "number", unit="N/m", rtol=1e-6,
-          hint="notebook 06, section 3: A's first column is zero, so the (x, x) entry of the Riccati "
-               "equation fixes |K_x| = sqrt(Q_xx / R).",
-          mistakes=((lambda: 100.0, "K_x = sqrt(Q_xx / R), not Q_xx / R"),
-                    (lambda: -10.0, "the size is right; the sign is that of notebook 06's K_x = +1")),
-          explanation="K(duration) is the upright gain, and for the upright LQR the (x, x) entry of the "
-                      "Riccati equation reads -(S B)_x^2 / R + Q_xx = 0 (no force depends on x), so "
-                      "|K_x| = sqrt(Q_xx / R) = sqrt(100) = 10, with the sign of notebook 06's gain.",
+@exercise("08.3", "number", unit="J", rtol=1e-6,
+          hint="no dampers, and at rest at both ends: the work of Fk is the change of potential energy. "
+               "How far does each bar's centre rise?",
+          mistakes=((lambda: _paper().g * (_paper().m1 * _paper().l1 + _paper().m2 * _paper().l2),
+                     "bar 2's centre rises by more than l2: it is carried up by bar 1 too, "
+                     "from -(l1 + l2/2) to +(l1 + l2/2)"),),
+          explanation="Without dampers E changes only by the work of the loads, and at rest at both ends "
+                      "E is potential only. Bar 1's centre rises from -l1/2 to +l1/2, bar 2's from "
+                      "-(l1 + l2/2) to +(l1 + l2/2): W = m1 g l1 + m2 g (2 l1 + l2).",
           solution="""
-# |K_x| = sqrt(Q_xx / R), the sign as in notebook 06 (K_x = +1 for Q = I).
-answer_08_3 = np.sqrt(swingup.TRACKING_Q[0, 0] / 1.0)
+# Work = change of potential energy (no dampers, at rest at both ends).
+answer_08_3 = p.m1 * p.g * p.l1 + p.m2 * p.g * (2 * p.l1 + p.l2)
+assert np.isclose(answer_08_3, pd.energy(pd.upright(), p) - pd.energy(pd.hanging(), p))
 """)
-def _terminal_cart_gain():
-    """K_x of the time-varying gain at t = duration, for Q_xx = 100 and R = 1 [N/m]."""
-    # tests/course/test_exercises_08.py holds it against the Riccati integration's K(duration).
-    from pendulum.analysis.swingup import TRACKING_Q
-
-    return math.sqrt(TRACKING_Q[0, 0] / 1.0)
+def _swing_up_work():
+    """The work Fk does from hanging at rest to upright at rest [J]."""
+    # tests/course/test_exercises_08.py holds it against pd.energy at both ends.
+    p = _paper()
+    return p.m1 * p.g * p.l1 + p.m2 * p.g * (2 * p.l1 + p.l2)
