@@ -20,11 +20,13 @@ structure for the triple pendulum:
 
 The BVP needs a good initial guess: from a naive one ``solve_bvp`` diverges.
 It comes cold from **direct collocation** (:func:`collocate`: Hermite-Simpson
-defects on a grid, minimum ``int Fk^2 dt`` subject to the rail and the force
-limit, by SciPy's SLSQP with analytic Jacobians), which converges from the
-naive guess; the BVP then polishes it into a solution of the model's equations.
-With ``duration=None``, :func:`swing_up` searches for the shortest duration
-on a grid, each collocation started from the last one's solution.
+defects on a grid, the minimum-``int Fk^2 dt`` plan by SciPy's ``least_squares``
+with analytic Jacobians and a continuation in the effort's weight), which
+converges from the naive guess; the BVP then polishes it into a solution of the
+model's equations. With ``duration=None``, :func:`swing_up` searches for the
+shortest duration on a grid whose plan fits the rail and the force limit, each
+collocation started from the last one's solution. :mod:`pendulum.analysis.catch`
+measures how often the controller catches perturbed plants.
 """
 from __future__ import annotations
 
