@@ -1,6 +1,6 @@
 """Cold planning time of the swing-up and its catch rate, beside a baseline timed in the same run.
 
-Run: ``python benchmarks/swing_up.py [--trials 100] [--n 1 2] [--n3]``. Machines here vary about 3x,
+Run: ``python benchmarks/swing_up.py [--trials 100] [--n3] [--only 3]``. Machines here vary about 3x,
 so each time is quoted next to one ``pd.simulate`` of the paper's free motion over 20 s (DOP853,
 rtol = atol = 1e-10), timed in the same process just before it. The catch rate is the share of
 ``--trials`` random perturbed plants (``pendulum.analysis.catch``: masses +-8 %, lengths +-2 %,
@@ -27,13 +27,17 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--trials", type=int, default=100)
     ap.add_argument("--n3", action="store_true", help="also the triple (slow)")
+    ap.add_argument("--only", type=int, nargs="*", help="only these cases (0: n = 1, 1: n = 2, 2: g = 9.81, 3: n = 3)")
     args = ap.parse_args()
     pd.simulate(Y0, (0, 1), pd.PAPER)  # warm up (compile the generated code)
     cases = [("n = 1, paper_bars(1)", pd.paper_bars(1), {}),
              ("n = 2, PAPER", pd.PAPER, {}),
              ("n = 2, PAPER, g = 9.81", pd.PAPER.replace(g=9.81), {})]
     if args.n3:
-        cases.append(("n = 3, paper_bars(3)", pd.paper_bars(3), dict(rail=3.0, force_limit=200.0)))
+        # The triple needs more than the default limits: about 135 N and 2.2 m at 3.5 s.
+        cases.append(("n = 3, paper_bars(3)", pd.paper_bars(3), dict(rail=2.5, force_limit=160.0)))
+    if args.only:
+        cases = [cases[i] for i in args.only]
     for label, params, limits in cases:
         base = baseline()
         t0 = time.perf_counter()

@@ -61,10 +61,17 @@ def tracking_q(n):
     Notebook 06's ``Q = I`` leaves the cart creeping back with a 3 s time constant
     (the two-bar poles -0.33 +- 0.30j): after a swing-up with masses 5 % off, the
     cart still moves at 1e-2 m/s 5 s later. Weighting positions 100 and rates 10
-    moves that pair to -1.08 +- 0.84j (notebook 08 compares the two).
+    moves that pair to -1.08 +- 0.84j (notebook 08 compares the two). From three bars on
+    the cart's weight is 300: with 100 the triple's slowest pole is -0.92 +- 0.71j, and
+    a plant with masses 5 % heavier still moves at 1.2e-3 m/s 5 s after the swing
+    (300 moves it to -1.26 +- 0.87j).
     """
-    d = check_integer("n (number of bars)", n, low=1) + 1
-    return np.diag([100.0] * d + [10.0] * d)
+    n = check_integer("n (number of bars)", n, low=1)
+    d = n + 1
+    Q = np.diag([100.0] * d + [10.0] * d)
+    if n >= 3:
+        Q[0, 0] = 300.0
+    return Q
 
 
 #: :func:`tracking_q` for the paper's two bars.

@@ -210,3 +210,21 @@ def test_errata_gravity_at_default_limits():
     for p in (params, heavier(params)):
         angle, speed, x_max, F_max = on_oracle(plan, p)
         assert angle < 1e-3 and speed < 1e-3 and x_max <= plan.rail and F_max <= plan.force_limit
+
+
+@pytest.mark.slow  # the triple: a cold plan of 30-50 s on a loaded 2-core machine
+def test_triple_swings_up_on_the_independent_model():
+    # Three of Table 1's bars need more than the default limits (the gentlest plan at 3.5 s needs
+    # about 135 N and 2.2 m): rail 2.5 m, 160 N.
+    params = pd.paper_bars(3)
+    plan = pd.swing_up(params, rail=2.5, force_limit=160.0)
+    np.testing.assert_allclose(plan.y[:, -1], pd.upright(3), atol=1e-9)
+    for p in (params, heavier(params)):
+        angle, speed, x_max, F_max = on_oracle(plan, p)
+        assert angle < 1e-3 and speed < 1e-3 and x_max <= plan.rail and F_max <= plan.force_limit, (angle, speed)
+
+
+def test_default_limits_too_small_for_the_triple_say_so():
+    # At one duration (no search) the message names the broken limit and what the plan needs.
+    with pytest.raises(ValueError, match=r"force_limit = 100 N .* needs \|Fk\| up to 1[0-9]{2}\.[0-9] N"):
+        pd.swing_up(pd.paper_bars(3), duration=3.5, rail=3.0)
