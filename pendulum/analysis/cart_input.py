@@ -184,6 +184,10 @@ class CartPath:
     def terms(self, t):
         """``(b, bdot, bddot)``: each term ``b_k`` (unit coefficient) and its time
         derivatives at times ``t``, each of shape ``(K, N)``; ``x = c @ b``."""
-        K = len(self.coefficients)
-        out = [CartPath(self.duration, tuple(np.eye(K)[k])).derivatives(t) for k in range(K)]
-        return tuple(np.array([o[j] for o in out]) for j in range(3))
+        from numpy.polynomial import legendre
+
+        s = np.asarray(t, dtype=float) / self.duration
+        u = 2.0 * s - 1.0
+        unit = np.eye(len(self.coefficients))           # column k: the coefficients of term k
+        return self._combine(s, legendre.legval(u, unit), legendre.legval(u, legendre.legder(unit)),
+                             legendre.legval(u, legendre.legder(unit, 2)), self.duration)

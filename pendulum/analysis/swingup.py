@@ -136,7 +136,7 @@ def collocate(params=PAPER, *, duration, intervals=None, n_terms=None, maxiter=1
     defects: :func:`scipy.optimize.least_squares` (Levenberg-Marquardt) minimises
     the squared defects plus ``mu int (Fk / 100 N)^2 dt / T`` (the effort, which
     picks the gentlest plan among the many), with ``mu`` lowered from ``1e-2`` to
-    ``1e-6`` (each stage started from the last), so that the defects end near
+    ``1e-6`` (from ``1e-4`` when a ``guess`` is given; each stage started from the last), so that the defects end near
     ``1e-7``: a penalty continuation towards the minimum-effort plan. The
     Jacobians are analytic (the generated ones behind :meth:`pendulum.Model.jacobians`).
     The rail and the force limit are not constraints here: :func:`swing_up` checks them.
@@ -260,7 +260,9 @@ def collocate(params=PAPER, *, duration, intervals=None, n_terms=None, maxiter=1
 
     v = np.concatenate([c0, Z0[:, 1:-1].T.ravel()])
     evaluations = 0
-    for mu in (1e-2, 1e-4, 1e-6):
+    # From a naive guess the large weight first keeps the steps gentle; a guess from a
+    # neighbouring solution starts at the smaller ones.
+    for mu in (1e-2, 1e-4, 1e-6) if guess is None else (1e-4, 1e-6):
         res = least_squares(residuals, v, jac=jacobian, args=(mu,), method="lm", max_nfev=maxiter,
                             xtol=1e-12, ftol=1e-12, gtol=1e-12)
         v = res.x
