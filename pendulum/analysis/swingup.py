@@ -397,6 +397,7 @@ class SwingUp:
     collocation: Collocation
     tried: tuple = ()
     _controllers: dict = field(default_factory=dict, repr=False)
+    _cart: list = field(default_factory=list, repr=False)
 
     def state(self, t):
         """The nominal state at times ``t`` (``(2d,)`` or ``(2d, N)``), from the BVP's solution."""
@@ -410,7 +411,9 @@ class SwingUp:
         """The feed-forward force ``Fk(t)`` [N] (array of the shape of ``np.atleast_1d(t)``)."""
         t = np.atleast_1d(np.asarray(t, dtype=float))
         _, _, a = self.path.derivatives(t)
-        return CartInput(self.params).solve(self.state(t), a)[1]
+        if not self._cart:
+            self._cart.append(CartInput(self.params))
+        return self._cart[0].solve(self.state(t), a)[1]
 
     def gains(self, Q=None, R=1.0):
         """Time-varying LQR gains along the plan: ``(t, K)`` with ``K`` of shape ``(N, 2d)``.
