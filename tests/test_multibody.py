@@ -4,7 +4,6 @@ import sys
 
 import numpy as np
 import pytest
-import sympy as sm
 import sympy.physics.mechanics as me
 
 import pendulum as pd

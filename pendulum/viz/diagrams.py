@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pendulum.model import model_of as _model
+from pendulum.model import model_of
 from pendulum.parameters import PAPER
 from pendulum.viz.plotting import draw_mechanism
 
@@ -56,7 +56,7 @@ def mass_centre_velocities(y, params=PAPER, h=1e-6):
         ``"CM1"`` ... ``"CMn"``; ``partial[k]`` is ``v^k`` in m per unit of
         ``u_k`` (m/m for the cart, m/rad for the angles).
     """
-    model = _model(params)
+    model = model_of(params)
     y = np.asarray(y, dtype=float)
     d = model.d
     q, qd = y[:d], y[d:]
@@ -325,7 +325,7 @@ def free_body_figure(q=(0.0, 2.4, 1.9), params=PAPER, mech=None, *, length=0.45)
     from matplotlib.patches import Rectangle
 
     loads = free_body_loads(mech)
-    model = _model(params)
+    model = model_of(params)
     q = np.asarray(q, dtype=float)
     pts = {k: np.asarray(v, dtype=float) for k, v in model.positions(q, params).items()}
     pts["E"] = pts["P2"]

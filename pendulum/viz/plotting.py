@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from pendulum.model import model_of as _model
+from pendulum.model import model_of
 from pendulum.parameters import PAPER
 
 __all__ = ["state_labels", "plot_states", "plot_energy", "draw_mechanism", "use_course_style"]
@@ -95,7 +95,7 @@ def plot_energy(t, curves, *, ax=None, title=None, ylabel="energy [J]"):
 
 
 def _chain_xy(q, params):
-    model = _model(params)
+    model = model_of(params)
     pts = model.positions(q, params)
     n = model.n
     joints = np.array([pts["A"]] + [pts[f"P{i}"] for i in range(1, n + 1)])
@@ -132,7 +132,7 @@ def draw_mechanism(y, params=PAPER, *, ax=None, cart_width=0.4, cart_height=0.2,
 
     y = np.asarray(y, dtype=float)
 
-    model = _model(params)
+    model = model_of(params)
     d = model.d
     q = y[:d]
     joints, cms = _chain_xy(q, params)

@@ -595,7 +595,6 @@ def lqr_explorer(params=PAPER, t_end=20.0):
     -------
     ipywidgets.VBox
     """
-    import ipywidgets as widgets
 
     d = _defaults(lqr_figure)
     sliders = {

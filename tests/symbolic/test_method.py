@@ -7,7 +7,6 @@ entry by entry, at any state (on the constraints or off them).
 """
 import doctest
 import random
-import time
 
 import numpy as np
 import pytest

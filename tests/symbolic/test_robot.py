@@ -6,7 +6,6 @@ import pytest
 import sympy as sm
 import sympy.physics.mechanics as me
 
-from pendulum.symbolic import GibbsAppellMethod
 from functools import lru_cache
 
 from pendulum.multibody import MultibodyModel
