@@ -134,7 +134,7 @@ def plot_drive(t, y, torques, values, *, path_reference=None, title=None):
     import matplotlib.pyplot as plt
 
     t, y, torques = (np.asarray(a, dtype=float) for a in (t, y, torques))
-    fig = plt.figure(figsize=(10, 4.6))
+    fig = plt.figure(figsize=(10, 5.4))
     grid = fig.add_gridspec(2, 2, width_ratios=[1.1, 1])
     top = fig.add_subplot(grid[:, 0])
     left, right = wheel_tracks(y, values)
@@ -143,11 +143,12 @@ def plot_drive(t, y, torques, values, *, path_reference=None, title=None):
     top.plot(*y[:2], color="C0", label="axle midpoint $O$")
     top.plot(*left, color="C1", lw=1, ls="--", label="left wheel")
     top.plot(*right, color="C2", lw=1, ls="--", label="right wheel")
-    for k in np.linspace(0, len(t) - 1, 6).astype(int):
-        _top_view(top, y[:, k], values, color="C0")
+    for i, k in enumerate(np.linspace(0, len(t) - 1, 6).astype(int)):
+        _top_view(top, y[:, k], values, color="C0", labels=i == 0)
     top.set(aspect="equal", xlabel="$x$ [m]", ylabel="$y$ [m]", title="from above (robot drawn every "
             f"{t[-1] / 5:.1f} s)")
-    top.legend(fontsize="small", loc="best")
+    # below the view, where it hides no part of the path, whichever way the drive turns
+    top.legend(fontsize="small", loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=2)
     top.grid(True, alpha=0.3)
     ax_tau = fig.add_subplot(grid[0, 1])
     ax_tau.plot(t, torques[0], color="C1", label=r"$\tau_L$ (left)")
