@@ -201,8 +201,9 @@ def animate_drive(t, y, values, *, fps=10, dpi=60, figsize=(8, 3.4)):
         ax.locator_params(nbins=4)             # fewer tick labels: text layout is most of a frame's cost
     top_lines = _top_view(top, y[:, 0], values)
     side_lines = _side_view(side, y[:, 0], values)
-    top_title = top.set_title("", fontsize="small")
-    side_title = side.set_title("", fontsize="small")
+    # the first frame's titles, so that tight_layout leaves room for them
+    top_title = top.set_title(f"t = {t[0]:.1f} s", fontsize="small")
+    side_title = side.set_title(f"pitch {np.degrees(y[3, 0]):+.1f}°", fontsize="small")
     fig.tight_layout()
 
     def update(k):
