@@ -15,11 +15,11 @@ The times depend on the machine and its load; compare rows of one run only.
    ``kanes_equations`` and the construction of the method are timed.
 """
 import sys
-import time
 from pathlib import Path
 
 import sympy.physics.mechanics as me
-from sympy.core.cache import clear_cache
+
+from _timing import best_cold
 
 from pendulum.symbolic import GibbsAppellMethod
 from pendulum.symbolic.crosscheck import kane_equations, lagrange_equations
@@ -34,15 +34,6 @@ ROUTES = {"eq. 1": lambda n: equations_of_motion.__wrapped__(n, "eq1"),
           "Kane": lambda n: kane_equations.__wrapped__(n),
           "Lagrange": lambda n: lagrange_equations.__wrapped__(n)}
 
-
-def _best(derive, repeat):
-    times = []
-    for _ in range(repeat):
-        clear_cache()
-        start = time.perf_counter()
-        derive()
-        times.append(time.perf_counter() - start)
-    return min(times)
 
 
 def _cart_chain_inputs(n):
@@ -73,7 +64,7 @@ def paper_routes(n=2, repeat=3):
     cart_chain(n)
     print(f"the paper's system (n = {n}), best of {repeat}:")
     for name, derive in ROUTES.items():
-        print(f"  {name:15s} {1000 * _best(lambda: derive(n), repeat):7.0f} ms")
+        print(f"  {name:15s} {1000 * best_cold(lambda: derive(n), repeat):7.0f} ms")
 
 
 def method_against_kane(repeat=3):
@@ -83,8 +74,8 @@ def method_against_kane(repeat=3):
     print(f"GibbsAppellMethod against KanesMethod on the same inputs, best of {repeat} [ms]:")
     print(f"  {'system':26s} {'GA partial':>10s} {'GA gibbs':>10s} {'Kane':>10s}")
     for name, kw in systems.items():
-        row = [_best(_gibbs_appell(kw, "partial"), repeat), _best(_gibbs_appell(kw, "gibbs"), repeat),
-               _best(_kane(kw), repeat)]
+        row = [best_cold(_gibbs_appell(kw, "partial"), repeat), best_cold(_gibbs_appell(kw, "gibbs"), repeat),
+               best_cold(_kane(kw), repeat)]
         print(f"  {name:26s} " + " ".join(f"{1000 * t:10.0f}" for t in row))
 
 

@@ -5,23 +5,14 @@ Run: ``python benchmarks/robot_derivation.py``. The robot's bodies, loads and ki
 SymPy's cache is cleared, so each starts cold. Only constructing the method and forming the equations
 is timed, best of three. The times depend on the machine and its load: compare rows of one run only.
 """
-import time
 
 import sympy.physics.mechanics as me
-from sympy.core.cache import clear_cache
+
+from _timing import best_cold
 
 from pendulum.symbolic import GibbsAppellMethod
 from pendulum.symbolic.robot import two_wheeled_robot
 
-
-def _best(derive, repeat=3):
-    times = []
-    for _ in range(repeat):
-        clear_cache()
-        start = time.perf_counter()
-        derive()
-        times.append(time.perf_counter() - start)
-    return min(times)
 
 
 def main(repeat=3):
@@ -35,7 +26,7 @@ def main(repeat=3):
     }
     print(f"the two-wheeled robot (6 coordinates, 3 quasi-velocities), best of {repeat} from a cold cache:")
     for name, derive in routes.items():
-        print(f"  {name:40s} {1000 * _best(derive, repeat):7.0f} ms")
+        print(f"  {name:40s} {1000 * best_cold(derive, repeat):7.0f} ms")
 
 
 if __name__ == "__main__":
