@@ -61,8 +61,9 @@ def plant(params=PAPER, inputs=("Fk",), loads=None, *, name="cart"):
                              f"got {s} at t = {t:.6g} s")
         v = np.asarray(u, dtype=float).ravel().tolist()
         if len(v) != len(cols) or not all(-LOAD_LIMIT <= vj <= LOAD_LIMIT for vj in v):
-            raise ValueError(f"the plant's input u must be {len(cols)} finite numbers within +-{LOAD_LIMIT:.0e} "
-                             f"({', '.join(input_names)}), got {v} at t = {t:.6g} s")
+            what = "a finite number" if len(cols) == 1 else f"{len(cols)} finite numbers"
+            raise ValueError(f"the plant's input u ({', '.join(input_names)}) must be {what} within "
+                             f"+-{LOAD_LIMIT:.0e} N or N m, got {v} at t = {t:.6g} s")
         L = list(evaluate_loads(base, t, np.asarray(s), names))
         for j, c in enumerate(cols):
             L[c] = v[j]

@@ -454,7 +454,7 @@ def test_plant_refuses_a_nan_or_infinite_input():
     plant = pd.plant(pd.PAPER)
     T = np.linspace(0.0, 1.0, 11)
     for U in (np.nan, np.inf):
-        raises_quickly(ValueError, r"the plant's input u must be 1 finite numbers .*\(Fk\)",
+        raises_quickly(ValueError, r"the plant's input u \(Fk\) must be a finite number within",
                        control.input_output_response, plant, T, U=U, X0=pd.upright())
     with time_limit(), pytest.raises(ValueError, match="the plant's state x must be 6 finite numbers"):
         plant.dynamics(0.0, [0.0, np.nan, 0.0, 0.0, 0.0, 0.0], [0.0])
