@@ -22,7 +22,7 @@ from pendulum.model import model_of
 from pendulum.parameters import PAPER
 from pendulum.viz.plotting import draw_mechanism
 
-__all__ = ["mass_centre_velocities", "velocity_figure", "Load", "free_body_loads", "free_body_figure"]
+__all__ = ["mass_centre_velocities", "velocity_figure", "FreeBodyArrow", "free_body_loads", "free_body_figure"]
 
 #: Colours of the partial velocities v^1, v^2, v^3 (one per generalized speed).
 _SPEED_COLOURS = ("C2", "C9", "C4", "C5", "C8", "C7")   # not C1: draw_mechanism marks the angles in C1
@@ -173,7 +173,7 @@ def _fit_limits(ax, extra_points, pad=0.35):
 # -- free-body diagrams ------------------------------------------------------------
 
 @dataclass(frozen=True)
-class Load:
+class FreeBodyArrow:
     """One load drawn on a free-body diagram.
 
     Attributes
@@ -248,7 +248,7 @@ def free_body_loads(mech=None):
 
     Returns
     -------
-    list of Load
+    list of FreeBodyArrow
     """
     from pendulum.symbolic import paper
 
@@ -264,24 +264,24 @@ def free_body_loads(mech=None):
             if c != 0:
                 sign, text = _signed(c, reading)
                 direction = (sign * unit[0] + 0.0, sign * unit[1] + 0.0)   # + 0.0: no -0.0
-                loads.append(Load(owner[point], name[point], "force", direction, text))
+                loads.append(FreeBodyArrow(owner[point], name[point], "force", direction, text))
     joints = ["A"] + [f"P{i}" for i in range(1, mech.n)]
     for frame, torque in mech.torques:
         c = torque.dot(mech.N.z)
         motors = [i for i, Mi in enumerate(s["M"]) if Mi in c.free_symbols]
         site = joints[motors[0]] if motors else "E"
         sign, text = _signed(c, reading)
-        loads.append(Load(frames[frame], site, "torque", (sign,), text))
+        loads.append(FreeBodyArrow(frames[frame], site, "torque", (sign,), text))
     # No work in eq. 1: the cart moves along the rail only (its weight, the rail's forces); pin forces are internal.
-    loads.append(Load(0, "A", "force", (0.0, -1.0), r"m_{a} g", works=False))
+    loads.append(FreeBodyArrow(0, "A", "force", (0.0, -1.0), r"m_{a} g", works=False))
     for side in (-0.2, 0.2):
-        loads.append(Load(0, "A", "force", (0.0, 1.0), r"N_{\mathrm{rail}}/2", works=False,
+        loads.append(FreeBodyArrow(0, "A", "force", (0.0, 1.0), r"N_{\mathrm{rail}}/2", works=False,
                           offset=(side, -0.57)))
     for i, joint in enumerate(joints):
         tag = "A" if joint == "A" else ("B" if joint == "P1" else joint)
         direction = (-0.6, 0.8)   # the pin forces' directions are unknown: one drawn, its reaction opposite
-        loads.append(Load(i + 1, joint, "force", direction, rf"R_{{{tag}}}", works=False))
-        loads.append(Load(i, joint, "force", (-direction[0], -direction[1]), rf"R_{{{tag}}}", works=False))
+        loads.append(FreeBodyArrow(i + 1, joint, "force", direction, rf"R_{{{tag}}}", works=False))
+        loads.append(FreeBodyArrow(i, joint, "force", (-direction[0], -direction[1]), rf"R_{{{tag}}}", works=False))
     return loads
 
 
