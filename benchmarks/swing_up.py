@@ -1,10 +1,12 @@
 """Cold planning time of the swing-up and its catch rate, beside a baseline timed in the same run.
 
-Run: ``python benchmarks/swing_up.py [--trials 100] [--n3] [--only 3]``. Machines here vary about 3x,
+Run: ``python benchmarks/swing_up.py [--trials 100] [--n3] [--only 3] [--store-triple]``. Machines here vary about 3x,
 so each time is quoted next to one ``pd.simulate`` of the paper's free motion over 20 s (DOP853,
 rtol = atol = 1e-10), timed in the same process just before it. The catch rate is the share of
 ``--trials`` random perturbed plants (``pendulum.analysis.catch``: masses +-8 %, lengths +-2 %,
 g down to 9.81, x0 up to 0.3 m, 2 N rms during the swing) at rest upright by T + 5 s.
+``--store-triple`` also writes the triple's cold plan to the package's data
+(``pendulum.analysis.stored_plans``, which notebook 08 loads).
 """
 import argparse
 import time
@@ -12,7 +14,7 @@ import time
 import numpy as np
 
 import pendulum as pd
-from pendulum.analysis import catch
+from pendulum.analysis import catch, stored_plans
 
 from _timing import best  # benchmarks/_timing.py, next to this script
 
@@ -28,14 +30,18 @@ def main():
     ap.add_argument("--trials", type=int, default=100)
     ap.add_argument("--n3", action="store_true", help="also the triple (slow)")
     ap.add_argument("--only", type=int, nargs="*", help="only these cases (0: n = 1, 1: n = 2, 2: g = 9.81, 3: n = 3)")
+    ap.add_argument("--store-triple", action="store_true",
+                    help="write the triple's cold plan to pendulum/analysis/data (implies --n3)")
     args = ap.parse_args()
+    args.n3 = args.n3 or args.store_triple
     pd.simulate(Y0, (0, 1), pd.PAPER)  # warm up (compile the generated code)
     cases = [("n = 1, paper_bars(1)", pd.paper_bars(1), {}),
              ("n = 2, PAPER", pd.PAPER, {}),
              ("n = 2, PAPER, g = 9.81", pd.PAPER.replace(g=9.81), {})]
     if args.n3:
         # The triple needs more than the default limits: about 135 N and 2.2 m at 3.5 s.
-        cases.append(("n = 3, paper_bars(3)", pd.paper_bars(3), dict(rail=2.5, force_limit=160.0)))
+        params, limits = stored_plans.PLANS["triple"]
+        cases.append(("n = 3, paper_bars(3)", params, limits))
     if args.only:
         cases = [cases[i] for i in args.only]
     for label, params, limits in cases:
@@ -51,6 +57,8 @@ def main():
               f"= {t_ctl / base:.1f} baselines")
         print(f"   plan: duration {plan.duration:.2f} s, |x| <= {np.abs(plan.y[0]).max():.2f} m of {plan.rail:g}, "
               f"|Fk| <= {np.abs(plan.force).max():.1f} N of {plan.force_limit:g}")
+        if args.store_triple and params.n == 3:
+            print(f"   stored in {stored_plans.store('triple', plan)[1]}")
         if args.trials:
             t0 = time.perf_counter()
             rate, trials = catch.catch_rate(plan, args.trials, controller=ctl)

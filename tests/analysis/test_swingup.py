@@ -228,3 +228,88 @@ def test_default_limits_too_small_for_the_triple_say_so():
     # At one duration (no search) the message names the broken limit and what the plan needs.
     with pytest.raises(ValueError, match=r"force_limit = 100 N .* needs \|Fk\| up to 1[0-9]{2}\.[0-9] N"):
         pd.swing_up(pd.paper_bars(3), duration=3.5, rail=3.0)
+
+
+# --------------------------------------------------------------------------------------
+# The stored triple plan (pendulum.analysis.stored_plans), which notebook 08 loads instead of planning
+
+REMAKE = "python -m pendulum.analysis.stored_plans triple"
+
+
+@pytest.fixture(scope="module")
+def stored_triple():
+    from pendulum.analysis.stored_plans import stored_plan
+
+    return stored_plan("triple")
+
+
+def test_stored_triple_meets_boundary_conditions_and_limits(stored_triple):
+    plan = stored_triple
+    np.testing.assert_allclose(plan.y[:, 0], pd.hanging(3), atol=1e-9)
+    np.testing.assert_allclose(plan.y[:, -1], pd.upright(3), atol=1e-9)
+    assert abs(plan.force[0]) < 1e-9 and abs(plan.force[-1]) < 1e-9
+    assert (plan.rail, plan.force_limit) == (2.5, 160.0)
+    assert np.abs(plan.y[0]).max() <= plan.rail and np.abs(plan.force).max() <= plan.force_limit
+    # The file's state and path solve the hand-written model's equations (as a fresh plan does,
+    # test_plan_solves_the_independent_equations): the stored spline is the BVP's solution.
+    t = np.linspace(0.0, plan.duration, 201)
+    y = plan.state(t)
+    _, _, a = plan.path.derivatives(t)
+    ydot = np.vstack([y[4:], a, plan.bvp.sol.sol.derivative()(t)[3:]])
+    F = plan.feedforward(t)
+    model = np.column_stack([chain_rhs(0, y[:, i], plan.params, F[i]) for i in range(t.size)])
+    assert np.abs(model - ydot).max() < 2e-3 * np.abs(ydot[4:]).max()
+
+
+def test_stored_triple_gains_end_at_the_upright_lqr_gain(stored_triple):
+    # The stored Riccati solution started from the upright S: its last gain is pendulum.lqr_gain's,
+    # computed now by control.lqr, so the file's gains belong to these weights and this model.
+    t, K = stored_triple.gains()
+    assert t[-1] == pytest.approx(stored_triple.duration)
+    K_up = pd.lqr_gain(stored_triple.y_final, stored_triple.params, Q=su.tracking_q(3)).K[0]
+    np.testing.assert_allclose(K[-1], K_up, rtol=1e-6)
+
+
+def test_stored_plan_refuses_a_stale_file(tmp_path):
+    from pendulum.analysis import stored_plans
+
+    with np.load(stored_plans.plan_path("triple")) as f:
+        data = {k: f[k] for k in f.files}
+    for field, value in (("key", "0" * 20), ("format", stored_plans.FORMAT + 1),
+                         ("params", data["params"] * 1.01)):
+        path = tmp_path / f"{field}.npz"
+        np.savez(path, **{**data, field: value})
+        with pytest.raises(ValueError, match=REMAKE):
+            stored_plans.stored_plan("triple", path=path)
+    with pytest.raises(ValueError, match=f"missing .*{REMAKE}"):
+        stored_plans.stored_plan("triple", path=tmp_path / "none.npz")
+    with pytest.raises(ValueError, match="name must be one of"):
+        stored_plans.stored_plan("quadruple")
+
+
+@pytest.mark.slow  # a cold plan of the triple, 20-50 s on a loaded 2-core machine, and two oracle runs
+def test_stored_triple_is_the_cold_plan(stored_triple):
+    from pendulum.analysis.stored_plans import PLANS
+
+    params, limits = PLANS["triple"]
+    fresh = pd.swing_up(params, **limits)
+    # The duration search walks a fixed grid, (2 + 3 n) tau - k tau / 2: the same point of it.
+    assert fresh.duration == pytest.approx(stored_triple.duration, abs=1e-12)
+    # Both are solve_bvp solutions to tol = 1e-4; tightening the tolerance tenfold moves the
+    # coefficients by delta, so two honest plans agree to a few delta. A changed planner (weights,
+    # grid, path size) moves them by orders of magnitude more.
+    tight = su.solve_internal_bvp(fresh.path, fresh.bvp.sol.x, fresh.bvp.sol.y, params, tol=1e-5)
+    assert tight.success
+    delta = np.abs(np.subtract(tight.path.coefficients, fresh.path.coefficients)).max()
+    assert len(fresh.path.coefficients) == len(stored_triple.path.coefficients)
+    np.testing.assert_allclose(stored_triple.path.coefficients, fresh.path.coefficients, rtol=0,
+                               atol=10 * delta + 1e-12)
+    # A staleness check of the stored gains (another tracking_q or R moves them by tens of percent).
+    _, K_fresh = fresh.gains()
+    _, K_stored = stored_triple.gains()
+    assert np.abs(K_stored - K_fresh).max() < 1e-3 * np.abs(K_fresh).max()
+    # The stored controller on the hand-written model, exact masses and every mass +5 %.
+    for p in (params, heavier(params)):
+        angle, speed, x_max, F_max = on_oracle(stored_triple, p)
+        assert angle < 1e-3 and speed < 1e-3, (p, angle, speed)
+        assert x_max <= stored_triple.rail and F_max <= stored_triple.force_limit, (p, x_max, F_max)

@@ -1,0 +1,156 @@
+"""Swing-up plans kept as data: written once from a cold :func:`~pendulum.analysis.swingup.swing_up`, rebuilt in milliseconds.
+
+Planning the triple cold takes about 20 s, too long for a notebook that must
+run in seconds. :func:`store` writes what rebuilds the plan to
+``pendulum/analysis/data/<name>_plan.npz``: the cart path's coefficients and
+duration, the BVP's mesh, states and state derivatives (its spline is the
+cubic Hermite interpolant of those), the limits, the parameters, the durations
+the search tried, and the time-varying LQR gains for the default weights. The
+file also records the generated model's key; :func:`stored_plan` refuses a
+file whose key, parameters or format differ from the current package and says
+which command re-makes it::
+
+    python -m pendulum.analysis.stored_plans triple
+
+``tests/analysis/test_swingup.py`` plans the triple cold and checks the stored
+plan against it.
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+from pendulum.analysis.cart_input import CartPath
+from pendulum.analysis.swingup import BVPResult, SwingUp, _frozen, swing_up, tracking_q
+from pendulum.model import model_of
+from pendulum.parameters import Parameters, paper_bars
+
+__all__ = ["PLANS", "FORMAT", "stored_plan", "store", "plan_path"]
+
+#: The stored plans: name -> (parameters, keyword arguments of :func:`swing_up`).
+PLANS = {"triple": (paper_bars(3), {"rail": 2.5, "force_limit": 160.0})}
+#: The file layout's version; a file of another one is refused.
+FORMAT = 1
+_DATA = Path(__file__).with_name("data")
+_SAMPLES = 501      # swing_up's default: the stored plan's t, y, force have the same points
+
+
+def plan_path(name):
+    """The file of the stored plan ``name`` (a key of :data:`PLANS`)."""
+    if name not in PLANS:
+        raise ValueError(f"name must be one of {sorted(PLANS)}, got {name!r}")
+    return _DATA / f"{name}_plan.npz"
+
+
+def _remake(name):
+    return f"re-make it with `python -m pendulum.analysis.stored_plans {name}` (a cold plan, about 20-40 s)"
+
+
+def store(name, plan=None, path=None):
+    """Plan ``name`` cold (or take ``plan``, a :class:`SwingUp` of its parameters) and write it.
+
+    Returns
+    -------
+    (SwingUp, pathlib.Path)
+        The plan written and the file.
+    """
+    default = plan_path(name)
+    path = Path(path) if path is not None else default
+    params, limits = PLANS[name]
+    if plan is None:
+        plan = swing_up(params, **limits)
+    elif plan.params != params:
+        raise ValueError(f"plan must be for the parameters of {name!r}, got {plan.params}")
+    tg, K = plan.gains()
+    sol = plan.bvp.sol
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tried = np.array([(T, v) for T, v in plan.tried], dtype=object).reshape(-1, 2)
+    np.savez_compressed(
+        path, format=FORMAT, key=model_of(params).code.key, params=np.array(params.as_tuple()),
+        duration=plan.duration, rail=plan.rail, force_limit=plan.force_limit,
+        coefficients=np.array(plan.path.coefficients), mesh=sol.x, z=sol.y, zp=sol.yp, p=sol.p,
+        tried_T=tried[:, 0].astype(float), tried_verdict=tried[:, 1].astype(str), gain_t=tg, gain_K=K)
+    return plan, path
+
+
+def stored_plan(name="triple", path=None):
+    """The stored plan ``name`` as a :class:`~pendulum.analysis.swingup.SwingUp`, without planning.
+
+    Its nominal state and feed-forward are those of the stored BVP solution and
+    path; :meth:`SwingUp.gains` and :meth:`SwingUp.controller` with the default
+    weights (:func:`tracking_q`, ``R = 1``) use the stored gains, other weights
+    integrate the Riccati equation as for a fresh plan. ``collocation`` is ``None``
+    (the initial guess is not kept).
+
+    Raises
+    ------
+    ValueError
+        If the file is missing, of another format, or was made for another model
+        (generated-code key) or other parameters: the message says how to re-make it.
+    """
+    from scipy.interpolate import CubicHermiteSpline
+    from scipy.optimize import OptimizeResult
+
+    from pendulum.analysis.lqr import check_weights, lqr_gain
+
+    default = plan_path(name)
+    path = Path(path) if path is not None else default
+    params, limits = PLANS[name]
+    if not path.is_file():
+        raise ValueError(f"the stored plan {name!r} is missing ({path}); {_remake(name)}")
+    with np.load(path, allow_pickle=False) as f:
+        data = {k: f[k] for k in f.files}
+    if int(data["format"]) != FORMAT:
+        raise ValueError(f"the stored plan {path.name} has format {int(data['format'])}, this package "
+                         f"reads format {FORMAT}; {_remake(name)}")
+    key = model_of(params).code.key
+    if str(data["key"]) != key:
+        raise ValueError(f"the stored plan {path.name} was made for the model with key {data['key']}, the "
+                         f"current model's key is {key}; {_remake(name)}")
+    if tuple(data["params"].tolist()) != params.as_tuple():
+        raise ValueError(f"the stored plan {path.name} was made for parameters "
+                         f"{Parameters.from_tuple(data['params'])}, not {params}; {_remake(name)}")
+    if (float(data["rail"]), float(data["force_limit"])) != (limits["rail"], limits["force_limit"]):
+        raise ValueError(f"the stored plan {path.name} has other limits than {limits}; {_remake(name)}")
+    n = params.n
+    T = float(data["duration"])
+    cart = CartPath(T, tuple(float(v) for v in data["coefficients"]))
+    # solve_bvp's solution is the cubic Hermite spline through its mesh values and derivatives.
+    spline = CubicHermiteSpline(data["mesh"], data["z"], data["zp"], axis=1)
+    sol = OptimizeResult(x=data["mesh"], y=data["z"], yp=data["zp"], p=data["p"], sol=spline, status=0,
+                         success=True, message=f"rebuilt from {path.name}")
+    bvp = BVPResult(cart, sol, True, sol.message, int(data["mesh"].size))
+    tried = tuple(zip(data["tried_T"].tolist(), data["tried_verdict"].tolist()))
+    t = np.linspace(0.0, T, _SAMPLES)
+    y_final = np.r_[0.0, [math.pi] * n, [0.0] * (n + 1)]
+    plan = SwingUp(_frozen(t), np.empty((2 * n + 2, 0)), np.empty(0), T, float(data["rail"]),
+                   float(data["force_limit"]), _frozen(y_final), params, cart, bvp, None, tried)
+    object.__setattr__(plan, "y", _frozen(plan.state(t)))
+    object.__setattr__(plan, "force", _frozen(plan.feedforward(t)))
+    # The stored gains stand for the default weights' Riccati solution (SwingUp._design's cache);
+    # K_up is recomputed, the upright LQR being a matter of milliseconds.
+    Q, R = check_weights(tracking_q(n), 1.0, y_final.size)
+    K_up = np.asarray(lqr_gain(y_final, params, Q=Q, R=R)[0], dtype=float).reshape(-1)
+    plan._controllers[(Q.tobytes(), R.tobytes())] = (_frozen(data["gain_t"]), _frozen(data["gain_K"]),
+                                                     K_up, None)
+    return plan
+
+
+def main(argv=None):
+    import argparse
+    import time
+
+    ap = argparse.ArgumentParser(description="Plan a stored swing-up cold and write it to the package's data.")
+    ap.add_argument("name", choices=sorted(PLANS))
+    args = ap.parse_args(argv)
+    t0 = time.perf_counter()
+    plan, path = store(args.name)
+    print(f"{args.name}: planned cold in {time.perf_counter() - t0:.1f} s, duration {plan.duration:.4f} s, "
+          f"|x| <= {np.abs(plan.y[0]).max():.3f} m, |Fk| <= {np.abs(plan.force).max():.1f} N; "
+          f"written to {path} ({path.stat().st_size / 1024:.0f} KiB)")
+
+
+if __name__ == "__main__":
+    main()
