@@ -1,4 +1,7 @@
-"""Time the triple cells in a fresh kernel, after notebook 08's import cell: python scratch/time_cells.py"""
+"""Time the triple cells in a fresh kernel, after notebook 08's import cell: python scratch/time_cells.py [--warm]
+
+With --warm, a second setup cell first runs ``pd.lqr_gain`` (as notebook 08's section 1 does), so that
+python-control and SciPy's modules are imported before the triple's cells, as they are in place."""
 import sys
 import time
 from datetime import datetime
@@ -13,7 +16,8 @@ from triple_cells import CELLS  # noqa: E402
 root = Path(__file__).resolve().parents[1]
 nb08 = nbformat.read(root / "notebooks/08-swing-up.ipynb", 4)
 setup = next(c for c in nb08.cells if c.cell_type == "code")
-nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(setup.source)] + [
+warm = ["_ = pd.lqr_gain(pd.upright(), p)"] if "--warm" in sys.argv else []
+nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(s) for s in [setup.source, *warm]] + [
     nbformat.v4.new_markdown_cell(s) if k == "markdown" else nbformat.v4.new_code_cell(s) for k, s in CELLS])
 t0 = time.perf_counter()
 NotebookClient(nb, timeout=120, kernel_name="python3", record_timing=True,
@@ -28,9 +32,10 @@ def took(c):
 
 
 times = [took(c) for c in nb.cells if c.cell_type == "code"]
-print(f"import cell {times[0]:.2f} s; triple cells {sum(times[1:]):.2f} s ({', '.join(f'{t:.2f}' for t in times[1:])}); "
+k = 1 + len(warm)
+print(f"setup cells {sum(times[:k]):.2f} s; triple cells {sum(times[k:]):.2f} s ({', '.join(f'{t:.2f}' for t in times[k:])}); "
       f"whole run with kernel start {wall:.1f} s")
-for c in nb.cells[1:]:
+for c in nb.cells[k:]:
     if c.cell_type == "code":
         for o in c.outputs:
             if o.output_type == "stream":

@@ -10,8 +10,8 @@ Three of Table 1's bars (`pd.paper_bars(3)`) swing up by the same method: Glück
 hardware with the same feed-forward plus time-varying LQR structure. The triple needs more than the default limits, a
 2.5 m rail and 160 N. Its cold plan is too slow for this notebook (`benchmarks/swing_up.py --n3` times it), so the
 package stores it: `stored_plans.stored_plan("triple")` rebuilds the plan and its gains from a file that
-`python -m pendulum.analysis.stored_plans triple` writes from a cold `pd.swing_up`, and a test plans it cold and
-checks that the two agree."""),
+`python -m pendulum.analysis.stored_plans triple` writes from a cold `pd.swing_up`, and a test (`tests/analysis/test_swingup.py`)
+plans it cold and checks that the two agree."""),
     ("code", """\
 from pendulum.analysis.stored_plans import stored_plan
 
@@ -33,12 +33,12 @@ print(f"from T + 5 s on: largest |gamma - pi| = {np.abs(Y3[1:4] - np.pi).max():.
       f"largest speed = {np.abs(Y3[4:]).max():.0e}")
 print(f"whole run: largest |x| = {np.abs(swing3.y[0]).max():.2f} m, largest |Fk| asked = {np.abs(F3).max():.1f} N")"""),
     ("code", """\
-# Caught: upright within 1e-3 rad and at rest from T + 5 s on, within the rail, and the force asked
-# never beyond the limit (so the actuator never saturated).
+# Caught: upright within 1e-3 rad and at rest from T + 5 s on, within the rail, and the force asked at
+# the solver's steps within the limit (the actuator did not saturate there).
 assert np.abs(Y3[1:4] - np.pi).max() < 1e-3 and np.abs(Y3[4:]).max() < 1e-3
 assert np.abs(swing3.y[0]).max() <= plan3.rail and np.abs(F3).max() <= plan3.force_limit"""),
     ("code", """\
 # NBVAL_IGNORE_OUTPUT
-anim3 = animate(swing3, heavy3, fps=6, dpi=45, duration=plan3.duration + 0.5, title="the triple, masses +5 %")
+anim3 = animate(swing3, heavy3, fps=5, dpi=45, duration=plan3.duration + 0.2, title="the triple, masses +5 %")
 HTML(animation_html(anim3))"""),
 ]
