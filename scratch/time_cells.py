@@ -19,6 +19,8 @@ setup = next(c for c in nb08.cells if c.cell_type == "code")
 warm = ["_ = pd.lqr_gain(pd.upright(), p)"] if "--warm" in sys.argv else []
 nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(s) for s in [setup.source, *warm]] + [
     nbformat.v4.new_markdown_cell(s) if k == "markdown" else nbformat.v4.new_code_cell(s) for k, s in CELLS])
+# The baseline of benchmarks/swing_up.py (one 20 s simulate of the paper's free motion), in the same kernel.
+nb.cells.append(nbformat.v4.new_code_cell("_ = pd.simulate(np.array([0.0, 2.0, 1.0, 0, 0, 0]), (0, 20), p)"))
 t0 = time.perf_counter()
 NotebookClient(nb, timeout=120, kernel_name="python3", record_timing=True,
                resources={"metadata": {"path": str(root / "notebooks")}}).execute()
@@ -33,9 +35,11 @@ def took(c):
 
 times = [took(c) for c in nb.cells if c.cell_type == "code"]
 k = 1 + len(warm)
-print(f"setup cells {sum(times[:k]):.2f} s; triple cells {sum(times[k:]):.2f} s ({', '.join(f'{t:.2f}' for t in times[k:])}); "
+base = times.pop()
+print(f"setup cells {sum(times[:k]):.2f} s; triple cells {sum(times[k:]):.2f} s ({', '.join(f'{t:.2f}' for t in times[k:])}) "
+      f"= {sum(times[k:]) / base:.1f} baselines of {base:.2f} s; "
       f"whole run with kernel start {wall:.1f} s")
-for c in nb.cells[k:]:
+for c in nb.cells[k:-1]:
     if c.cell_type == "code":
         for o in c.outputs:
             if o.output_type == "stream":
