@@ -49,9 +49,14 @@ _ENTRY = re.compile(r"([mlkb])([1-9][0-9]*)")
 
 def _sequence(name, values, n=None):
     """A tuple from a sequence of values; a scalar too if ``n`` is given (one value for every bar)."""
+    if n is not None and getattr(values, "ndim", None) == 0 and getattr(values, "dtype", None) is not None \
+            and values.dtype.kind in "iuf":
+        values = values.item()  # a 0-d NumPy number is one number
     if n is not None and _is_real(values):
         return (values,) * n
-    if isinstance(values, (str, bytes, dict)) or not hasattr(values, "__len__"):
+    # A 0-d NumPy array has __len__ but no length: it is not a sequence either.
+    if (isinstance(values, (str, bytes, dict)) or not hasattr(values, "__len__")
+            or getattr(values, "ndim", 1) == 0):
         per_bar = "a number or a sequence" if n is not None else "a sequence"
         raise ArgumentTypeError(f"{name} must be {per_bar} with one value per bar, got {values!r}")
     return tuple(values)

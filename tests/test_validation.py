@@ -137,3 +137,11 @@ def test_inverse_dynamics_shapes():
         pd.inverse_dynamics(np.zeros(3), np.zeros(3), np.zeros((3, 2)), pd.PAPER)
     with pytest.raises(ValueError, match=r"qdd must have shape \(3,\)"):
         pd.inverse_dynamics(np.zeros(3), np.zeros(3), np.zeros(4), pd.PAPER)
+
+
+def test_zero_dimensional_arrays_per_bar():
+    # Found by the hypothesis property in test_robustness: a 0-d array has __len__ but no length.
+    with pytest.raises(TypeError, match=r"^b must be a number or a sequence"):
+        pd.Parameters(g=9.81, ma=1.0, m=(1.0, 1.0), l=(1.0, 1.0), b=np.array("x"))
+    # A 0-d NumPy number is one number for every bar, as a Python float is.
+    assert pd.Parameters(g=9.81, ma=1.0, m=(1.0, 1.0), l=(1.0, 1.0), b=np.array(0.5)).b == (0.5, 0.5)
