@@ -14,7 +14,7 @@ time and the rest (message, transfer, browser).
     python benchmarks/widgets_browser.py                 # screenshots to /tmp/browser-shots/
     python benchmarks/widgets_browser.py --steps 20 --shots DIR
 
-Needs JupyterLab, selenium, Debian's chromium and chromium-driver (see benchmarks/_lab.py).
+Needs JupyterLab, selenium, Debian's chromium and chromium-driver (see tests/lab_browser.py).
 """
 import argparse
 import json
@@ -26,8 +26,8 @@ from pathlib import Path
 
 import nbformat
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import _lab  # noqa: E402
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+import lab_browser as _lab  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOK = "widgets_browser.ipynb"

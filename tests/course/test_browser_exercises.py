@@ -13,9 +13,6 @@ without them. No network is used: the server listens on 127.0.0.1 only.
 """
 import os
 import shutil
-import socket
-import subprocess
-import sys
 import time
 from pathlib import Path
 
@@ -23,12 +20,12 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 NOTEBOOK = "03-free-and-damped-motion.ipynb"
-CHROMIUM, CHROMEDRIVER = "/usr/bin/chromium", "/usr/bin/chromedriver"
-TOKEN = "pendulum-browser-test"
 
 pytest.importorskip("jupyterlab")
-webdriver = pytest.importorskip("selenium.webdriver")
-if not (Path(CHROMIUM).exists() and Path(CHROMEDRIVER).exists()):
+pytest.importorskip("selenium.webdriver")
+import lab_browser  # noqa: E402
+
+if not (Path(lab_browser.CHROMIUM).exists() and Path(lab_browser.CHROMEDRIVER).exists()):
     pytest.skip("needs Debian's chromium and chromium-driver", allow_module_level=True)
 
 from selenium.webdriver.common.by import By  # noqa: E402
@@ -38,60 +35,23 @@ from selenium.webdriver.support.ui import WebDriverWait  # noqa: E402
 pytestmark = pytest.mark.slow  # a JupyterLab server and Chromium: about 30 s
 
 
-def _free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
 @pytest.fixture
 def lab(tmp_path):
     """JupyterLab on a copy of the notebook (autosave must not touch notebooks/), stopped afterwards."""
     root = tmp_path / "root"
     root.mkdir()
     shutil.copy2(ROOT / "notebooks" / NOTEBOOK, root / NOTEBOOK)
-    port = _free_port()
-    env = dict(os.environ, JUPYTER_CONFIG_DIR=str(tmp_path / "config"), JUPYTER_RUNTIME_DIR=str(tmp_path / "rt"),
-               JUPYTERLAB_SETTINGS_DIR=str(tmp_path / "settings"),
-               JUPYTERLAB_WORKSPACES_DIR=str(tmp_path / "workspaces"))
-    server = subprocess.Popen(
-        [sys.executable, "-m", "jupyter", "lab", "--no-browser", f"--port={port}", "--ip=127.0.0.1",
-         f"--IdentityProvider.token={TOKEN}", f"--ServerApp.root_dir={root}", "--LabApp.expose_app_in_browser=True",
-         # nothing from the network: no news, no update check, no extension index
-         "--LabApp.news_url=", "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate",
-         "--LabApp.extension_manager=readonly"] + (["--allow-root"] if os.geteuid() == 0 else []),
-        cwd=root, env=env, stdout=subprocess.DEVNULL, stderr=open(tmp_path / "lab.log", "w"))
     try:
-        deadline = time.time() + 60
-        while time.time() < deadline and server.poll() is None:
-            with socket.socket() as s:
-                if s.connect_ex(("127.0.0.1", port)) == 0:
-                    break
-            time.sleep(0.5)
-        else:
-            pytest.fail("JupyterLab did not start: " + (tmp_path / "lab.log").read_text()[-2000:])
-        yield f"http://127.0.0.1:{port}/lab/tree/{NOTEBOOK}?token={TOKEN}", root
-    finally:
-        server.terminate()
-        try:
-            server.wait(timeout=20)
-        except subprocess.TimeoutExpired:
-            server.kill()
+        with lab_browser.lab(root, tmp_path) as (base, token):
+            yield f"{base}/lab/tree/{NOTEBOOK}?token={token}", root
+    except RuntimeError as exc:  # the server did not start: say why, as a failure
+        pytest.fail(str(exc))
 
 
 @pytest.fixture
 def browser(tmp_path):
-    options = webdriver.ChromeOptions()
-    options.binary_location = CHROMIUM
-    for flag in ("--headless", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--no-first-run",
-                 "--disable-background-networking", "--disable-component-update", "--disable-sync",
-                 "--window-size=1400,1000", f"--user-data-dir={tmp_path / 'chromium'}"):
-        options.add_argument(flag)
-    driver = webdriver.Chrome(service=webdriver.ChromeService(executable_path=CHROMEDRIVER), options=options)
-    try:
+    with lab_browser.chromium(tmp_path / "chromium") as driver:
         yield driver
-    finally:
-        driver.quit()
 
 
 # JavaScript on the page, through the app JupyterLab exposes (expose_app_in_browser): the open

@@ -1,4 +1,4 @@
-"""JupyterLab 4 on localhost and a headless Chromium driven by selenium, for the browser benchmarks.
+"""JupyterLab 4 on localhost and a headless Chromium driven by selenium: for the browser test and benchmark.
 
 Nothing from the network: the server listens on 127.0.0.1, with no news, update check or
 extension index, and Chromium runs with its background networking off and a fresh profile.
