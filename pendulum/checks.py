@@ -262,15 +262,15 @@ def check_times(name, value, t0, t1):
     return t
 
 
-def check_tolerance(name, value, size, *, high=None):
-    """A solver tolerance: a number in ``(0, high]``, or a finite array of ``size`` entries each
+def check_tolerance(name, value, size, *, low=0.0, high=None):
+    """A solver tolerance: a number in ``(low, high]``, or a finite array of ``size`` entries each
     in that range (one per state component, as ``solve_ivp`` accepts for ``atol``)."""
     if _is_real(value):
-        return check_number(name, value, low=0, high=high, strict=True)
-    rng = f"in (0, {_g(high)}]" if high is not None else "> 0"
+        return check_number(name, value, low=low, high=high, strict=True)
+    rng = f"in ({_g(low)}, {_g(high)}]" if high is not None else f"> {_g(low)}"
     tol = real_array(name, value, f"numbers {rng} (one, or an array of shape ({size},))")
     if tol.shape != (size,):
         raise ValueError(f"{name} must be a number {rng} or an array of shape ({size},), got shape {tol.shape}")
-    if not (np.all(np.isfinite(tol)) and np.all(tol > 0) and (high is None or np.all(tol <= high))):
+    if not (np.all(np.isfinite(tol)) and np.all(tol > low) and (high is None or np.all(tol <= high))):
         raise ValueError(f"{name} must have finite entries {rng}, got {tol.tolist()}")
     return tol

@@ -90,7 +90,6 @@ class MultibodyModel:
         ys = [sm.Dummy(name) for name in self.state_names]
         rs = [sm.Dummy(f"r{i}") for i in range(self.n_inputs)]
         plain = dict(zip(q + u, ys)) | dict(zip(self.inputs, rs))
-        self._plain = plain
         M = method.mass_matrix.xreplace(plain)
         F = method.forcing.xreplace(plain)
         kin = sm.Matrix([method.kindiffdict()[qi.diff(t)] for qi in q]).xreplace(plain)
@@ -114,7 +113,6 @@ class MultibodyModel:
         self._pl = self._p.tolist()
         args = (ys, rs, ps)
 
-        self._sm = sm
         self._args = args
         self._exprs = {"M": M, "F": F, "kin": kin, "dependent": dependent, "constraint": constraint}
         # One state at a time: math's functions on Python floats beat NumPy's on scalars.
@@ -132,7 +130,9 @@ class MultibodyModel:
         # KanesMethod: solve its constraint rows k_nh u + f_nh = 0 for the dependent speeds.
         p = len(method.u) - len(method._udep)
         k_nh, f_nh = method._k_nh, method._f_nh
-        return list(-k_nh[:, p:].LUsolve(k_nh[:, :p] * sm.Matrix(method.u[:p]) + f_nh))
+        from pendulum.symbolic.method import _solve  # pivots on numbers: no spurious 1/sin(lean)
+
+        return list(-_solve(k_nh[:, p:], k_nh[:, :p] * sm.Matrix(method.u[:p]) + f_nh))
 
     @staticmethod
     def _constraint_expressions(method):
@@ -163,7 +163,8 @@ class MultibodyModel:
     def _input(self, r):
         if r is None:
             return np.zeros(self.n_inputs)
-        r = np.asarray(r, dtype=float).reshape(-1)
+        r = np.asarray(r, dtype=float)
+        r = r.reshape(1) if r.ndim == 0 else r  # one input may be given as a number
         if r.shape != (self.n_inputs,) or not np.all(np.isfinite(r)):
             raise ValueError(f"r (inputs {', '.join(map(str, self.inputs)) or 'none'}) must be {self.n_inputs} "
                              f"finite numbers, got {r.tolist()}")
@@ -196,16 +197,10 @@ class MultibodyModel:
 
     def dependent_speeds(self, y):
         """The dependent speeds the constraints give at the coordinates and independent speeds of ``y``."""
-        y = np.asarray(y, dtype=float)
+        y = self._state(y)
         if not self.n_dependent:
             return np.zeros(0)
-        return np.asarray(self._dependent_fn(self._padded(y), np.zeros(self.n_inputs), self._p),
-                          dtype=float).reshape(-1)
-
-    def _padded(self, y):
-        full = np.zeros(self.n_q + self.n_u)
-        full[: y.shape[0]] = y[: self.n_q + self.n_u]
-        return full
+        return np.asarray(self._dependent_fn(y, np.zeros(self.n_inputs), self._p), dtype=float).reshape(-1)
 
     def complete_state(self, q, u_ind):
         """The full state ``[q, u_ind, u_dependent]`` on the constraints.
@@ -322,7 +317,7 @@ class MultibodyModel:
     def _jacobian_functions(self):
         """``d f_full/dy``, ``d(M a)/dy`` (``a`` held), ``d f_full/dr`` and ``d u_dep/dy``, lambdified once."""
         if self._jacobians is None:
-            sm = self._sm
+            import sympy as sm
             ys, rs, ps = self._args
             e = self._exprs
             a = [sm.Dummy(f"a{i}") for i in range(self.n_u)]

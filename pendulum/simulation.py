@@ -154,7 +154,7 @@ def _options(t_span, size, method, rtol, atol, t_eval, dense_output, max_step, t
     opts = {
         "method": check_choice("method", method, METHODS),
         "rtol": check_number("rtol", rtol, low=RTOL_RANGE[0], high=RTOL_RANGE[1]),
-        "atol": check_tolerance("atol", atol, size, high=ATOL_RANGE[1]),
+        "atol": check_tolerance("atol", atol, size, low=ATOL_RANGE[0], high=ATOL_RANGE[1]),
         "t_eval": None if t_eval is None else check_times("t_eval", t_eval, t0, t1),
         "dense_output": check_flag("dense_output", dense_output),
         "max_step": check_number("max_step", max_step, low=0, strict=True, unit="s", finite=False),

@@ -237,8 +237,8 @@ def test_t_span(t_span, error, match):
     ({"max_step": 0.0}, ValueError, "max_step must be > 0"),
     ({"max_step": "1"}, TypeError, "max_step must be a real number"),
     ({"rtol": "1e-6"}, TypeError, "rtol must be a real number"),
-    ({"atol": np.full(5, 1e-9)}, ValueError, r"atol must be a number in \(0, 1\] or an array of shape \(6,\)"),
-    ({"atol": np.array([1e-9] * 5 + [-1.0])}, ValueError, r"atol must have finite entries in \(0, 1\]"),
+    ({"atol": np.full(5, 1e-9)}, ValueError, r"atol must be a number in \(1e-300, 1\] or an array of shape \(6,\)"),
+    ({"atol": np.array([1e-9] * 5 + [-1.0])}, ValueError, r"atol must have finite entries in \(1e-300, 1\]"),
     ({"atol": [1e-9] * 5 + [1j]}, TypeError, "atol must hold"),
     ({"method": 3}, TypeError, "method must be one of"),
     ({"dense_output": "yes"}, TypeError, "dense_output must be True or False"),
@@ -470,9 +470,9 @@ def test_lqr_refuses_a_weight_that_leaves_the_cart_position_undetectable():
 
 
 @pytest.mark.parametrize("kw, match", [({"rtol": 10.0}, r"rtol must be a finite number in \[2.22045e-14, 0.1\]"),
-                                       ({"atol": 10.0}, r"atol must be a finite number in \(0, 1\]"),
+                                       ({"atol": 10.0}, r"atol must be a finite number in \(1e-300, 1\]"),
                                        ({"rtol": 1e-16}, "rtol must be"),
-                                       ({"atol": [1e-9] * 5 + [2.0]}, r"atol must have finite entries in \(0, 1\]")])
+                                       ({"atol": [1e-9] * 5 + [2.0]}, r"atol must have finite entries in \(1e-300, 1\]")])
 def test_tolerances_out_of_range_are_refused(kw, match):
     raises_quickly(ValueError, match, pd.simulate, Y, (0, 1), **kw)
 

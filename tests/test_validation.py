@@ -105,7 +105,7 @@ def test_simulate_t_span(t_span, match):
 
 @pytest.mark.parametrize("kw, match", [({"method": "Euler"}, "method must be one of"),
                                        ({"rtol": 0.0}, r"rtol must be a finite number in \[2.22045e-14, 0.1\]"),
-                                       ({"atol": -1.0}, r"atol must be a finite number in \(0, 1\]"),
+                                       ({"atol": -1.0}, r"atol must be a finite number in \(1e-300, 1\]"),
                                        ({"t_eval": [0, 2]}, "t_eval must lie within")])
 def test_simulate_options(kw, match):
     with pytest.raises(ValueError, match=match):
@@ -145,3 +145,9 @@ def test_zero_dimensional_arrays_per_bar():
         pd.Parameters(g=9.81, ma=1.0, m=(1.0, 1.0), l=(1.0, 1.0), b=np.array("x"))
     # A 0-d NumPy number is one number for every bar, as a Python float is.
     assert pd.Parameters(g=9.81, ma=1.0, m=(1.0, 1.0), l=(1.0, 1.0), b=np.array(0.5)).b == (0.5, 0.5)
+
+
+def test_atol_below_its_range_is_refused():
+    # ATOL_RANGE's lower end (1e-300: below it the error control underflows) is enforced, as documented.
+    with pytest.raises(ValueError, match="atol"):
+        pd.simulate(pd.hanging(), (0.0, 1.0), atol=1e-320)

@@ -34,7 +34,6 @@ class CartInput:
         self.n = self.model.n
         self.d = self.model.d
         self.G0 = self.model.actuator_matrix(self.params)[:, 0]
-        self._loads = [0.0] * self.model.n_inputs
 
     def solve(self, y, a):
         """``(gamma_ddot, Fk)`` at states ``y`` (``(2d,)`` or ``(2d, N)``) for cart accelerations ``a``."""
@@ -92,12 +91,6 @@ class CartInput:
         b = np.zeros((P, 2 * d))
         b[:, d:] = np.linalg.solve(M, Bf[..., None])[..., 0]
         return A, b
-
-    def force_linearisation(self, y, F):
-        """``(A, b)``: the model linearised at one state ``y`` with ``Fk = F`` held (``b`` the ``Fk`` column)."""
-        self._loads[0] = float(F)
-        A, B = self.model.jacobians(y, self.params, tuple(self._loads))
-        return A, B[:, :1]
 
 
 def internal_accelerations(y, a, params=PAPER):

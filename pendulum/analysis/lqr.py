@@ -30,7 +30,7 @@ from typing import NamedTuple
 import numpy as np
 
 from pendulum.checks import check_choice, check_number, check_state, real_array
-from pendulum.model import model_of, upright
+from pendulum.model import linearize, upright
 from pendulum.parameters import PAPER, Loads
 
 __all__ = [
@@ -68,14 +68,6 @@ class LQRResult(NamedTuple):
     E: np.ndarray
 
 
-def _linearize(y_eq, params, equilibrium, inputs=("Fk",)):
-    """``(A, B)`` about ``y_eq`` (default the upright state of ``params``'s bars), every argument
-    checked once, by the model."""
-    model = model_of(params)
-    return model.linearize(model.upright() if y_eq is None else y_eq, params, inputs=inputs,
-                           equilibrium=equilibrium)
-
-
 def _q_from_reading(reading, A, B):
     size = A.shape[0]
     if reading == "output":
@@ -109,7 +101,7 @@ def weight_matrix(reading="output", params=PAPER, y_eq=None, equilibrium="warn")
         Symmetric positive semi-definite ``Q``.
     """
     check_choice("reading", reading, tuple(sorted(Q_READINGS)))
-    A, B = _linearize(y_eq, params, equilibrium)
+    A, B = linearize(y_eq, params, equilibrium=equilibrium)
     return _q_from_reading(reading, A, B)
 
 
@@ -204,7 +196,7 @@ def lqr_gain(y_eq=None, params=PAPER, *, Q=None, R=1.0, inputs=("Fk",), equilibr
         On a bad ``Q``, ``R`` or ``y_eq``, or if the LQR has no stabilising
         solution.
     """
-    A, B = _linearize(y_eq, params, equilibrium, inputs)
+    A, B = linearize(y_eq, params, inputs=inputs, equilibrium=equilibrium)
     R = _check_R(R, B.shape[1])
     if Q is None or isinstance(Q, str):
         reading = "output" if Q is None else Q
@@ -250,7 +242,7 @@ def closed_loop_matrix(K, params=PAPER, y_eq=None, equilibrium="warn"):
     -------
     ndarray, shape (2d, 2d)
     """
-    A, B = _linearize(y_eq, params, equilibrium)
+    A, B = linearize(y_eq, params, equilibrium=equilibrium)
     return A - B @ _check_K(K, A.shape[0])
 
 

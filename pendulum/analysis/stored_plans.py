@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from pendulum.analysis.cart_input import CartPath
-from pendulum.analysis.swingup import BVPResult, SwingUp, _frozen, swing_up, tracking_q
+from pendulum.analysis.swingup import BVPResult, SwingUp, _frozen, swing_up, tracking_q, weights_key
 from pendulum.model import model_of
 from pendulum.parameters import Parameters, paper_bars
 
@@ -133,8 +133,7 @@ def stored_plan(name="triple", path=None):
     # K_up is recomputed, the upright LQR being a matter of milliseconds.
     Q, R = check_weights(tracking_q(n), 1.0, y_final.size)
     K_up = np.asarray(lqr_gain(y_final, params, Q=Q, R=R)[0], dtype=float).reshape(-1)
-    plan._controllers[(Q.tobytes(), R.tobytes())] = (_frozen(data["gain_t"]), _frozen(data["gain_K"]),
-                                                     K_up, None)
+    plan._controllers[weights_key(Q, R)] = (_frozen(data["gain_t"]), _frozen(data["gain_K"]), K_up)
     return plan
 
 

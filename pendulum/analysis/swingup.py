@@ -357,6 +357,11 @@ def solve_internal_bvp(path, t_guess, z_guess, params=PAPER, *, free=None, tol=1
 # The plan and its controller
 
 
+def weights_key(Q, R):
+    """The key of a checked ``(Q, R)`` in :class:`SwingUp`'s cache of time-varying gains."""
+    return (np.asarray(Q, dtype=float).tobytes(), np.asarray(R, dtype=float).tobytes())
+
+
 @dataclass(frozen=True, eq=False)
 class SwingUp:
     """A swing-up plan (from :func:`swing_up`): the nominal trajectory and its controller.
@@ -433,7 +438,7 @@ class SwingUp:
 
         s = self.y_final.size
         Q, R = check_weights(tracking_q(self.params.n) if Q is None else Q, R, s)
-        key = (Q.tobytes(), R.tobytes())
+        key = weights_key(Q, R)
         if key in self._controllers:
             return self._controllers[key]
         K_up, S_up, _ = lqr_gain(self.y_final, self.params, Q=Q, R=R)
@@ -464,7 +469,7 @@ class SwingUp:
             raise IntegrationError(f"the Riccati equation failed: {sol.message}")
         S = sol.sol(tg).T.reshape(-1, s, s)
         K = Rinv * np.einsum("pi,pij->pj", bg, S)
-        out = (_frozen(tg), _frozen(K), np.asarray(K_up, dtype=float).reshape(s), sol)
+        out = (_frozen(tg), _frozen(K), np.asarray(K_up, dtype=float).reshape(s))
         self._controllers[key] = out
         return out
 
@@ -477,7 +482,7 @@ class SwingUp:
         to ``+-force_limit`` (the actuator saturates). A time that is negative or
         not finite, or a state of the wrong length or not finite, is a ``ValueError``.
         """
-        tg, K, K_up, _ = self._design(Q, R)
+        tg, K, K_up = self._design(Q, R)
         Y = self.state(tg)
         F = self.feedforward(tg)
         table = np.column_stack([F, Y.T, K]).tolist()

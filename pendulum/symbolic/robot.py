@@ -24,7 +24,7 @@ Conventions:
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cached_property, lru_cache
 
 import sympy as sm
 import sympy.physics.mechanics as me
@@ -93,12 +93,12 @@ class Robot:
         """The coordinates' rates ``q'``."""
         return [qi.diff(me.dynamicsymbols._t) for qi in self.q]
 
-    @property
+    @cached_property
     def qd_map(self):
         """``{q': its expression in u}``, from :attr:`kd_eqs`."""
         return sm.solve(self.kd_eqs, self.qd, dict=True)[0]
 
-    @property
+    @cached_property
     def energy(self):
         """Kinetic plus potential energy in ``q`` and ``u`` (zero potential at the axle's height)."""
         T = sum(b.kinetic_energy(self.N) for b in self.bodies)

@@ -133,8 +133,9 @@ def test_collocation_jacobians_against_differences():
 
 
 def test_gain_at_duration_is_the_upright_lqr_gain(cart_pole):
-    # The Riccati equation starts from the upright LQR's S, so K(duration) = R^-1 B' S is the
-    # upright gain, here from pendulum.lqr_gain (its own linearisation and control.lqr call).
+    # The Riccati equation starts from the upright LQR's S, so K(duration) = R^-1 b(T)' S equals
+    # lqr_gain's R^-1 B' S exactly when the plan's input column b(T) (cart_input's batch assembly)
+    # is the model's B at upright (Model.jacobians): two assemblies of the same linearisation.
     t, K = cart_pole.gains()
     assert t[-1] == cart_pole.duration
     K_up = pd.lqr_gain(cart_pole.y_final, cart_pole.params, Q=su.tracking_q(1)).K[0]

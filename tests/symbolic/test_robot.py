@@ -119,12 +119,18 @@ def test_linearization_is_exact():
     assert np.allclose(A, A_fd, atol=1e-6) and np.allclose(B, B_fd, atol=1e-6)
 
 
-def test_upright_pitch_growth_rate_by_hand():
-    p = ROBOT_VALUES
+def _pitch_growth_rate_by_hand(p):
+    # The wheel row and the pitch row of the planar balance problem, eliminated by hand.
     a = p["m_b"] + 2 * p["m_w"] + 2 * p["J_a"] / p["r"] ** 2
     b, c = p["I_y"] + p["m_b"] * p["l"] ** 2, p["m_b"] * p["l"]
-    A, _ = robot_model().linearize(np.zeros(9))
-    assert np.linalg.eigvals(A).real.max() == pytest.approx(np.sqrt(p["m_b"] * p["g"] * p["l"] / (b - c**2 / a)),
+    return np.sqrt(p["m_b"] * p["g"] * p["l"] / (b - c**2 / a))
+
+
+@pytest.mark.parametrize("changes", [{}, {"m_b": 8.0}])
+def test_upright_pitch_growth_rate_by_hand(changes):
+    # The second case: the values reach the model (a heavier body, checked against the same hand formula).
+    A, _ = robot_model(**changes).linearize(np.zeros(9))
+    assert np.linalg.eigvals(A).real.max() == pytest.approx(_pitch_growth_rate_by_hand(ROBOT_VALUES | changes),
                                                             rel=1e-12)
 
 
@@ -173,9 +179,3 @@ def test_bad_input_is_named():
     with pytest.raises(ValueError, match="y0"):
         robot_model().simulate(np.zeros(8), (0.0, 1.0))
 
-
-def test_changed_values_change_the_model():
-    heavy = robot_model(m_b=8.0)
-    A_heavy, _ = heavy.linearize(np.zeros(9))
-    A, _ = robot_model().linearize(np.zeros(9))
-    assert not np.allclose(A_heavy, A)
