@@ -1,7 +1,7 @@
 """Cost of deriving the Whipple bicycle's equations: GibbsAppellMethod (both routes) against KanesMethod.
 
 Run: ``python benchmarks/bicycle.py``. The same inputs for all three ways of
-:data:`pendulum.symbolic.bicycle.METHODS`: each gets a freshly built model (:func:`whipple`, timed on its
+:data:`pendulum.symbolic.bicycle.DERIVATIONS`: each gets a freshly built model (:func:`whipple`, timed on its
 own) and SymPy's cache cleared, so none profits from another's work; the linearization
 (:func:`linear_coefficients`, the same code for all) is timed after each derivation. The times depend
 on the machine and its load: compare the methods within one run.
@@ -22,7 +22,7 @@ def _timed(fn, *args):
 
 def main(repeat=2):
     results = {}
-    for method in bicycle.METHODS:
+    for method in bicycle.DERIVATIONS:
         build, derive, linearize = [], [], []
         for _ in range(repeat):
             clear_cache()
@@ -35,10 +35,10 @@ def main(repeat=2):
         results[method] = matrices
         print(f"{method:14s} derivation {min(derive):6.2f} s   (model built in {min(build):5.2f} s, "
               f"linearized in {min(linearize):5.2f} s; best of {repeat})")
-    reference = results[bicycle.METHODS[0]]
-    for method in bicycle.METHODS[1:]:
+    reference = results[bicycle.DERIVATIONS[0]]
+    for method in bicycle.DERIVATIONS[1:]:
         gap = max(np.abs(a - b).max() for a, b in zip(results[method], reference))
-        print(f"largest difference of {method}'s M, C1, K0, K2 from {bicycle.METHODS[0]}'s: {gap:.1e}")
+        print(f"largest difference of {method}'s M, C1, K0, K2 from {bicycle.DERIVATIONS[0]}'s: {gap:.1e}")
 
 
 if __name__ == "__main__":

@@ -11,7 +11,7 @@ import numbers
 
 import numpy as np
 
-__all__ = ["ArgumentTypeError", "check_number", "check_integer", "check_flag", "check_choice", "check_names",
+__all__ = ["ArgumentTypeError", "is_real", "check_number", "check_gain", "check_integer", "check_flag", "check_choice", "check_names",
            "real_array", "check_state", "check_time_span", "check_time", "check_times", "check_tolerance"]
 
 
@@ -41,7 +41,7 @@ def _range_text(low, high, strict, unit):
     return ""
 
 
-def _is_real(value):
+def is_real(value):
     return isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_))
 
 
@@ -71,7 +71,7 @@ def check_number(name, value, *, low=None, high=None, strict=False, unit="", fin
         If it is NaN, infinite (unless ``finite=False``) or out of range.
     """
     rng = _range_text(low, high, strict, unit)
-    if not _is_real(value):
+    if not is_real(value):
         kind = type(value).__name__
         raise ArgumentTypeError(f"{name} must be a real number{' ' + rng if rng else ''}, "
                                 f"got {value!r} ({kind})")
@@ -148,7 +148,7 @@ def _bad_element(value):
             bad = _bad_element(v)
             if bad is not None:
                 return bad
-        elif not _is_real(v) and not (isinstance(v, np.ndarray) and v.dtype.kind in "iuf"):
+        elif not is_real(v) and not (isinstance(v, np.ndarray) and v.dtype.kind in "iuf"):
             return (v,)
     return None
 
@@ -174,7 +174,7 @@ def real_array(name, value, what="real numbers"):
         return arr if arr.dtype == np.float64 else arr.astype(float)
     if kind in "iu":
         return arr.astype(float)
-    if kind == "O" and all(map(_is_real, arr.ravel().tolist())):
+    if kind == "O" and all(map(is_real, arr.ravel().tolist())):
         return arr.astype(float)
     dtype = {"b": "booleans", "c": "complex numbers", "U": "strings", "S": "bytes"}.get(kind, "objects")
     raise ArgumentTypeError(f"{name} must hold {what}, got {dtype} (dtype {arr.dtype})")
@@ -265,7 +265,7 @@ def check_times(name, value, t0, t1):
 def check_tolerance(name, value, size, *, low=0.0, high=None):
     """A solver tolerance: a number in ``(low, high]``, or a finite array of ``size`` entries each
     in that range (one per state component, as ``solve_ivp`` accepts for ``atol``)."""
-    if _is_real(value):
+    if is_real(value):
         return check_number(name, value, low=low, high=high, strict=True)
     rng = f"in ({_g(low)}, {_g(high)}]" if high is not None else f"> {_g(low)}"
     tol = real_array(name, value, f"numbers {rng} (one, or an array of shape ({size},))")
@@ -274,3 +274,13 @@ def check_tolerance(name, value, size, *, low=0.0, high=None):
     if not (np.all(np.isfinite(tol)) and np.all(tol > low) and (high is None or np.all(tol <= high))):
         raise ValueError(f"{name} must have finite entries {rng}, got {tol.tolist()}")
     return tol
+
+
+def check_gain(K, size=None):
+    """A cart-chain feedback gain ``K`` as a ``(1, 2d)`` array; ``size`` (``2d``) if known, else taken from ``K``."""
+    K = real_array("K", K, "real gains (shape (1, 2d) or (2d,))")
+    want = K.size if size is None else size
+    if K.size != want or want % 2 or want < 4 or not np.all(np.isfinite(K)):
+        raise ValueError(f"K must hold {want if size else '2(n+1)'} finite gains (shape (1, 2d) or (2d,)), "
+                         f"got shape {K.shape}")
+    return K.reshape(1, want)

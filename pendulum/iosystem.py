@@ -43,9 +43,9 @@ def plant(params=PAPER, inputs=("Fk",), loads=None, *, name="cart"):
 
     model = model_of(params)
     cols = check_names("inputs", inputs, model.input_names)
-    p = model._params(params)
-    base = list(model._loads(loads))
-    acc = model._math["accelerations"]
+    p = model.parameter_values(params)
+    base = list(model.load_values(loads))
+    acc = model.scalar_code["accelerations"]
     d = model.d
     names = model.input_names
 

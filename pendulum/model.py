@@ -107,7 +107,7 @@ class Model:
         self.input_names = ("Fk", *[f"M{i}" for i in range(1, n + 1)], "Me", "Fex", "Fey")
         self.state_names = tuple(state_names(n))
         self._shape = (2 * self.d,)
-        self._math = code.math
+        self.scalar_code = code.math
         self._numpy = code.numpy
 
     def __repr__(self):
@@ -122,16 +122,18 @@ class Model:
         return cart_chain(self.n)
 
     # -- argument handling -------------------------------------------------
-    def _params(self, params):
+    def parameter_values(self, params):
+        """``params`` checked and flat, in the order the generated code takes (``Parameters.as_tuple``)."""
         if type(params) is Parameters and len(params.m) == self.n:  # the usual case, cheaply
-            return params._tuple
+            return params.as_tuple()
         if not isinstance(params, Parameters):
             raise ArgumentTypeError(f"params must be a Parameters object, got {type(params).__name__}")
         if params.n != self.n:
             raise ValueError(f"params describe {params.n} bars, this model has n = {self.n}")
         return params.as_tuple()
 
-    def _loads(self, loads):
+    def load_values(self, loads):
+        """``loads`` (a ``Loads``, a tuple or ``None``) checked and flat, one entry per input."""
         if loads is None:
             return (0.0,) * self.n_inputs
         if isinstance(loads, (tuple, list)):
@@ -151,25 +153,24 @@ class Model:
                              f"({', '.join(self.input_names)})")
         return L
 
-    def _state(self, y, name="y", size=None):
+    def checked_state(self, y, name="y", size=None):
+        """``y`` as a state (or a batch of states) of this model, checked (``pendulum.checks.check_state``)."""
         return check_state(name, y, 2 * self.d if size is None else size)
 
     def _evaluate_loads(self, loads, t, y):
         if type(t) is not float:  # checked even when no load reads it: a bad t is a bug upstream
             t = check_time("t", t, y.shape[1] if y.ndim == 2 else None)
-        if type(loads) is Loads and loads._constant:  # the usual case: numbers, flattened once per n
-            L = loads._tuples.get(self.n)
-            if L is not None:
-                return L
-        return evaluate_loads(self._loads(loads), t, y, self.input_names)
+        if type(loads) is Loads and loads.is_constant:  # the usual case: numbers, flattened once per n
+            return loads.as_tuple(self.n)
+        return evaluate_loads(self.load_values(loads), t, y, self.input_names)
 
     def _coords(self, q):
-        return self._state(q, "q", self.d)
+        return self.checked_state(q, "q", self.d)
 
     def _call(self, name, y, *rest):
         """Evaluate a generated function on one state (floats) or a batch (arrays)."""
         if y.ndim == 1:
-            return np.array(self._math[name](*y.tolist(), *rest), dtype=float)
+            return np.array(self.scalar_code[name](*y.tolist(), *rest), dtype=float)
         out = self._numpy[name](*y, *rest)
         return np.stack(np.broadcast_arrays(*out, np.empty(y.shape[1:])))[:-1]
 
@@ -186,20 +187,20 @@ class Model:
     def mass_matrix(self, q, params):
         """``M(q)``, shape ``(d, d)`` (or ``(d, d, N)`` for a batch)."""
         q = self._coords(q)
-        out = self._call("mass_matrix", q, *self._params(params))
+        out = self._call("mass_matrix", q, *self.parameter_values(params))
         return out.reshape((self.d, self.d) + q.shape[1:])
 
     def forcing(self, t, y, params, loads=None):
         """``f(q, qdot, t)`` with ``M qddot = f``; shape ``(d,)`` or ``(d, N)``."""
-        y = self._state(y)
+        y = self.checked_state(y)
         L = self._evaluate_loads(loads, t, y)
-        return self._call("forcing", y, *L, *self._params(params))
+        return self._call("forcing", y, *L, *self.parameter_values(params))
 
     def accelerations(self, t, y, params, loads=None):
         """``qddot = M^-1 f``; shape ``(d,)`` or ``(d, N)``."""
-        y = self._state(y)
+        y = self.checked_state(y)
         L = self._evaluate_loads(loads, t, y)
-        return self._call("accelerations", y, *L, *self._params(params))
+        return self._call("accelerations", y, *L, *self.parameter_values(params))
 
     def rhs(self, t, y, params, loads=None):
         """``dy/dt = [qdot, qddot]``; shape ``(2d,)`` or ``(2d, N)``."""
@@ -208,12 +209,12 @@ class Model:
             if not all(map(math.isfinite, s)):
                 raise ValueError(f"y must be finite, got {s}")
         else:
-            y = self._state(y)
+            y = self.checked_state(y)
             s = y.tolist() if y.ndim == 1 else None
         L = self._evaluate_loads(loads, t, y)
-        p = self._params(params)
+        p = self.parameter_values(params)
         if s is not None:
-            return np.array(s[self.d:] + list(self._math["accelerations"](*s, *L, *p)))
+            return np.array(s[self.d:] + list(self.scalar_code["accelerations"](*s, *L, *p)))
         return np.concatenate([y[self.d:], self._call("accelerations", y, *L, *p)])
 
     def energy(self, y, params, parts=False):
@@ -222,22 +223,22 @@ class Model:
         With ``parts=True`` returns ``(E, T, V)``.
         """
         parts = check_flag("parts", parts)
-        y = self._state(y)
-        E, T, V = self._call("energy", y, *self._params(params))
+        y = self.checked_state(y)
+        E, T, V = self._call("energy", y, *self.parameter_values(params))
         return (E, T, V) if parts else E
 
     def power(self, t, y, params, loads=None):
         """``(P_loads, P_dampers)``: power of the applied loads and the (non-negative)
         power dissipated in the joint dampers, so ``dE/dt = P_loads - P_dampers``."""
-        y = self._state(y)
+        y = self.checked_state(y)
         L = self._evaluate_loads(loads, t, y)
-        return self._call("power", y, *L, *self._params(params))
+        return self._call("power", y, *L, *self.parameter_values(params))
 
     def positions(self, q, params):
         """Coordinates of the cart ``A``, the bar tips ``P1..Pn`` (``Pn`` is the end
         effector E) and the mass centres ``CM1..CMn``: a dict of arrays ``(2,)`` or ``(2, N)``."""
         q = self._coords(q)
-        xy = self._call("positions", q, *self._params(params))
+        xy = self._call("positions", q, *self.parameter_values(params))
         return {name: xy[2 * k: 2 * k + 2] for k, name in enumerate(self.point_names)}
 
     def jacobians(self, y_eq, params, loads=None, t=0.0):
@@ -255,12 +256,12 @@ class Model:
     def _point(self, y_eq, params, loads, t=0.0):
         """``y_eq``, the parameter tuple and the loads evaluated there, each checked once."""
         y = check_state("y_eq", y_eq, 2 * self.d, batch=False)
-        return y, self._params(params), tuple(self._evaluate_loads(loads, t, y))
+        return y, self.parameter_values(params), tuple(self._evaluate_loads(loads, t, y))
 
     def _jacobians(self, y, p, L):
         s = y.tolist()
-        a = self._math["accelerations"](*s, *L, *p)
-        out = np.array(self._math["jacobians"](*s, *a, *L, *p))
+        a = self.scalar_code["accelerations"](*s, *L, *p)
+        out = np.array(self.scalar_code["jacobians"](*s, *a, *L, *p))
         d = self.d
         M = out[: d * d].reshape(d, d)
         J = out[d * d: d * d + 2 * d * d].reshape(d, 2 * d)
@@ -276,7 +277,7 @@ class Model:
         """:func:`equilibrium_residual` on checked values."""
         d = self.d
         s = y.tolist()
-        r = np.array(s[d:] + list(self._math["accelerations"](*s, *L, *p)))
+        r = np.array(s[d:] + list(self.scalar_code["accelerations"](*s, *L, *p)))
         r[0] = r[d] = 0.0
         offset = float(np.abs(np.linalg.lstsq(A, r, rcond=None)[0]).max())
         k = int(np.argmax(np.abs(r)))
@@ -292,7 +293,7 @@ class Model:
         """
         if name not in self.code.names:
             raise ValueError(f"name must be one of {sorted(self.code.names)}, got {name!r}")
-        return self._math[name]
+        return self.scalar_code[name]
 
     def actuator_matrix(self, params):
         """``G`` with ``f(q, qdot, loads) = f(q, qdot, 0) + G [Fk, M1, ..., Mn]``, shape ``(d, d)``.
@@ -302,8 +303,8 @@ class Model:
         bar's angular rate), so ``G`` is a constant, found exactly from ``f``
         at unit loads rather than typed by hand.
         """
-        p = self._params(params)
-        forcing = self._math["forcing"]
+        p = self.parameter_values(params)
+        forcing = self.scalar_code["forcing"]
         zero = [0.0] * (2 * self.d)
         f_ref = np.array(forcing(*zero, *(0.0,) * self.n_inputs, *p))
         G = np.empty((self.d, self.d))
@@ -321,8 +322,8 @@ class Model:
         with the constant actuator matrix ``G`` (:meth:`actuator_matrix`).
         ``q``, ``qd`` and ``qdd`` are sequences of ``d`` floats, unchecked.
         """
-        p = self._params(params)
-        mass, forcing = self._math["mass_matrix"], self._math["forcing"]
+        p = self.parameter_values(params)
+        mass, forcing = self.scalar_code["mass_matrix"], self.scalar_code["forcing"]
         zero = (0.0,) * self.n_inputs
         G = np.linalg.inv(self.actuator_matrix(params)).tolist()
         d = self.d
@@ -342,9 +343,9 @@ class Model:
         Accepts a state of shape ``(2d,)``; with ``batch=N`` use
         :meth:`batch_rhs_function`.
         """
-        p = self._params(params)
-        L = self._loads(loads)
-        acc = self._math["accelerations"]
+        p = self.parameter_values(params)
+        L = self.load_values(loads)
+        acc = self.scalar_code["accelerations"]
         d = self.d
         names = self.input_names
         if all(not callable(v) for v in L):
@@ -361,8 +362,8 @@ class Model:
 
     def batch_rhs_function(self, params, loads, n_states):
         """``f(t, Y)`` on a flattened batch ``Y`` of ``n_states`` states (shape ``(2d * N,)``)."""
-        p = self._params(params)
-        L = self._loads(loads)
+        p = self.parameter_values(params)
+        L = self.load_values(loads)
         acc = self._numpy["accelerations"]
         d = self.d
         names = self.input_names
@@ -404,9 +405,9 @@ class Model:
     def inverse_dynamics(self, q, qd, qdd, params):
         """:func:`pendulum.inverse_dynamics` on this model."""
         d = self.d
-        q = self._state(q, "q", d)
-        qd = self._state(qd, "qd", d)
-        qdd = self._state(qdd, "qdd", d)
+        q = self.checked_state(q, "q", d)
+        qd = self.checked_state(qd, "qd", d)
+        qdd = self.checked_state(qdd, "qdd", d)
         if not (q.shape == qd.shape == qdd.shape):
             raise ValueError(f"q, qd and qdd must have the same shape, got {q.shape}, {qd.shape}, {qdd.shape}")
         y = np.concatenate([q, qd])

@@ -412,3 +412,23 @@ class MultibodyModel:
             raise ValueError(f"R must be {B.shape[1]} x {B.shape[1]}, got shape {R.shape}")
         K, S, E = control.lqr(A, B, Q, R, method="scipy")  # no slycot needed
         return np.asarray(K), np.asarray(S), np.asarray(E)
+
+    @classmethod
+    def of(cls, description, **values):
+        """The numerical model of a mechanism's description, its constants' values given by name.
+
+        Parameters
+        ----------
+        description : pendulum.symbolic.description.Description
+            What a factory of ``pendulum/symbolic/`` returns (``furuta_pendulum()``, ``two_wheeled_robot()``,
+            ``cart_chain(n)``, ``whipple()``): its ``method``, ``constants``, ``inputs`` and ``outputs``.
+        **values : float
+            A value for each of ``description.constants`` by name; ``description.defaults`` fill in the rest.
+
+        Raises
+        ------
+        ValueError
+            An unknown name, a constant without a value, a value out of its symbol's range.
+        """
+        return cls(description.method, description.values(**values), inputs=description.inputs,
+                   outputs=dict(description.outputs))

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pendulum.checks import ArgumentTypeError, _is_real, check_integer, check_number
+from pendulum.checks import ArgumentTypeError, is_real, check_integer, check_number
 
 __all__ = ["Parameters", "PAPER", "paper_bars", "Loads", "PARAMETER_RANGES", "LoadValueError",
            "check_parameter", "check_load", "LOAD_LIMIT", "check_load_value", "evaluate_loads"]
@@ -52,7 +52,7 @@ def _sequence(name, values, n=None):
     if n is not None and getattr(values, "ndim", None) == 0 and getattr(values, "dtype", None) is not None \
             and values.dtype.kind in "iuf":
         values = values.item()  # a 0-d NumPy number is one number
-    if n is not None and _is_real(values):
+    if n is not None and is_real(values):
         return (values,) * n
     # A 0-d NumPy array has __len__ but no length: it is not a sequence either.
     if (isinstance(values, (str, bytes, dict)) or not hasattr(values, "__len__")
@@ -267,7 +267,7 @@ def check_load(name, value):
         except ValueError:  # no signature to read (some built-ins): let it be
             pass
         return value
-    if not _is_real(value):
+    if not is_real(value):
         raise ArgumentTypeError(f"{name} must be a finite number or a callable (t, y) -> number, "
                                 f"got {value!r} ({type(value).__name__})")
     return check_number(name, value, low=-LOAD_LIMIT, high=LOAD_LIMIT)
@@ -380,7 +380,7 @@ def check_load_value(name, value, t, n_states=None):
     """
     if type(value) is float and -LOAD_LIMIT <= value <= LOAD_LIMIT:  # the hot loop's usual case
         return value
-    if _is_real(value):
+    if is_real(value):
         v = float(value)
         if -LOAD_LIMIT <= v <= LOAD_LIMIT:
             return v

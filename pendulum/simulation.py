@@ -298,7 +298,7 @@ def simulate(y0, t_span, params=PAPER, loads=None, *, method=DEFAULT_METHOD,
     """
     start_clock = time.perf_counter()
     model = model_of(params)  # n bars: from the parameters
-    y0 = model._state(y0, "y0")
+    y0 = model.checked_state(y0, "y0")
     if y0.ndim == 2 and y0.shape[1] == 0:
         raise ValueError(f"y0 must hold at least one state: shape ({y0.shape[0]},) or "
                          f"({y0.shape[0]}, N) with N >= 1, got {y0.shape}")

@@ -29,7 +29,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from pendulum.checks import check_choice, check_number, check_state, real_array
+from pendulum.checks import check_choice, check_gain, check_number, check_state, real_array
 from pendulum.model import linearize, upright
 from pendulum.parameters import PAPER, Loads
 
@@ -210,16 +210,6 @@ def lqr_gain(y_eq=None, params=PAPER, *, Q=None, R=1.0, inputs=("Fk",), equilibr
         raise ValueError(f"{exc} (the plant linearised at {where})") from None
 
 
-def _check_K(K, size=None):
-    """``K`` as a ``(1, 2d)`` array; ``size`` (``2d``) if known, else taken from ``K``."""
-    K = real_array("K", K, "real gains (shape (1, 2d) or (2d,))")
-    want = K.size if size is None else size
-    if K.size != want or want % 2 or want < 4 or not np.all(np.isfinite(K)):
-        raise ValueError(f"K must hold {want if size else '2(n+1)'} finite gains (shape (1, 2d) or (2d,)), "
-                         f"got shape {K.shape}")
-    return K.reshape(1, want)
-
-
 def _target(y_eq, size):
     """``y_eq`` checked, or the upright state for a gain of ``size`` entries."""
     return check_state("y_eq", upright(size // 2 - 1) if y_eq is None else y_eq, size, batch=False)
@@ -243,7 +233,7 @@ def closed_loop_matrix(K, params=PAPER, y_eq=None, equilibrium="warn"):
     ndarray, shape (2d, 2d)
     """
     A, B = linearize(y_eq, params, equilibrium=equilibrium)
-    return A - B @ _check_K(K, A.shape[0])
+    return A - B @ check_gain(K, A.shape[0])
 
 
 def closed_loop_poles(K, params=PAPER, y_eq=None, equilibrium="warn"):
@@ -285,7 +275,7 @@ def feedback_force(K, y, y_eq=None, limit=None):
     -------
     float or ndarray of shape ``y.shape[1:]``
     """
-    k = _check_K(K)[0]
+    k = check_gain(K)[0]
     size = k.size
     yq = _target(y_eq, size)
     y = np.asarray(y, dtype=float)
@@ -318,7 +308,7 @@ def feedback_loads(K, y_eq=None, limit=None):
     -------
     Loads
     """
-    k = _check_K(K)[0].copy()
+    k = check_gain(K)[0].copy()
     yq = _target(y_eq, k.size).copy()
     if limit is not None:
         limit = check_number("limit", limit, low=0, strict=True)

@@ -77,7 +77,7 @@ def with_solution(cell, id):
     """
     from pendulum.course import exercises as ex_mod
 
-    item = ex_mod._get(id)
+    item = ex_mod.lookup(id)
     if not item.solution:
         raise ValueError(f"exercise {id} has no solution= in pendulum/course/bank/nb{item.notebook}.py")
     cell.source = f"{cell.source.rstrip()}\n{BEGIN_SOLUTION}\n{item.solution}\n{END_SOLUTION}"

@@ -46,7 +46,7 @@ from typing import Callable
 import numpy as np
 
 __all__ = ["Exercise", "REGISTRY", "Verdict", "exercise", "register", "check", "verdict", "solution",
-           "expected", "hint", "ids", "KINDS", "STATUSES", "answer_variable", "verdict_text"]
+           "expected", "hint", "ids", "lookup", "KINDS", "STATUSES", "answer_variable", "verdict_text"]
 
 #: Answer kinds :func:`check` knows how to compare.
 KINDS = ("number", "integer", "array", "bool", "choice", "expression")
@@ -227,6 +227,11 @@ def expected(id):
 def hint(id):
     """The hint of exercise ``id``."""
     return _get(id).hint
+
+
+def lookup(id):
+    """The registered :class:`Exercise` of ``id`` (a ``ValueError`` naming the registered ids if there is none)."""
+    return _get(id)
 
 
 def _get(id):

@@ -45,9 +45,9 @@ import numpy as np
 import sympy as sm
 import sympy.physics.mechanics as me
 
-from pendulum.symbolic.method import GibbsAppellMethod
+from pendulum.symbolic.description import DERIVATIONS, Description, check_route
 
-__all__ = ["BENCHMARK", "NAMES", "METHODS", "Whipple", "whipple", "equations_of_motion", "linear_coefficients",
+__all__ = ["BENCHMARK", "NAMES", "Whipple", "whipple", "equations_of_motion", "linear_coefficients",
            "benchmark_matrices"]
 
 #: The benchmark's parameters (the paper's Table 1), SI units, under the paper's names.
@@ -60,10 +60,6 @@ BENCHMARK = MappingProxyType({"w": 1.02, "c": 0.08, "lam": math.pi / 10, "g": 9.
 
 #: The parameters' names, in the paper's order.
 NAMES = tuple(BENCHMARK)
-
-#: How :func:`equations_of_motion` can derive the equations: ``GibbsAppellMethod`` by its
-#: partial-velocity route or by differentiating the Gibbs function itself, SymPy's ``KanesMethod``.
-METHODS = ("gibbs-appell", "gibbs-function", "kane")
 
 _POSITIVE = ("w", "g", "rR", "mR", "IRxx", "IRyy", "mB", "IBxx", "IByy", "IBzz", "mH", "IHxx", "IHyy", "IHzz",
              "rF", "mF", "IFxx", "IFyy")
@@ -100,11 +96,6 @@ def _real(name, value):
     return float(value)
 
 
-def _method(method):
-    if method not in METHODS:
-        raise ValueError(f"method must be one of {', '.join(map(repr, METHODS))}, got {method!r}")
-
-
 def _first_order(expr, small):
     """``expr``, a polynomial in the symbols ``small``, their sines and cosines (and the speeds),
     expanded to first order in ``small`` about zero.
@@ -135,9 +126,13 @@ def _first_order_vector(vec, frame, small):
 
 
 @dataclass(frozen=True)
-class Whipple:
+class Whipple(Description):
     """The bicycle as ``sympy.physics.mechanics`` objects: what ``KanesMethod`` and
     ``GibbsAppellMethod`` take, and what the linearization needs.
+
+    A :class:`~pendulum.symbolic.description.Description` with its numbers put in (no constants, no
+    inputs): ``MultibodyModel.of(whipple(par))`` is its numerical model, right to first order about
+    upright straight running (the kinematics are expanded; see the module docstring).
 
     Attributes
     ----------
@@ -171,10 +166,18 @@ class Whipple:
     loads: tuple
     par: dict
 
+    constants = MappingProxyType({})
+    inputs = ()
+
     @property
     def u(self):
         """All speeds: independent, then dependent."""
         return self.u_ind + self.u_dependent
+
+    def method_inputs(self):
+        return dict(frame=self.frame, q_ind=list(self.q), u_ind=list(self.u_ind), kd_eqs=list(self.kd_eqs),
+                    u_dependent=list(self.u_dependent), velocity_constraints=list(self.velocity_constraints),
+                    bodies=list(self.bodies), loads=list(self.loads))
 
     def operating_point(self, v):
         """Upright straight running at forward speed ``v``: ``{q: 0, u: ...}`` (wheels spinning)."""
@@ -272,7 +275,7 @@ def whipple(par=None):
                    velocity_constraints=constraints, holonomic=holonomic, bodies=bodies, loads=loads, par=p)
 
 
-def equations_of_motion(model, method="gibbs-appell"):
+def equations_of_motion(model, route="partial"):
     """``(mass_matrix, forcing)`` of ``model`` in ``KanesMethod``'s form and order.
 
     Rows: the dynamical equations of the independent speeds, then the derivatives of the velocity
@@ -281,21 +284,15 @@ def equations_of_motion(model, method="gibbs-appell"):
     Parameters
     ----------
     model : Whipple
-    method : {"gibbs-appell", "gibbs-function", "kane"}
-        ``pendulum.symbolic.GibbsAppellMethod`` by the chain rule through the partial velocities
-        (``route="partial"``, the one that scales) or by differentiating the Gibbs function
-        (``route="gibbs"``), or SymPy's ``KanesMethod``.
+    route : {"partial", "gibbs", "kane"}, optional
+        As :meth:`pendulum.symbolic.description.Description.equations_of_motion`:
+        ``GibbsAppellMethod`` by the chain rule through the partial velocities (the one that scales)
+        or by differentiating the Gibbs function, or SymPy's ``KanesMethod``.
     """
-    _method(method)
-    common = dict(u_dependent=list(model.u_dependent), velocity_constraints=list(model.velocity_constraints))
-    if method == "kane":
-        kane = me.KanesMethod(model.frame, q_ind=list(model.q), u_ind=list(model.u_ind),
-                              kd_eqs=list(model.kd_eqs), **common)
-        kane.kanes_equations(list(model.bodies), list(model.loads))
-        return kane.mass_matrix, kane.forcing
-    ga = GibbsAppellMethod(model.frame, list(model.q), list(model.u_ind), list(model.kd_eqs),
-                           bodies=list(model.bodies), loads=list(model.loads), **common)
-    ga.form_equations(route="partial" if method == "gibbs-appell" else "gibbs")
+    check_route(route)
+    if route == "kane":
+        return model.equations_of_motion(route)
+    ga = model.gibbs_appell(route)  # not model.method: a Whipple is built anew for each par
     return ga.mass_matrix, ga.forcing
 
 
@@ -384,7 +381,7 @@ def linear_coefficients(model, mass_matrix, forcing):
     return M[:2, :2], damp[1][:2, :2], stiff[0][:2, :] / model.par["g"], stiff[2][:2, :]
 
 
-def benchmark_matrices(par=None, *, method="gibbs-appell"):
+def benchmark_matrices(par=None, *, route="partial"):
     """The benchmark's ``M, C1, K0, K2`` (roll, steer) for the paper's parameters ``par``.
 
     Derives the Whipple bicycle's equations of motion (:func:`whipple`, :func:`equations_of_motion`) and
@@ -395,9 +392,9 @@ def benchmark_matrices(par=None, *, method="gibbs-appell"):
     ----------
     par : dict, optional
         Every name of :data:`NAMES` (SI units, the paper's Table 1); default :data:`BENCHMARK`.
-    method : {"gibbs-appell", "gibbs-function", "kane"}, optional
-        How the equations are derived (:func:`equations_of_motion`): ``GibbsAppellMethod``'s
-        partial-velocity route by default.
+    route : {"partial", "gibbs", "kane"}, optional
+        How the equations are derived (:func:`equations_of_motion`, :data:`DERIVATIONS`):
+        ``GibbsAppellMethod``'s partial-velocity route by default.
 
     Returns
     -------
@@ -415,6 +412,6 @@ def benchmark_matrices(par=None, *, method="gibbs-appell"):
     [[80.81722     2.31941332]
      [ 2.31941332  0.29784188]]
     """
-    _method(method)
+    check_route(route, DERIVATIONS)
     model = whipple(par)
-    return linear_coefficients(model, *equations_of_motion(model, method))
+    return linear_coefficients(model, *equations_of_motion(model, route))

@@ -3,9 +3,10 @@
 The cart chain is handed to the general :class:`~pendulum.symbolic.method.GibbsAppellMethod`
 as its ``sympy.physics.mechanics`` bodies and loads, with speeds ``u = q'``;
 the results are written back in ``q', q''``. Two readings of the method, loops
-over bodies so nothing here is specific to two bars:
+over bodies so nothing here is specific to two bars (the routes of
+:data:`pendulum.symbolic.description.DERIVATIONS`):
 
-``"eq1"``
+``"partial"``
     the paper's eq. (1): for each generalized speed ``u_k``,
     ``sum_i v_Gi^k . m_i a_Gi + w_i^k . H'_Gi = sum_i v_Gi^k . F_i + w_i^k . M_Gi``;
 ``"gibbs"``
@@ -22,8 +23,9 @@ from functools import lru_cache
 import sympy as sm
 import sympy.physics.mechanics as me
 
+from pendulum.symbolic.description import check_route
 from pendulum.symbolic.mechanism import Mechanism, cart_chain
-from pendulum.symbolic.method import GibbsAppellMethod
+from pendulum.symbolic.method import ROUTES, GibbsAppellMethod
 
 __all__ = [
     "gibbs_appell_method",
@@ -70,11 +72,9 @@ def gibbs_appell_method(mech: Mechanism):
         ``{u_k: q_k', u_k': q_k''}``: ``expr.xreplace(to_rates)`` writes a result
         of the method in the mechanism's own symbols.
     """
-    u = list(me.dynamicsymbols(" ".join(f"u_{q.name}" for q in mech.q)))
+    method = GibbsAppellMethod(**mech.method_inputs())
     t = me.dynamicsymbols._t
-    method = GibbsAppellMethod(mech.N, mech.q, u, [qd - uk for qd, uk in zip(mech.qd, u)],
-                               bodies=mech.rigid_bodies, loads=mech.loads)
-    to_rates = dict(zip(u, mech.qd)) | {uk.diff(t): qdd for uk, qdd in zip(u, mech.qdd)}
+    to_rates = dict(zip(mech.u, mech.qd)) | {uk.diff(t): qdd for uk, qdd in zip(mech.u, mech.qdd)}
     return method, to_rates
 
 
@@ -126,19 +126,23 @@ def _split(residual, qdd):
     return M, f
 
 
+#: The route names this module's first version used: notebook 02 still passes ``"eq1"``.
+_FORMER = {"eq1": "partial"}
+
+
 @lru_cache(maxsize=None)
-def equations_of_motion(n: int = 2, method: str = "eq1", drop_linear_terms: bool = False):
+def equations_of_motion(n: int = 2, route: str = "partial", drop_linear_terms: bool = False):
     """Mass matrix and forcing, ``M(q) qdd = f(q, qd, loads)``, by Gibbs-Appell.
 
     Parameters
     ----------
     n : int, optional
         Number of bars (2: the paper's system).
-    method : {"eq1", "gibbs"}
-        ``"eq1"``: the paper's eq. (1) with partial velocities; ``"gibbs"``:
-        derivatives of the Gibbs function.
+    route : {"partial", "gibbs"}, optional
+        ``"partial"``: the paper's eq. (1) with partial velocities; ``"gibbs"``:
+        derivatives of the Gibbs function (``"eq1"`` is accepted for ``"partial"``).
     drop_linear_terms : bool, optional
-        Only with ``method="gibbs"``: see :func:`gibbs_function`.
+        Only with ``route="gibbs"``: see :func:`gibbs_function`.
 
     Returns
     -------
@@ -147,18 +151,17 @@ def equations_of_motion(n: int = 2, method: str = "eq1", drop_linear_terms: bool
         In the dynamic symbols of :func:`pendulum.symbolic.mechanism.cart_chain`,
         not simplified (call ``sm.trigsimp`` on an entry to display it).
     """
-    if method not in ("eq1", "gibbs"):
-        raise ValueError(f"method must be 'eq1' or 'gibbs', got {method!r}")
+    route = check_route(_FORMER.get(route, route), ROUTES)
     mech = cart_chain(n)
     if drop_linear_terms:
-        if method != "gibbs":
-            raise ValueError("drop_linear_terms only applies to method='gibbs'")
+        if route != "gibbs":
+            raise ValueError("drop_linear_terms only applies to route='gibbs'")
         S = gibbs_function(mech, drop_linear_terms=True)
         residual = sm.Matrix([S.diff(a) for a in mech.qdd]) - generalized_active_forces(mech)
         M, f = _split(sm.expand(residual), mech.qdd)
         return sm.ImmutableMatrix(M), sm.ImmutableMatrix(f)
     ga, to_rates = gibbs_appell_method(mech)
-    ga.form_equations("partial" if method == "eq1" else "gibbs")
+    ga.form_equations(route)
     M = ga.mass_matrix.xreplace(to_rates).applyfunc(sm.expand)
     f = ga.forcing.xreplace(to_rates).applyfunc(sm.expand)
     return sm.ImmutableMatrix(M), sm.ImmutableMatrix(f)

@@ -33,6 +33,8 @@ from functools import lru_cache
 import sympy as sm
 import sympy.physics.mechanics as me
 
+from pendulum.symbolic.description import Description
+
 __all__ = ["Body", "Mechanism", "cart_chain"]
 
 
@@ -52,8 +54,12 @@ class Body:
 
 
 @dataclass(frozen=True)
-class Mechanism:
+class Mechanism(Description):
     """A cart with ``n`` bars: everything the equation-deriving methods need.
+
+    A :class:`~pendulum.symbolic.description.Description` whose speeds are the rates ``u_k = q_k'``
+    (named ``u_x, u_gamma_1, ...``): ``MultibodyModel.of(cart_chain(n), g=..., m_a=..., m_1=..., ...)``
+    is its numerical model (the generated code of :mod:`pendulum.model` is the fast one).
 
     Attributes
     ----------
@@ -105,6 +111,21 @@ class Mechanism:
     @property
     def t(self):
         return me.dynamicsymbols._t
+
+    @property
+    def u(self):
+        """The speeds ``u_k = q_k'``, one per coordinate (the description's; the equations use ``q'``)."""
+        return list(me.dynamicsymbols(" ".join(f"u_{q.name}" for q in self.q), seq=True))
+
+    @property
+    def constants(self):
+        """``{name: symbol}`` of :attr:`params` (``g, m_a, m_1.., l_1.., k_1.., b_1..``)."""
+        return {s.name: s for s in self.params}
+
+    def method_inputs(self):
+        u = self.u
+        return dict(frame=self.N, q_ind=list(self.q), u_ind=u, kd_eqs=[qd - uk for qd, uk in zip(self.qd, u)],
+                    u_dependent=[], velocity_constraints=[], bodies=list(self.rigid_bodies), loads=self.loads)
 
     def potential_energy(self):
         """Gravitational energy (zero at the rail's height) plus spring energy."""

@@ -592,8 +592,7 @@ class GibbsAppellMethod:
     @property
     def mass_matrix_full(self):
         """``diag(I, mass_matrix)`` for the states ``q``, ``u_ind``, ``u_dependent``."""
-        n, o = len(self._q), len(self.u)
-        return sm.diag(sm.eye(n), self.mass_matrix) if o else sm.eye(n)
+        return sm.diag(sm.eye(len(self._q)), self.mass_matrix)  # u_ind is never empty
 
     @property
     def forcing_full(self):

@@ -23,13 +23,17 @@ Conventions:
 """
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 from functools import cached_property, lru_cache
+from types import MappingProxyType
 
 import sympy as sm
 import sympy.physics.mechanics as me
 
-__all__ = ["Robot", "two_wheeled_robot", "equations", "ROBOT_VALUES", "ROBOT_UNITS"]
+from pendulum.symbolic.description import Description
+
+__all__ = ["Robot", "two_wheeled_robot", "equations_of_motion", "ROBOT_VALUES", "ROBOT_UNITS"]
 
 #: Illustrative values of a small balancing robot (SI units, not taken from Li et al.): a 4 kg body with
 #: its mass centre 0.2 m above the axle (I_x roll, I_y pitch, I_z yaw about it), 0.5 kg wheels of radius
@@ -43,8 +47,11 @@ ROBOT_UNITS = {"g": "m/s^2", "m_b": "kg", "l": "m", "I_x": "kg m^2", "I_y": "kg 
 
 
 @dataclass(frozen=True)
-class Robot:
+class Robot(Description):
     """Everything ``KanesMethod`` or ``GibbsAppellMethod`` needs, and the names to read results by.
+
+    A :class:`~pendulum.symbolic.description.Description`: ``MultibodyModel.of(two_wheeled_robot(),
+    **changes)`` is the numerical model (:data:`ROBOT_VALUES` by default, ``outputs["energy"]``).
 
     Attributes
     ----------
@@ -104,6 +111,21 @@ class Robot:
         T = sum(b.kinetic_energy(self.N) for b in self.bodies)
         V = sum(b.mass * self.params[0] * b.masscenter.pos_from(self.points["O"]).dot(self.N.z) for b in self.bodies)
         return sm.expand((T + V).xreplace(self.qd_map))
+
+    defaults = MappingProxyType(ROBOT_VALUES)
+
+    @property
+    def constants(self):
+        """``{name: symbol}`` of :attr:`params`."""
+        return {s.name: s for s in self.params}
+
+    @property
+    def outputs(self):
+        return {"energy": self.energy}
+
+    def method_inputs(self):
+        return dict(frame=self.N, q_ind=list(self.q), u_ind=list(self.u), kd_eqs=list(self.kd_eqs),
+                    u_dependent=[], velocity_constraints=[], bodies=list(self.bodies), loads=list(self.loads))
 
     def values(self, **changes):
         """``{parameter symbol: value}``: :data:`ROBOT_VALUES`, with keyword changes by name."""
@@ -177,24 +199,20 @@ def two_wheeled_robot():
                  rolling=[sm.expand(c) for c in rolling], params=list(params), inputs=list(inputs))
 
 
-@lru_cache(maxsize=None)
-def equations(route="partial"):
-    """The robot's equations of motion by :class:`~pendulum.symbolic.GibbsAppellMethod`, formed (cached).
+def equations_of_motion(route="partial"):
+    """``(mass_matrix, forcing)`` of the robot in its speeds ``u`` (``KanesMethod``'s form).
 
     Parameters
     ----------
-    route : {"partial", "gibbs"}, optional
-        How ``dS/du'`` is derived (the same equations either way).
-
-    Returns
-    -------
-    GibbsAppellMethod
-        With ``mass_matrix``, ``forcing``, ``mass_matrix_full``, ``forcing_full`` in the
-        states ``q`` then ``u`` of :func:`two_wheeled_robot`.
+    route : {"partial", "gibbs", "kane"}, optional
+        As :meth:`pendulum.symbolic.description.Description.equations_of_motion`.
     """
-    from pendulum.symbolic.method import GibbsAppellMethod
+    return two_wheeled_robot().equations_of_motion(route)
 
+
+def equations(route="partial"):
+    """Deprecated: ``two_wheeled_robot().method`` (or ``.gibbs_appell(route)``), the formed ``GibbsAppellMethod``."""
+    warnings.warn("pendulum.symbolic.robot.equations() is deprecated: use two_wheeled_robot().method (the formed "
+                  "GibbsAppellMethod) or equations_of_motion(route)", DeprecationWarning, stacklevel=2)
     rb = two_wheeled_robot()
-    method = GibbsAppellMethod(rb.N, rb.q, rb.u, rb.kd_eqs, bodies=rb.bodies, loads=rb.loads)
-    method.form_equations(route=route)
-    return method
+    return rb.method if route == "partial" else rb.gibbs_appell(route)

@@ -119,37 +119,37 @@ def test_bad_parameters_are_named(bad, message):
         bicycle.benchmark_matrices(par)
 
 
-def test_parameters_must_be_a_dict_and_the_method_known():
+def test_parameters_must_be_a_dict_and_the_route_known():
     with pytest.raises(TypeError, match="par must be a dict"):
         bicycle.benchmark_matrices([1.02, 0.08])
-    with pytest.raises(ValueError, match="method must be one of"):
-        bicycle.benchmark_matrices(method="lagrange")
+    with pytest.raises(ValueError, match="route must be one of"):
+        bicycle.benchmark_matrices(route="lagrange")
 
 
 @pytest.fixture(scope="module")
 def derived():
     """The benchmark bicycle's matrices by Gibbs-Appell (both routes) and by Kane, from one set of inputs."""
     model = bicycle.whipple()
-    return {method: bicycle.linear_coefficients(model, *bicycle.equations_of_motion(model, method))
-            for method in bicycle.METHODS}
+    return {route: bicycle.linear_coefficients(model, *bicycle.equations_of_motion(model, route))
+            for route in bicycle.DERIVATIONS}
 
 
 @pytest.mark.slow
 def test_gibbs_appell_gives_the_published_matrices(derived):
-    for name, value in zip(("M", "C1", "K0", "K2"), derived["gibbs-appell"]):
+    for name, value in zip(("M", "C1", "K0", "K2"), derived["partial"]):
         assert_significant(value, PUBLISHED[name])
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("other", ["gibbs-function", "kane"])
+@pytest.mark.parametrize("other", ["gibbs", "kane"])
 def test_gibbs_appell_agrees_with_the_gibbs_function_and_kane(derived, other):
-    for ga, ref in zip(derived["gibbs-appell"], derived[other]):
+    for ga, ref in zip(derived["partial"], derived[other]):
         np.testing.assert_allclose(ga, ref, rtol=1e-11, atol=1e-11 * np.abs(ref).max())
 
 
 @pytest.mark.slow
 def test_weave_and_capsize_speeds_and_eigenvalues(derived):
-    matrices = derived["gibbs-appell"]
+    matrices = derived["partial"]
     g = bicycle.BENCHMARK["g"]
     weave, capsize = weave_and_capsize_speeds(matrices, g)
     assert abs(weave - WEAVE_SPEED) < 1e-6 and abs(capsize - CAPSIZE_SPEED) < 1e-6, (weave, capsize)

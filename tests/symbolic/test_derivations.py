@@ -34,7 +34,7 @@ def me_subs(expr, values):
 
 @pytest.mark.parametrize("other", ["gibbs", "kane", "lagrange"])
 def test_methods_agree_symbolically(other):
-    M, f = equations_of_motion(2, "eq1")
+    M, f = equations_of_motion(2, "partial")
     M2, f2 = {"gibbs": lambda: equations_of_motion(2, "gibbs"),
               "kane": lambda: kane_equations(2),
               "lagrange": lambda: lagrange_equations(2)}[other]()
@@ -93,8 +93,10 @@ def test_paper_textbook_entries():
     assert _is_zero(M - expected)
 
 
-def test_equations_of_motion_rejects_bad_method():
-    with pytest.raises(ValueError, match="method"):
+def test_equations_of_motion_rejects_bad_route_and_keeps_the_old_name():
+    with pytest.raises(ValueError, match="route must be one of 'partial', 'gibbs', got 'newton'"):
         equations_of_motion(2, "newton")
+    # notebook 02 passes "eq1", the first name of the partial-velocity route (paper eq. 1)
+    assert equations_of_motion(2, "eq1") == equations_of_motion(2, "partial")
     with pytest.raises(ValueError, match="n \\(number of bars\\)"):
         cart_chain(0)

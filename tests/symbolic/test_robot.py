@@ -9,14 +9,14 @@ import sympy.physics.mechanics as me
 from functools import lru_cache
 
 from pendulum.multibody import MultibodyModel
-from pendulum.symbolic.robot import ROBOT_VALUES, equations, two_wheeled_robot
+from pendulum.symbolic.robot import ROBOT_VALUES, equations, equations_of_motion, two_wheeled_robot
 
 RB = two_wheeled_robot()
 
 
 @lru_cache(maxsize=None)
 def robot_model(**changes):
-    return MultibodyModel(equations(), RB.values(**changes), inputs=RB.inputs, outputs={"energy": RB.energy})
+    return MultibodyModel.of(RB, **changes)   # the description's method, values, inputs and energy
 
 
 def _zero(matrix):
@@ -26,7 +26,7 @@ def _zero(matrix):
 def test_equations_equal_kanes_method_on_the_same_bodies():
     kane = me.KanesMethod(RB.N, RB.q, RB.u, RB.kd_eqs)
     kane.kanes_equations(RB.bodies, RB.loads)
-    ga = equations()
+    ga = RB.method
     assert _zero(ga.mass_matrix - kane.mass_matrix)
     assert _zero(ga.forcing - kane.forcing)
     assert _zero(ga.mass_matrix_full - kane.mass_matrix_full)
@@ -34,9 +34,14 @@ def test_equations_equal_kanes_method_on_the_same_bodies():
 
 
 def test_the_two_routes_agree():
-    gibbs = equations("gibbs")
-    partial = equations("partial")
-    assert _zero(gibbs.mass_matrix - partial.mass_matrix) and _zero(gibbs.forcing - partial.forcing)
+    gibbs = equations_of_motion("gibbs")
+    partial = equations_of_motion("partial")
+    assert _zero(gibbs[0] - partial[0]) and _zero(gibbs[1] - partial[1])
+
+
+def test_the_old_name_still_gives_the_method_with_a_warning():
+    with pytest.warns(DeprecationWarning, match="two_wheeled_robot"):
+        assert equations() is RB.method
 
 
 def test_hand_formulas_upright():
@@ -45,7 +50,7 @@ def test_hand_formulas_upright():
     # moment m_b g l sin(theta); the torque sum drives forward and pitch, the difference yaw.
     g, m_b, l, I_x, I_y, I_z, m_w, r, J_a, J_d, d = RB.params
     tau_L, tau_R = RB.inputs
-    ga = equations()
+    ga = RB.method
     upright_rest = {RB.q[3]: 0} | {u: 0 for u in RB.u}
     M0 = ga.mass_matrix.xreplace(upright_rest)
     hand = sm.Matrix([[m_b + 2 * m_w + 2 * J_a / r**2, 0, m_b * l],
@@ -84,7 +89,7 @@ def test_lagranges_method_with_multipliers_gives_the_same_accelerations():
     assert lm.lam_vec.shape == (3, 1) and lm.mass_matrix_full.shape == (15, 15)   # 6 + 6 + 3 unknowns
 
     values = rb.values()
-    ga = equations()
+    ga = RB.method
     rng = np.random.default_rng(3)
     for _ in range(3):
         q = rng.uniform(-1, 1, 6)

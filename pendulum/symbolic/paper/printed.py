@@ -4,7 +4,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 import sympy as sm
 
-from pendulum.symbolic.paper.symbols import _i, _j, _k, Fex, Fey, Fk, g, gamma1, gamma1d, gamma1dd, gamma2, gamma2d, gamma2dd, l1, l2, M1, m1, M2, m2, Me, Ml1, Ml2, xd, xdd
+from pendulum.symbolic.paper.symbols import i_hat, j_hat, k_hat, Fex, Fey, Fk, g, gamma1, gamma1d, gamma1dd, gamma2, gamma2d, gamma2dd, l1, l2, M1, m1, M2, m2, Me, Ml1, Ml2, xd, xdd
 
 __all__ = ['Equation', 'EQUATIONS', 'equation', 'eq10', 'EQ13_LATEX', 'EQ13_RATES_ONLY']
 
@@ -42,57 +42,57 @@ class Equation:
 
 def _a_cm1(rate):
     # eq. (12) with the tangential term's rate as given
-    return ((xdd + rate * l1 / 2 * sm.cos(gamma1) + gamma1d**2 * l1 / 2 * (-sm.sin(gamma1))) * _i
-            + (rate * l1 / 2 * sm.sin(gamma1) + gamma1d**2 * l1 / 2 * sm.cos(gamma1)) * _j)
+    return ((xdd + rate * l1 / 2 * sm.cos(gamma1) + gamma1d**2 * l1 / 2 * (-sm.sin(gamma1))) * i_hat
+            + (rate * l1 / 2 * sm.sin(gamma1) + gamma1d**2 * l1 / 2 * sm.cos(gamma1)) * j_hat)
 
 
 def _a_cm2(rate1, rate2, l_centripetal):
     # eq. (13), parenthesised the only way that balances (see EQ13_LATEX)
     return ((xdd + rate1 * l1 * sm.cos(gamma1) + gamma1d**2 * l_centripetal * (-sm.sin(gamma1))
-             + rate2 * l2 / 2 * sm.cos(gamma2) + gamma2d**2 * l2 / 2 * (-sm.sin(gamma2))) * _i
+             + rate2 * l2 / 2 * sm.cos(gamma2) + gamma2d**2 * l2 / 2 * (-sm.sin(gamma2))) * i_hat
             + (rate1 * l1 * sm.sin(gamma1) + gamma1d**2 * l1 * sm.cos(gamma1)
-               + rate2 * l2 / 2 * sm.sin(gamma2) + gamma2d**2 * l2 / 2 * sm.cos(gamma2)) * _j)
+               + rate2 * l2 / 2 * sm.sin(gamma2) + gamma2d**2 * l2 / 2 * sm.cos(gamma2)) * j_hat)
 
 
 def _tip_moment(arm):
     # eq. (21)'s moment about CM2
     # unevaluated, so that the print is displayed as printed (SymPy would write sin(gamma2), cos(gamma2))
     return (-M2 - Ml2 + Me + arm * Fey * sm.sin(sm.pi - gamma2, evaluate=False)
-            + arm * Fex * sm.sin(sm.pi / 2 - gamma2, evaluate=False)) * _k
+            + arm * Fex * sm.sin(sm.pi / 2 - gamma2, evaluate=False)) * k_hat
 
 
 #: Every printed equation of the paper's kinematics and kinetics (eqs. 2-7,
 #: 11-13, 16-21), in the paper's order.
 EQUATIONS = (
-    Equation("(2)", "v_A", r"v_A", xd * _i + 0 * _j),
+    Equation("(2)", "v_A", r"v_A", xd * i_hat + 0 * j_hat),
     Equation("(3)", "v_CM1", r"v_{CM1}",
-             (xd + gamma1d * l1 / 2 * sm.cos(gamma1)) * _i + (gamma1d * l1 / 2 * sm.sin(gamma1)) * _j),
+             (xd + gamma1d * l1 / 2 * sm.cos(gamma1)) * i_hat + (gamma1d * l1 / 2 * sm.sin(gamma1)) * j_hat),
     Equation("(4)", "v_B", r"v_B",
-             (xd + gamma1d * l1 * sm.cos(gamma1)) * _i + (gamma1d * l1 * sm.sin(gamma1)) * _j),
+             (xd + gamma1d * l1 * sm.cos(gamma1)) * i_hat + (gamma1d * l1 * sm.sin(gamma1)) * j_hat),
     Equation("(4)", "v_CM2", r"v_{CM2}",
-             (xd + gamma1d * l1 * sm.cos(gamma1) + gamma2d * l2 / 2 * sm.cos(gamma2)) * _i
-             + (gamma1d * l1 * sm.sin(gamma1) + gamma2d * l2 / 2 * sm.sin(gamma2)) * _j),
-    Equation("(5)", "w_A", r"w_A", 0 * _k),
-    Equation("(6)", "w_CM1", r"w_{CM1}", gamma1d * _k),
-    Equation("(7)", "w_CM2", r"w_{CM2}", gamma2d * _k),
-    Equation("(11)", "a_A", r"a_A", xdd * _i),
+             (xd + gamma1d * l1 * sm.cos(gamma1) + gamma2d * l2 / 2 * sm.cos(gamma2)) * i_hat
+             + (gamma1d * l1 * sm.sin(gamma1) + gamma2d * l2 / 2 * sm.sin(gamma2)) * j_hat),
+    Equation("(5)", "w_A", r"w_A", 0 * k_hat),
+    Equation("(6)", "w_CM1", r"w_{CM1}", gamma1d * k_hat),
+    Equation("(7)", "w_CM2", r"w_{CM2}", gamma2d * k_hat),
+    Equation("(11)", "a_A", r"a_A", xdd * i_hat),
     Equation("(12)", "a_CM1", r"a_{CM1}", _a_cm1(gamma1d), _a_cm1(gamma1dd), ("eq12-angular-acceleration",)),
     Equation("(13)", "a_CM2", r"a_{CM2}", _a_cm2(gamma1d, gamma2d, l2), _a_cm2(gamma1dd, gamma2dd, l1),
              ("eq12-angular-acceleration", "eq13-l2-for-l1", "eq13-parentheses")),
-    Equation("(16)", "J_CM1", r"J_{CM1}", sm.Rational(1, 12) * m1 * l1**2 * _k,
+    Equation("(16)", "J_CM1", r"J_{CM1}", sm.Rational(1, 12) * m1 * l1**2 * k_hat,
              sm.Rational(1, 12) * m1 * l1**2, ("eq16-inertia-vector",)),
-    Equation("(16)", "J_CM2", r"J_{CM2}", sm.Rational(1, 12) * m2 * l2**2 * _k,
+    Equation("(16)", "J_CM2", r"J_{CM2}", sm.Rational(1, 12) * m2 * l2**2 * k_hat,
              sm.Rational(1, 12) * m2 * l2**2, ("eq16-inertia-vector",)),
     # J_CM from eq. (16) (its scalar part)
-    Equation("(17)", "H'_CM1", r"H'_{CM1}", sm.Rational(1, 12) * m1 * l1**2 * gamma1d * _k,
-             sm.Rational(1, 12) * m1 * l1**2 * gamma1dd * _k, ("eq17-18-angular-acceleration",)),
-    Equation("(18)", "H'_CM2", r"H'_{CM2}", sm.Rational(1, 12) * m2 * l2**2 * gamma2d * _k,
-             sm.Rational(1, 12) * m2 * l2**2 * gamma2dd * _k, ("eq17-18-angular-acceleration",)),
-    Equation("(19)", "F_A", r"\sum F_{A}", Fk * _i + 0 * _j),
-    Equation("(19)", "M_A", r"\sum M_{A}", 0 * _k, (M1 + Ml1) * _k, ("eq19-cart-reaction",)),
-    Equation("(20)", "F_CM1", r"\sum F_{CM1}", 0 * _i - m1 * g * _j),
-    Equation("(20)", "M_CM1", r"\sum M_{CM1}", (M2 + Ml2 - M1 - Ml1) * _k),
-    Equation("(21)", "F_CM2", r"\sum F_{CM2}", Fex * _i + (Fey - m2 * g) * _j),
+    Equation("(17)", "H'_CM1", r"H'_{CM1}", sm.Rational(1, 12) * m1 * l1**2 * gamma1d * k_hat,
+             sm.Rational(1, 12) * m1 * l1**2 * gamma1dd * k_hat, ("eq17-18-angular-acceleration",)),
+    Equation("(18)", "H'_CM2", r"H'_{CM2}", sm.Rational(1, 12) * m2 * l2**2 * gamma2d * k_hat,
+             sm.Rational(1, 12) * m2 * l2**2 * gamma2dd * k_hat, ("eq17-18-angular-acceleration",)),
+    Equation("(19)", "F_A", r"\sum F_{A}", Fk * i_hat + 0 * j_hat),
+    Equation("(19)", "M_A", r"\sum M_{A}", 0 * k_hat, (M1 + Ml1) * k_hat, ("eq19-cart-reaction",)),
+    Equation("(20)", "F_CM1", r"\sum F_{CM1}", 0 * i_hat - m1 * g * j_hat),
+    Equation("(20)", "M_CM1", r"\sum M_{CM1}", (M2 + Ml2 - M1 - Ml1) * k_hat),
+    Equation("(21)", "F_CM2", r"\sum F_{CM2}", Fex * i_hat + (Fey - m2 * g) * j_hat),
     Equation("(21)", "M_CM2", r"\sum M_{CM2}", _tip_moment(l2), _tip_moment(l2 / 2), ("eq21-tip-moment-arm",)),
 )
 

@@ -5,12 +5,12 @@ import sympy as sm
 
 from pendulum.symbolic.mechanism import cart_chain
 
-__all__ = ['MECH', 'N', 'SPRING_DAMPER', 'ABSOLUTE_SPRING_DAMPER', 'Ml1', 'Ml2']
+__all__ = ['MECH', 'N', 'SPRING_DAMPER', 'ABSOLUTE_SPRING_DAMPER', 'Ml1', 'Ml2', 'i_hat', 'j_hat', 'k_hat']
 
 #: The paper's mechanism: a cart and two bars.
 MECH = cart_chain(2)
 N = MECH.N
-_i, _j, _k = N.x, N.y, N.z
+i_hat, j_hat, k_hat = N.x, N.y, N.z
 _s = MECH.symbols
 x, gamma1, gamma2 = MECH.q
 xd, gamma1d, gamma2d = MECH.qd

@@ -5,7 +5,7 @@ import sympy as sm
 
 from pendulum.symbolic.gibbs_appell import partial_velocities
 from pendulum.symbolic.mechanism import Mechanism
-from pendulum.symbolic.paper.symbols import _i, _j, _k, gamma1, gamma2, l1, l2, MECH
+from pendulum.symbolic.paper.symbols import i_hat, j_hat, k_hat, gamma1, gamma2, l1, l2, MECH
 
 __all__ = ['TABLE1', 'table1_rows', 'TABLE2', 'TABLE2_ROWS', 'derived_table2']
 
@@ -80,12 +80,12 @@ TABLE2_ROWS = (("v_A", 0, "v"), ("v_CM1", 1, "v"), ("v_CM2", 2, "v"), ("w_CM1", 
 
 #: Table 2 (partial velocities) as printed: row -> [k=1 (xdot), k=2 (gamma1dot), k=3 (gamma2dot)].
 TABLE2 = {
-    "v_A": [1 * _i, 0 * _i, 0 * _i],
-    "v_CM1": [1 * _i, l1 / 2 * sm.cos(gamma1) * _i + l1 / 2 * sm.sin(gamma1) * _j, 0 * _i],
-    "v_CM2": [1 * _i, l1 * sm.cos(gamma1) * _i + l1 * sm.sin(gamma1) * _j,
-              l2 / 2 * sm.cos(gamma2) * _i + l2 / 2 * sm.sin(gamma2) * _j],
-    "w_CM1": [0 * _k, 1 * _k, 0 * _k],
-    "w_CM2": [0 * _k, 0 * _k, 1 * _k],
+    "v_A": [1 * i_hat, 0 * i_hat, 0 * i_hat],
+    "v_CM1": [1 * i_hat, l1 / 2 * sm.cos(gamma1) * i_hat + l1 / 2 * sm.sin(gamma1) * j_hat, 0 * i_hat],
+    "v_CM2": [1 * i_hat, l1 * sm.cos(gamma1) * i_hat + l1 * sm.sin(gamma1) * j_hat,
+              l2 / 2 * sm.cos(gamma2) * i_hat + l2 / 2 * sm.sin(gamma2) * j_hat],
+    "w_CM1": [0 * k_hat, 1 * k_hat, 0 * k_hat],
+    "w_CM2": [0 * k_hat, 0 * k_hat, 1 * k_hat],
 }
 
 
