@@ -38,7 +38,8 @@ SHIPPED_NS = (1, 2, 3, 4, 5)
 
 #: What the generated code is made from (below ``_ROOT``). The key hashes these modules' code.
 _ROOT = Path(__file__).parent
-_DERIVATION = ("symbolic/mechanism.py", "symbolic/method.py", "symbolic/gibbs_appell.py", "symbolic/codegen.py")
+_DERIVATION = ("symbolic/mechanism.py", "symbolic/method.py", "symbolic/algebra.py", "symbolic/description.py",
+               "symbolic/gibbs_appell.py", "symbolic/codegen.py")
 
 #: The layout of a generated module (the constants this loader reads); part of the key.
 _FORMAT = 2

@@ -30,6 +30,8 @@ import random
 import sympy as sm
 import sympy.physics.mechanics as me
 
+from pendulum.symbolic.algebra import Dots, jacobian, pythagoras, rate
+
 __all__ = ["GibbsAppellMethod", "ROUTES"]
 
 #: The ways :meth:`GibbsAppellMethod.form_equations` can derive ``dS/d(udot)``.
@@ -83,8 +85,8 @@ def _solve(A, B):
     if rows:  # the rows left have zeros in the eliminated columns
         core = A.extract(rows, cols)
         det = core.det(method="berkowitz")
-        if sm.count_ops(det) < 400:
-            det = sm.trigsimp(det)
+        if det.is_Add and sm.count_ops(det) < 400:  # only a sum can simplify away (cos^2 + sin^2)
+            det = pythagoras(det)
         if det == 0:
             raise ValueError("the matrix is singular")
         adj = core.adjugate(method="berkowitz")
@@ -233,7 +235,7 @@ class GibbsAppellMethod:
                              f"got {len(kd_eqs)} for {len(q)} coordinates in q_ind")
         qdot = [qi.diff(_t) for qi in q]
         kd = sm.Matrix(kd_eqs)
-        k_kqdot, k_ku = kd.jacobian(qdot), kd.jacobian(u)
+        k_kqdot, k_ku = jacobian(kd, qdot), jacobian(kd, u)
         f_k = kd.xreplace({**dict.fromkeys(qdot, 0), **dict.fromkeys(u, 0)})
         nonlinear = [s for s in qdot + u if s in me.find_dynamicsymbols(k_kqdot.row_join(k_ku).row_join(f_k))]
         if nonlinear:
@@ -252,7 +254,10 @@ class GibbsAppellMethod:
         solved = _solve(k_kqdot, -(k_ku * sm.Matrix(u) + f_k))
         self._qdot_map = dict(zip(qdot, solved))
         # q'' in u' and u, for accelerations built by differentiating velocities in q'.
-        self._qddot_map = {qd.diff(_t): me.msubs(v.diff(_t), self._qdot_map) for qd, v in self._qdot_map.items()}
+        # (The q' of v.diff(t) are first derivatives of coordinates: xreplace finds them, faster than msubs.)
+        self._rates = dict(zip(q, qdot)) | {ui: ui.diff(_t) for ui in u}
+        self._qddot_map = {qd.diff(_t): rate(v, self._rates).xreplace(self._qdot_map)
+                           for qd, v in self._qdot_map.items()}
         self._qddot_map.update(self._qdot_map)
 
     def _constraints(self, constraints):
@@ -267,8 +272,8 @@ class GibbsAppellMethod:
             self._f_dnh = sm.zeros(0, 1)
             self._dependent = sm.zeros(0, 1)
             return
-        vel = me.msubs(sm.Matrix(constraints), self._qdot_map)
-        k_nh = vel.jacobian(u)
+        vel = sm.Matrix(constraints).xreplace(self._qdot_map)  # (they hold rates, not their derivatives)
+        k_nh = jacobian(vel, u)
         f_nh = vel.xreplace(dict.fromkeys(u, 0))
         nonlinear = [s for s in u if s in me.find_dynamicsymbols(k_nh)]
         if nonlinear:
@@ -281,8 +286,9 @@ class GibbsAppellMethod:
         solved = _solve(B_dep, B_ind.row_join(f_nh))
         self._Ars = -solved[:, :p]
         self._dependent = self._Ars * sm.Matrix(self._u_ind) - solved[:, p:]
-        f_dnh = k_nh.diff(_t) * sm.Matrix(u) + f_nh.diff(_t)
-        self._f_dnh = me.msubs(f_dnh, self._qdot_map)
+        f_dnh = (k_nh.applyfunc(lambda e: rate(e, self._rates)) * sm.Matrix(u)
+                 + f_nh.applyfunc(lambda e: rate(e, self._rates)))
+        self._f_dnh = f_dnh.xreplace(self._qdot_map)
 
     def _in_speeds(self, vec, what):
         """``vec`` with q' replaced by the speeds; raise if another rate remains."""
@@ -398,6 +404,7 @@ class GibbsAppellMethod:
         o = len(self.u)
         MM, nonMM = sm.zeros(o, o), sm.zeros(o, 1)
         rest = dict.fromkeys(self.udot, 0)
+        dot = Dots()
         for body, (v, w) in zip(self._bodies, self._velocities):
             a, alpha, omega, I = self._accelerations(body)
             vk, wk = self._partials(v), self._partials(w)
@@ -406,14 +413,14 @@ class GibbsAppellMethod:
                 Hd_rest = I.dot(_sub_vector(alpha, rest)) + omega.cross(I.dot(omega))
                 Iw = [I.dot(wj) for wj in wk]
             for k in range(o):
-                nonMM[k] += vk[k].dot(ma_rest)
+                nonMM[k] += dot(vk[k], ma_rest)
                 mv = body.mass * vk[k]
                 for j in range(k, o):
-                    MM[k, j] += mv.dot(vk[j])
+                    MM[k, j] += dot(mv, vk[j])
                 if alpha is not None:
-                    nonMM[k] += wk[k].dot(Hd_rest)
+                    nonMM[k] += dot(wk[k], Hd_rest)
                     for j in range(k, o):
-                        MM[k, j] += wk[k].dot(Iw[j])
+                        MM[k, j] += dot(wk[k], Iw[j])
         for k in range(o):
             for j in range(k):
                 MM[k, j] = MM[j, k]
@@ -435,14 +442,25 @@ class GibbsAppellMethod:
         return MM, nonMM
 
     def _active_forces(self):
-        """``Q_k = sum over loads of (partial velocity) . load``, for every speed (not yet constrained)."""
+        """``Q_k = sum over loads of (partial velocity) . load``, for every speed (not yet constrained).
+
+        The loads on one point or frame are added first: one set of dot products each.
+        """
         Q = [sm.S.Zero] * len(self.u)
-        for where, vec, vel in self._loads:
+        dot = Dots()
+        for where, vec, vel in self._grouped_loads():
             parts = self._partials(vel)
-            vec = _sub_vector(vec, self._qdot_map)
             for k in range(len(Q)):
-                Q[k] += parts[k].dot(vec)
+                Q[k] += dot(parts[k], vec)
         return sm.Matrix(Q)
+
+    def _grouped_loads(self):
+        """``[(point or frame, sum of its loads in the speeds, its velocity)]``, in the order first met."""
+        grouped = {}
+        for where, vec, vel in self._loads:
+            before = grouped.get(where, (me.Vector(0), vel))[0]
+            grouped[where] = (before + _sub_vector(vec, self._qdot_map), vel)
+        return [(where, vec, vel) for where, (vec, vel) in grouped.items()]
 
     def generalized_active_forces(self):
         """``Q_r``, one per independent speed: the loads projected on the (constrained) partial velocities.
@@ -535,7 +553,7 @@ class GibbsAppellMethod:
     @property
     def udot(self):
         """The rates of the speeds, in the order of :attr:`u`."""
-        return [ui.diff(_t) for ui in self._u_ind + self._u_dep]
+        return [self._rates[ui] for ui in self._u_ind + self._u_dep]
 
     @property
     def bodies(self):
