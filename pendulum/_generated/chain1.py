@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "cca856d6d1ae4de7db1d"
-EXACT_KEY = "c63657eed5284f97916f"
+KEY = "68150e0355fb9deed921"
+EXACT_KEY = "c66b9d601915823f68ee"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'CM1')
 

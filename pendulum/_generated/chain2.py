@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "85d0710521d9b7c32e43"
-EXACT_KEY = "d16a5a09aa7af25a7ee7"
+KEY = "3a8579b1c1fa50775658"
+EXACT_KEY = "b345ef2ddf96a6fc22bb"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'CM1', 'CM2')
 

@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "f0ddb124f4ee479e678c"
-EXACT_KEY = "ec2096da08e4cc73338e"
+KEY = "40e72b69640e7ac80cbc"
+EXACT_KEY = "83dda19d7e21098c1a32"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'P3', 'CM1', 'CM2', 'CM3')
 

@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "d1044b8038781018fb2b"
-EXACT_KEY = "118220daf0b7f62f2c45"
+KEY = "cd496ca1d23634ea8e05"
+EXACT_KEY = "9bef52d9eabcbca0c51a"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'P3', 'P4', 'CM1', 'CM2', 'CM3', 'CM4')
 

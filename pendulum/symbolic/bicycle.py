@@ -174,11 +174,6 @@ class Whipple(Description):
         """All speeds: independent, then dependent."""
         return self.u_ind + self.u_dependent
 
-    def method_inputs(self):
-        return dict(frame=self.frame, q_ind=list(self.q), u_ind=list(self.u_ind), kd_eqs=list(self.kd_eqs),
-                    u_dependent=list(self.u_dependent), velocity_constraints=list(self.velocity_constraints),
-                    bodies=list(self.bodies), loads=list(self.loads))
-
     def operating_point(self, v):
         """Upright straight running at forward speed ``v``: ``{q: 0, u: ...}`` (wheels spinning)."""
         point = {x: 0 for x in self.q + self.u}

@@ -49,8 +49,8 @@ def check_route(route, allowed=DERIVATIONS):
 class Description:
     """The base of every mechanism's description (see the module docstring).
 
-    A subclass gives :meth:`method_inputs`, :attr:`constants` and :attr:`inputs`, and may give
-    :attr:`outputs` and :attr:`defaults`; the rest is here.
+    A subclass gives :attr:`constants`, :attr:`inputs` and the parts :meth:`method_inputs` reads, and may
+    give :attr:`outputs` and :attr:`defaults`; the rest is here.
     """
 
     #: Named SymPy expressions in the coordinates, speeds, constants and inputs (for example ``"energy"``).
@@ -58,9 +58,15 @@ class Description:
     #: Values of some constants, by name, used where none is given.
     defaults = _EMPTY
 
-    def method_inputs(self):  # pragma: no cover - every subclass gives it
-        """``{frame, q_ind, u_ind, kd_eqs, u_dependent, velocity_constraints, bodies, loads}``."""
-        raise NotImplementedError
+    def method_inputs(self):
+        """``{frame, q_ind, u_ind, kd_eqs, u_dependent, velocity_constraints, bodies, loads}``.
+
+        From the attributes of those names (``q`` for ``q_ind``); a description that names them
+        otherwise gives its own.
+        """
+        return dict(frame=self.frame, q_ind=list(self.q), u_ind=list(self.u_ind), kd_eqs=list(self.kd_eqs),
+                    u_dependent=list(self.u_dependent), velocity_constraints=list(self.velocity_constraints),
+                    bodies=list(self.bodies), loads=list(self.loads))
 
     def gibbs_appell(self, route="partial"):
         """A new ``GibbsAppellMethod`` on :meth:`method_inputs`, its equations formed by ``route``."""
@@ -169,11 +175,6 @@ class Parts(Description):
     def u(self):
         """The speeds, independent then dependent."""
         return self.u_ind + self.u_dependent
-
-    def method_inputs(self):
-        return dict(frame=self.frame, q_ind=list(self.q), u_ind=list(self.u_ind), kd_eqs=list(self.kd_eqs),
-                    u_dependent=list(self.u_dependent), velocity_constraints=list(self.velocity_constraints),
-                    bodies=list(self.bodies), loads=list(self.loads))
 
 
 def energy(bodies, frame, gravity, origin):
