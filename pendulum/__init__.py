@@ -7,10 +7,12 @@ control*. Its layers are its folders:
 * this package: the parameters (:mod:`pendulum.parameters`), the one numerical
   model for any number of bars (:mod:`pendulum.model`) and simulation
   (:mod:`pendulum.simulation`);
-* :mod:`pendulum.symbolic`: the derivation (the Gibbs-Appell method in
-  :mod:`pendulum.symbolic.gibbs_appell`), the cross-checks, the paper's printed
-  equations and the code generator (imported on demand: ``import pendulum``
-  does not import SymPy);
+* :mod:`pendulum.symbolic`: the derivation (the Gibbs-Appell method,
+  ``GibbsAppellMethod``, in :mod:`pendulum.symbolic.method`; the cart chain's
+  equations in :mod:`pendulum.symbolic.gibbs_appell`; every mechanism's
+  description in :mod:`pendulum.symbolic.description`), the cross-checks, the
+  paper's printed equations and the code generator (imported on demand:
+  ``import pendulum`` does not import SymPy);
 * :mod:`pendulum.analysis`: one module per topic of the series (energy, statics,
   tracking, LQR, basins of attraction, swing-up);
 * :mod:`pendulum.viz`: plots, animations, widgets, tables;
