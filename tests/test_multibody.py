@@ -73,10 +73,13 @@ def test_sleigh_inputs_as_a_feedback_law(sleigh):
     model, _ = sleigh
     y0 = model.complete_state([0.0, 0.0, 0.0], [0.0, 0.0])
     # A constant push F = 3 N along the blade from rest: u1 = F t / m, no turning.
-    sol = model.simulate(y0, (0.0, 2.0), inputs=lambda t, y: [3.0, 0.0], t_eval=[2.0])
+    sol = model.simulate(y0, (0.0, 2.0), r=lambda t, y: [3.0, 0.0], t_eval=[2.0])
     np.testing.assert_allclose(sol.y[3, -1], 3.0 * 2.0 / 1.5, rtol=1e-9)
-    np.testing.assert_allclose(model.simulate(y0, (0.0, 2.0), inputs=[3.0, 0.0], t_eval=[2.0]).y, sol.y,
+    np.testing.assert_allclose(model.simulate(y0, (0.0, 2.0), r=[3.0, 0.0], t_eval=[2.0]).y, sol.y,
                                rtol=1e-12, atol=1e-12)
+    # inputs= is r's former name, still accepted (notebook 09 was written with it): the same motion.
+    np.testing.assert_array_equal(model.simulate(y0, (0.0, 2.0), inputs=[3.0, 0.0], t_eval=[2.0]).y,
+                                  model.simulate(y0, (0.0, 2.0), r=[3.0, 0.0], t_eval=[2.0]).y)
 
 
 def test_rolling_disk_critical_speed(disk):
@@ -147,14 +150,14 @@ def test_states_inputs_and_options_are_checked(sleigh):
     off[-1] = 0.5  # sliding sideways
     with pytest.raises(ValueError, match="y0 violates the velocity constraints by 0.5"):
         model.simulate(off, (0.0, 1.0))
-    with pytest.raises(ValueError, match=r"r \(inputs F, T\) must be 2 finite numbers"):
+    with pytest.raises(ValueError, match=r"r must be 2 finite numbers \(inputs F, T\)"):
         model.rhs(0.0, y0, [1.0])
     with pytest.raises(ValueError, match="method"):
         model.simulate(y0, (0.0, 1.0), method="Euler")
     with pytest.raises(ValueError, match="states must be distinct indices"):
-        model.lqr(y0, states=[0, 0])
-    with pytest.raises(ValueError, match="Q must be 5 x 5"):
-        model.lqr(y0, Q=np.eye(2))
+        model.lqr(y0, states=[0, 0], equilibrium="ignore")
+    with pytest.raises(ValueError, match=r"Q must be a finite \(5, 5\) matrix"):
+        model.lqr(y0, Q=np.eye(2), equilibrium="ignore")
 
 
 def test_integration_ends_in_bounded_time_with_an_error(sleigh):
@@ -162,8 +165,8 @@ def test_integration_ends_in_bounded_time_with_an_error(sleigh):
     y0 = model.complete_state([0.0, 0.0, 0.3], [1.0, 2.0])
     with pytest.raises(IntegrationError, match="time limit"):
         model.simulate(y0, (0.0, 1e6), time_limit=0.2)
-    with pytest.raises(IntegrationError, match=r"inputs\(t, y\) at t = 0.5.* must be 2 finite numbers"):
-        model.simulate(y0, (0.0, 1.0), inputs=lambda t, y: [np.inf, 0.0] if t > 0.5 else [0.0, 0.0])
+    with pytest.raises(IntegrationError, match=r"at t = 0.5.*r\(t, y\) must be 2 finite numbers"):
+        model.simulate(y0, (0.0, 1.0), r=lambda t, y: [np.inf, 0.0] if t > 0.5 else [0.0, 0.0])
     with pytest.raises(ValueError, match="lqr needs inputs"):
         MultibodyModel(GibbsAppellMethod(**method_inputs(chaplygin_sleigh())),
                        {"m": 1.0, "a": 0.4, "I_zz": 0.2}).lqr(y0)
@@ -178,8 +181,9 @@ def test_a_kanes_method_gives_the_same_model(sleigh):
     np.testing.assert_allclose(from_kane.complete_state([0.3, -0.2, 0.7], [1.1, -0.4]), y, atol=1e-14)
     np.testing.assert_allclose(from_kane.rhs(0.0, y, [0.3, -0.5]), model.rhs(0.0, y, [0.3, -0.5]),
                                rtol=1e-12, atol=1e-12)
-    A, B = model.linearize(y, [0.3, -0.5])
-    A_k, B_k = from_kane.linearize(y, [0.3, -0.5])
+    # A moving state, not an equilibrium: the two Jacobians are compared, not a linear model used.
+    A, B = model.linearize(y, [0.3, -0.5], equilibrium="ignore")
+    A_k, B_k = from_kane.linearize(y, [0.3, -0.5], equilibrium="ignore")
     np.testing.assert_allclose(A, A_k, rtol=1e-10, atol=1e-10)
     np.testing.assert_allclose(B, B_k, rtol=1e-10, atol=1e-10)
 
@@ -194,7 +198,7 @@ def test_plant_is_the_model_for_python_control(sleigh):
     assert plant.state_labels == list(model.state_names) and plant.input_labels == ["F", "T"]
     # python-control's numerical Jacobian of the plant against the model's symbolic one (full state).
     lin = control.linearize(plant, y, [0.3, -0.5])
-    A, B = model.linearize(y, [0.3, -0.5])
+    A, B = model.linearize(y, [0.3, -0.5], equilibrium="ignore")
     np.testing.assert_allclose(lin.A[:5, :5] + lin.A[:5, 5:] @ model_dep_jacobian(model, y), A, atol=1e-5)
     np.testing.assert_allclose(lin.B[:5], B, atol=1e-6)
 

@@ -465,7 +465,8 @@ def test_plant_refuses_a_nan_or_infinite_input():
 def test_lqr_refuses_a_weight_that_leaves_the_cart_position_undetectable():
     # Q_xx = 0: x enters neither the dynamics nor the cost, so the Riccati solution leaves the
     # closed loop a pole at zero (-2e-16): not the stabilising gain the docstring promises.
-    raises_quickly(ValueError, "no stabilising LQR solution.*Q_xx > 0",
+    # The message names the mode (eigenvalue 0, the cart's position) and what is wrong with it.
+    raises_quickly(ValueError, r"no stabilising LQR solution.*eigenvalue 0 \(mostly x\) is not detectable: Q",
                    pd.lqr_gain, Q=np.diag([0.0, 1, 1, 1, 1, 1]))
 
 

@@ -25,12 +25,11 @@ The region of attraction of a gain is :mod:`pendulum.analysis.basins`.
 """
 from __future__ import annotations
 
-from typing import NamedTuple
-
 import numpy as np
 
 from pendulum.checks import check_choice, check_number, check_state, real_array
-from pendulum.model import linearize, upright
+from pendulum.design import LQRResult, check_Q, check_R, check_weights, lqr_design
+from pendulum.model import linearize, state_names, upright
 from pendulum.parameters import PAPER, Loads
 
 __all__ = [
@@ -55,17 +54,6 @@ Q_READINGS = {
     "controllability": "C = ctrb(A, B) = [B AB ... A^5 B]: Q = C C' (the paper's words)",
     "controllability-transposed": "C = ctrb(A, B): Q = C' C",
 }
-
-
-class LQRResult(NamedTuple):
-    """What :func:`lqr_gain` returns; unpacks like ``control.lqr``: ``K, S, E = lqr_gain(...)``."""
-
-    #: Gain, shape ``(m, 2d)``: the inputs are ``u = -K (y - y_eq)``.
-    K: np.ndarray
-    #: Solution of the algebraic Riccati equation, shape ``(2d, 2d)``.
-    S: np.ndarray
-    #: Closed-loop eigenvalues, the eigenvalues of ``A - B K``.
-    E: np.ndarray
 
 
 def _q_from_reading(reading, A, B):
@@ -103,57 +91,6 @@ def weight_matrix(reading="output", params=PAPER, y_eq=None, equilibrium="warn")
     check_choice("reading", reading, tuple(sorted(Q_READINGS)))
     A, B = linearize(y_eq, params, equilibrium=equilibrium)
     return _q_from_reading(reading, A, B)
-
-
-def _check_Q(Q, size):
-    Q = real_array("Q", Q, f"real numbers (a ({size}, {size}) matrix)")
-    if Q.shape != (size, size) or not np.all(np.isfinite(Q)):
-        raise ValueError(f"Q must be a finite ({size}, {size}) matrix, got shape {Q.shape}")
-    if not np.allclose(Q, Q.T, rtol=1e-12, atol=1e-12 * max(1.0, np.abs(Q).max())):
-        raise ValueError("Q must be symmetric")
-    if np.linalg.eigvalsh(Q).min() < -1e-12 * max(1.0, np.abs(Q).max()):
-        raise ValueError("Q must be positive semi-definite (all eigenvalues >= 0)")
-    return Q
-
-
-def _check_R(R, m=1):
-    if not isinstance(R, (np.ndarray, list, tuple)):  # one value: a number, or a TypeError naming R
-        return check_number("R", R, low=0, strict=True) * np.eye(m)
-    R = real_array("R", R, f"a real number > 0 or an ({m}, {m}) array")
-    if R.shape != (m, m) or not np.all(np.isfinite(R)):
-        raise ValueError(f"R must be a number > 0 or a finite ({m}, {m}) array (one row per input), got {R!r}")
-    if not np.allclose(R, R.T) or np.linalg.eigvalsh((R + R.T) / 2).min() <= 0:
-        raise ValueError("R must be symmetric positive definite")
-    return R
-
-
-def check_weights(Q, R, size, inputs=1):
-    """``(Q, R)`` checked: ``Q`` a symmetric positive semi-definite ``(size, size)`` matrix,
-    ``R`` a number ``> 0`` or a symmetric positive definite ``(inputs, inputs)`` matrix
-    (returned as a matrix); each error names the argument."""
-    return _check_Q(Q, size), _check_R(R, inputs)
-
-
-def lqr_design(A, B, Q, R):
-    """``control.lqr(A, B, Q, R)`` (SciPy's Riccati solver, no slycot) as an :class:`LQRResult`,
-    with a ``ValueError`` if the problem has no stabilising solution."""
-    import control
-
-    try:
-        K, S, E = control.lqr(A, B, Q, R, method="scipy")
-    except (ValueError, np.linalg.LinAlgError) as exc:
-        raise ValueError(f"no stabilising LQR solution for this Q, R and plant: {exc}") from None
-    E = np.asarray(E)
-    # A mode that Q does not weight and the input leaves alone (the cart's position with
-    # Q_xx = 0) is undetectable: the Riccati solver returns a gain that leaves its
-    # eigenvalue at zero (-2e-16), a loop that does not stabilise. Refused, as documented.
-    worst = float(E.real.max())
-    if not worst < -1e-9 * max(1.0, float(np.abs(E).max())):
-        raise ValueError(f"no stabilising LQR solution for this Q, R and plant: the closed loop keeps an "
-                         f"eigenvalue at {E[np.argmax(E.real)]:.3g} (Re >= 0 up to rounding); Q must weight "
-                         "every mode that the plant does not damp by itself (Q_xx > 0 for the cart's "
-                         "position)")
-    return LQRResult(np.asarray(K, dtype=float), np.asarray(S, dtype=float), E)
 
 
 def lqr_gain(y_eq=None, params=PAPER, *, Q=None, R=1.0, inputs=("Fk",), equilibrium="warn"):
@@ -197,17 +134,15 @@ def lqr_gain(y_eq=None, params=PAPER, *, Q=None, R=1.0, inputs=("Fk",), equilibr
         solution.
     """
     A, B = linearize(y_eq, params, inputs=inputs, equilibrium=equilibrium)
-    R = _check_R(R, B.shape[1])
+    R = check_R(R, B.shape[1])
     if Q is None or isinstance(Q, str):
         reading = "output" if Q is None else Q
         check_choice("Q", reading, tuple(sorted(Q_READINGS)))
         Q = _q_from_reading(reading, A, B)
-    Q = _check_Q(Q, A.shape[0])
-    try:
-        return lqr_design(A, B, Q, R)
-    except ValueError as exc:  # said with the linearisation state: a far-off y_eq is the usual cause
-        where = "upright" if y_eq is None else f"y_eq = {np.asarray(y_eq, dtype=float).tolist()}"
-        raise ValueError(f"{exc} (the plant linearised at {where})") from None
+    # Said with the linearisation state: a far-off y_eq is the usual cause of a failure.
+    where = "upright" if y_eq is None else f"y_eq = {np.asarray(y_eq, dtype=float).tolist()}"
+    return lqr_design(A, B, check_Q(Q, A.shape[0]), R, state_names=state_names(params.n),
+                      where=f"the plant linearised at {where}")
 
 
 def _check_K(K, size=None):

@@ -26,16 +26,64 @@ Two routes give the same equations:
 from __future__ import annotations
 
 import random
+import sys
+import time
 
 import sympy as sm
 import sympy.physics.mechanics as me
 
-__all__ = ["GibbsAppellMethod", "ROUTES"]
+__all__ = ["GibbsAppellMethod", "ROUTES", "INV_METHODS", "solve_linear"]
 
 #: The ways :meth:`GibbsAppellMethod.form_equations` can derive ``dS/d(udot)``.
 ROUTES = ("partial", "gibbs")
+#: The ``inv_method`` values :meth:`GibbsAppellMethod.rhs` passes to SymPy's ``Matrix.inv``.
+INV_METHODS = ("GE", "LU", "ADJ", "CH", "LDL")
+#: Above this many speeds, :meth:`GibbsAppellMethod.form_equations` reports its progress on
+#: stderr (a 16-bar chain takes minutes), as the package does for a long cart-chain derivation.
+PROGRESS_SPEEDS = 10
 
 _t = me.dynamicsymbols._t
+
+
+def _sequence(name, value, what):
+    """``value`` as a list; a bare expression, string or object is a ``TypeError`` naming ``name``."""
+    if isinstance(value, (str, bytes)) or not hasattr(value, "__iter__") or (
+            isinstance(value, sm.Basic) and not getattr(value, "is_Matrix", False)):
+        raise TypeError(f"{name} must be a sequence of {what} (a list, even of one), got {value!r} "
+                        f"({type(value).__name__})")
+    return list(value)
+
+
+def _as_expression(name, value):
+    """An expression ``= 0``: ``sm.Eq(lhs, rhs)`` counts as ``lhs - rhs``; anything else must be SymPy's."""
+    if isinstance(value, sm.Equality):
+        return value.lhs - value.rhs
+    try:
+        return sm.sympify(value, strict=True)
+    except (sm.SympifyError, TypeError):
+        raise TypeError(f"{name} must be a SymPy expression (= 0) or sm.Eq(lhs, rhs), got {value!r} "
+                        f"({type(value).__name__})") from None
+
+
+class _Progress:
+    """One line per step on stderr while a long derivation runs, with the seconds gone."""
+
+    def __init__(self, what, steps, enabled):
+        self.what, self.steps, self.enabled = what, steps, enabled
+        self.start = time.perf_counter()
+        if enabled:
+            print(f"pendulum: forming the equations of {what} ({steps} steps; minutes for a long chain)",
+                  file=sys.stderr, flush=True)
+
+    def step(self, k, label):
+        if self.enabled:
+            print(f"pendulum: {label} ({k} of {self.steps}), {time.perf_counter() - self.start:.0f} s",
+                  file=sys.stderr, flush=True)
+
+    def done(self):
+        if self.enabled:
+            print(f"pendulum: inertia forces formed in {time.perf_counter() - self.start:.0f} s",
+                  file=sys.stderr, flush=True)
 
 
 def _derivatives(expr):
@@ -52,7 +100,7 @@ def _sub_vector(vec, mapping):
     return me.msubs(vec, mapping) if vec != 0 else me.Vector(0)
 
 
-def _solve(A, B):
+def solve_linear(A, B):
     """``X`` with ``A X = B``: no spurious singularities from the choice of pivots.
 
     SymPy's ``LUsolve`` pivots on the first nonzero entry of a column; a pivot such
@@ -192,12 +240,37 @@ class GibbsAppellMethod:
         if twice:
             raise ValueError(f"q_ind, u_ind and u_dependent must not repeat a symbol: {', '.join(twice)} "
                              "appear more than once")
-        self._bodies = self._check_bodies(bodies)
-        self._kinematics(list(kd_eqs))
-        self._constraints(list(velocity_constraints))
+        self._names = {str(s.func) for s in everything}
+        self._bodies = self._check_bodies(_sequence("bodies", bodies, "RigidBody or Particle"))
+        kd_eqs = [_as_expression(f"kd_eqs[{i}]", e)
+                  for i, e in enumerate(_sequence("kd_eqs", kd_eqs, "expressions (= 0)"))]
+        for i, e in enumerate(kd_eqs):
+            self._no_plain_twins(e, f"kd_eqs[{i}]")
+        self._kinematics(kd_eqs)
+        constraints = [_as_expression(f"velocity_constraints[{i}]", e) for i, e in
+                       enumerate(_sequence("velocity_constraints", velocity_constraints, "expressions (= 0)"))]
+        for i, e in enumerate(constraints):
+            self._no_plain_twins(e, f"velocity_constraints[{i}]")
+        self._constraints(constraints)
         self._velocities = [self._body_velocities(b) for b in self._bodies]
+        loads = [] if loads is None else _sequence("loads", loads, "(Point or ReferenceFrame, Vector) pairs")
         self._loads = self._check_loads(loads)
         self._formed = None
+
+    def _no_plain_twins(self, expr, what):
+        """Refuse a plain ``sm.Symbol('u')`` that stands where the speed ``u(t)`` was meant.
+
+        SymPy takes it as a constant, so its rate is zero and the equations come out ``0 = 0``
+        or the speed seems to have no kinematic equation.
+        """
+        parts = [m for m, _ in expr.args] if isinstance(expr, me.Vector) else [sm.sympify(expr)]
+        twins = sorted({str(x) for p in parts for x in p.free_symbols
+                        if isinstance(x, sm.Symbol) and str(x) in self._names})
+        if twins:
+            raise ValueError(f"{what} holds the plain symbol{'s' * (len(twins) > 1)} {', '.join(twins)}, where "
+                             f"the coordinate or speed {twins[0]}(t) was meant: make it with "
+                             "sympy.physics.mechanics.dynamicsymbols, not sympy.Symbol (a plain symbol is a "
+                             "constant, its rate zero)")
 
     # -- the inputs --------------------------------------------------------
     @staticmethod
@@ -224,6 +297,10 @@ class GibbsAppellMethod:
             for j in range(i):
                 if out[j] is b:
                     raise ValueError(f"bodies lists body {b.name!r} twice (positions {j} and {i})")
+            mass = sm.sympify(b.mass)
+            if mass.is_negative or mass.is_extended_real is False:
+                raise ValueError(f"bodies[{i}] ({b.name!r}) has mass {mass}: a mass must be a real number >= 0 "
+                                 "(or a symbol not declared negative)")
         return out
 
     def _kinematics(self, kd_eqs):
@@ -249,7 +326,7 @@ class GibbsAppellMethod:
         if _numerically_singular(k_kqdot):
             raise ValueError("kd_eqs cannot be solved for the coordinates' rates q' (their Jacobian "
                              "with respect to q' is singular)")
-        solved = _solve(k_kqdot, -(k_ku * sm.Matrix(u) + f_k))
+        solved = solve_linear(k_kqdot, -(k_ku * sm.Matrix(u) + f_k))
         self._qdot_map = dict(zip(qdot, solved))
         # q'' in u' and u, for accelerations built by differentiating velocities in q'.
         self._qddot_map = {qd.diff(_t): me.msubs(v.diff(_t), self._qdot_map) for qd, v in self._qdot_map.items()}
@@ -278,7 +355,7 @@ class GibbsAppellMethod:
             raise ValueError(f"velocity_constraints cannot be solved for the dependent speeds "
                              f"{self._u_dep}: their Jacobian with respect to u_dependent is singular")
         self._k_nh, self._f_nh = k_nh, f_nh
-        solved = _solve(B_dep, B_ind.row_join(f_nh))
+        solved = solve_linear(B_dep, B_ind.row_join(f_nh))
         self._Ars = -solved[:, :p]
         self._dependent = self._Ars * sm.Matrix(self._u_ind) - solved[:, p:]
         f_dnh = k_nh.diff(_t) * sm.Matrix(u) + f_nh.diff(_t)
@@ -286,6 +363,7 @@ class GibbsAppellMethod:
 
     def _in_speeds(self, vec, what):
         """``vec`` with q' replaced by the speeds; raise if another rate remains."""
+        self._no_plain_twins(vec, what)
         out = _sub_vector(vec, self._qdot_map)
         stray = _derivatives(out) - set(self._u_ind + self._u_dep)
         if stray:
@@ -325,6 +403,14 @@ class GibbsAppellMethod:
                 raise ValueError(f"loads[{i}] acts on {kind} {where.name}, which is not part of the system: "
                                  f"its {'velocity' if kind == 'point' else 'angular velocity'} in {N.name} "
                                  "is not defined") from None
+            for frame in {f for _, f in vec.args}:
+                try:
+                    frame.dcm(N)
+                except ValueError:
+                    raise ValueError(f"loads[{i}]'s vector is expressed in frame {frame.name}, which is not "
+                                     f"oriented relative to {N.name} (orient it, or write the vector in a "
+                                     "frame of the system)") from None
+            self._no_plain_twins(vec, f"loads[{i}]'s vector")
             vel = self._in_speeds(vel, f"loads[{i}]'s {where.name}")
             out.append((where, vec, vel))
         return out
@@ -398,7 +484,10 @@ class GibbsAppellMethod:
         o = len(self.u)
         MM, nonMM = sm.zeros(o, o), sm.zeros(o, 1)
         rest = dict.fromkeys(self.udot, 0)
-        for body, (v, w) in zip(self._bodies, self._velocities):
+        progress = _Progress(f"{o} speeds and {len(self._bodies)} bodies", len(self._bodies),
+                             o > PROGRESS_SPEEDS)
+        for count, (body, (v, w)) in enumerate(zip(self._bodies, self._velocities), 1):
+            progress.step(count, f"inertia forces of body {body.name!r}")
             a, alpha, omega, I = self._accelerations(body)
             vk, wk = self._partials(v), self._partials(w)
             ma_rest = body.mass * _sub_vector(a, rest)
@@ -417,6 +506,7 @@ class GibbsAppellMethod:
         for k in range(o):
             for j in range(k):
                 MM[k, j] = MM[j, k]
+        progress.done()
         return MM, nonMM
 
     def _plain_rates(self):
@@ -600,10 +690,44 @@ class GibbsAppellMethod:
         return sm.Matrix.vstack(self.forcing_kin, self.forcing)
 
     def rhs(self, inv_method=None):
-        """``[q'; u']`` solved symbolically (small systems; a numerical model solves numerically)."""
+        """``[q'; u']`` solved symbolically (small systems; a numerical model solves numerically).
+
+        Parameters
+        ----------
+        inv_method : {None, "GE", "LU", "ADJ", "CH", "LDL"}, optional
+            ``None``: SymPy's ``LUsolve``; otherwise how ``Matrix.inv`` inverts the mass matrix.
+
+        Raises
+        ------
+        ValueError
+            An unknown ``inv_method``; a mass matrix singular at every state (a zero mass or
+            inertia, a coordinate moved only by massless points), naming the speeds it does
+            not resist.
+        """
         self._need()
+        if inv_method is not None and inv_method not in INV_METHODS:
+            raise ValueError(f"inv_method must be None or one of {INV_METHODS}, got {inv_method!r}")
+        M = self.mass_matrix
+        if _numerically_singular(M):
+            raise ValueError(f"the mass matrix is singular at every state: no inertia resists the speeds "
+                             f"{', '.join(self._massless(M))} (a zero mass or inertia, or a coordinate moved "
+                             "only by massless points)")
         if inv_method is None:
-            ud = self.mass_matrix.LUsolve(self.forcing)
+            ud = M.LUsolve(self.forcing)
         else:
-            ud = self.mass_matrix.inv(inv_method) * self.forcing
+            ud = M.inv(inv_method) * self.forcing
         return sm.Matrix.vstack(self.forcing_kin, ud)
+
+    def _massless(self, M):
+        """The speeds along the null vector of ``M`` at a generic point."""
+        import numpy as np
+
+        rng = random.Random(20)
+        free = sorted(me.find_dynamicsymbols(M) | (M.free_symbols - {_t}), key=str)
+        number = me.msubs(M, {s: rng.uniform(0.3, 1.3) for s in free})
+        try:
+            _, _, vh = np.linalg.svd(np.array(number.evalf(), dtype=float))
+        except TypeError:
+            return [str(s.func) for s in self._u_ind + self._u_dep]
+        null = np.abs(vh[-1])
+        return [str(self.u[j].func) for j in np.flatnonzero(null > 0.1 * null.max())]

@@ -108,7 +108,7 @@ def test_linearization_is_exact():
     robot = robot_model()
     y = np.array([0.3, -0.2, 0.7, 0.2, 1.0, -2.0, 0.4, 0.6, -0.3])
     tau = np.array([0.1, -0.2])
-    A, B = robot.linearize(y, tau)
+    A, B = robot.linearize(y, tau, equilibrium="ignore")  # a moving state: the Jacobian itself
     # (the package's multibody tests check linearize in general; here the robot's own numbers)
     eps = 1e-6
     A_fd = np.array([(robot.rhs(0, y + eps * e, tau) - robot.rhs(0, y - eps * e, tau)) / (2 * eps)
@@ -159,7 +159,7 @@ def test_rolling_constraints_held_along_a_simulated_drive():
         return -K @ (y[z] - np.array([0.8 * min(t, 1.0), 0.0, 0.4, 0.8 * (t < 1.0), 0.0]))
 
     t = np.linspace(0.0, 3.0, 6001)
-    Y = robot.simulate(np.zeros(9), (0.0, 3.0), inputs=torques, t_eval=t).y
+    Y = robot.simulate(np.zeros(9), (0.0, 3.0), r=torques, t_eval=t).y
     heading = np.array([np.cos(Y[2]), np.sin(Y[2])])
     side = p["d"] * np.array([-np.sin(Y[2]), np.cos(Y[2])])
     mid = (heading[:, 1:] + heading[:, :-1]) / 2
