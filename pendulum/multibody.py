@@ -531,12 +531,21 @@ class MultibodyModel:
         n = self.n_q
         cyclic = ~np.any(A_full[:, :n] != 0, axis=0)
         rates = np.concatenate([np.where(cyclic, 0.0, qdot), a])
-        offset = float(np.abs(np.linalg.lstsq(A_full, rates, rcond=None)[0]).max()) if rates.any() else 0.0
-        if offset > EQUILIBRIUM_TOLERANCE:
+        if not rates.any():
+            return
+        shift = np.linalg.lstsq(A_full, rates, rcond=None)[0]
+        offset = float(np.abs(shift).max())
+        # A rate no small change of the state cancels (the bar horizontal: its torque does not
+        # change to first order) is outside A's range: no offset estimate, but no equilibrium either.
+        unexplained = float(np.abs(A_full @ shift - rates).max())
+        if offset > EQUILIBRIUM_TOLERANCE or unexplained > EQUILIBRIUM_TOLERANCE * max(1.0, np.abs(A_full).max()):
             k = int(np.argmax(np.abs(rates)))
+            size = (f"as if the state were off by about {offset:.3g} (in its own units)"
+                    if unexplained <= EQUILIBRIUM_TOLERANCE * max(1.0, np.abs(A_full).max())
+                    else "and no small change of the state cancels it")
             message = (f"y_eq is neither an equilibrium nor a steady motion: the rate of {self.state_names[k]} is "
-                       f"{rates[k]:.3g}, as if the state were off by about {offset:.3g} (in its own units); A and "
-                       "B describe motion near a moving state. Pass equilibrium='ignore' if that is meant")
+                       f"{rates[k]:.3g}, {size}; A and B describe motion near a moving state. Pass "
+                       "equilibrium='ignore' if that is meant")
             if equilibrium == "raise":
                 raise ValueError(message)
             warnings.warn(message, NotAnEquilibriumWarning, stacklevel=caller_stacklevel())

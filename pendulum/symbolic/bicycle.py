@@ -88,7 +88,30 @@ def _parameters(par):
                          f"inertias), got {[out[k] for k in bad]}")
     if not -math.pi / 2 < out["lam"] < math.pi / 2:
         raise ValueError(f"par['lam'] (steer axis tilt) must be in (-pi/2, pi/2) rad, got {out['lam']!r}")
+    _physical(out)
     return out
+
+
+def _physical(p):
+    """Refuse a parameter set no bicycle has (each check one the benchmark passes with room to spare)."""
+    # A body's inertia matrix is positive definite; the frames' xz blocks are the ones that can fail.
+    for body, name in (("B", "rear frame"), ("H", "front frame")):
+        xx, zz, xz = p[f"I{body}xx"], p[f"I{body}zz"], p[f"I{body}xz"]
+        if not xx * zz > xz ** 2:
+            raise ValueError(f"par: the {name}'s inertia is not positive definite: I{body}xx * I{body}zz = "
+                             f"{xx * zz:.4g} must exceed I{body}xz**2 = {xz ** 2:.4g}")
+    # z points down from the floor: a mass centre above the floor has z < 0 (the benchmark's
+    # rider zB = -0.9 m; +0.9 m, the sign slip, puts him under the floor and the bicycle upside down).
+    for body, name in (("B", "rear frame and rider"), ("H", "front frame")):
+        if not p[f"z{body}"] < 0:
+            raise ValueError(f"par['z{body}'] = {p[f'z{body}']!r} m puts the {name}'s mass centre at or below "
+                             "the floor: z points down, so it must be < 0")
+    # Two wheels in one plane cannot pass through each other: their centres (0, -rR) and (w, -rF)
+    # are at least rR + rF apart.
+    gap = math.hypot(p["w"], p["rR"] - p["rF"])
+    if not gap >= p["rR"] + p["rF"]:
+        raise ValueError(f"par['w'] (wheelbase) = {p['w']!r} m puts the wheels through each other: their centres "
+                         f"are {gap:.4g} m apart, less than rR + rF = {p['rR'] + p['rF']:.4g} m")
 
 
 def _real(name, value):
@@ -203,7 +226,9 @@ def whipple(par=None):
     ------
     ValueError
         Unknown or missing names, a non-positive mass, radius, wheelbase, ``g`` or principal inertia,
-        a steer axis tilt outside (-pi/2, pi/2).
+        a steer axis tilt outside (-pi/2, pi/2); a set no bicycle has: a frame's inertia not positive
+        definite, a mass centre at or below the floor (``zB``, ``zH`` must be < 0: z points down),
+        wheels that pass through each other (a wheelbase too short for the radii).
     """
     p = _parameters(par)
     n = {k: sm.Float(v) for k, v in p.items()}
@@ -406,7 +431,8 @@ def benchmark_matrices(par=None, *, method="gibbs-appell"):
     Raises
     ------
     ValueError
-        Unknown or missing names in ``par``, a non-positive mass, radius or inertia (named).
+        Unknown or missing names in ``par``, a non-positive mass, radius or inertia (named), or a
+        physically impossible set (as :func:`whipple` refuses it).
 
     Examples
     --------
