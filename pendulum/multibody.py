@@ -120,6 +120,13 @@ def _sequence(name, value, what):
     return list(value)
 
 
+def _null_directions(M):
+    """``|v|`` entry by entry, largest over the null space of ``M`` (every direction of a zero matrix)."""
+    _, s, vh = np.linalg.svd(M)
+    null = np.abs(vh[s <= 1e-10 * max(1.0, s.max())]).max(axis=0, initial=0.0)
+    return null if null.any() else np.abs(vh[-1])
+
+
 def _mapping(name, value):
     from collections.abc import Mapping
 
@@ -253,10 +260,8 @@ class MultibodyModel:
 
     def _massless(self, M):
         """The speeds along the null vector of a singular mass matrix ``M``, as words."""
-        _, _, vh = np.linalg.svd(M)
-        null = np.abs(vh[-1])
-        speeds = [self.state_names[self.n_q + j] for j in np.flatnonzero(null > 0.1 * null.max())]
-        return ", ".join(speeds)
+        null = _null_directions(M)
+        return ", ".join(self.state_names[self.n_q + j] for j in np.flatnonzero(null > 0.1 * null.max()))
 
     def _check_mass_matrix(self):
         """A mass matrix singular at every state (a zero mass, a coordinate carried only by a massless

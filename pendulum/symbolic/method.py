@@ -590,6 +590,9 @@ class GibbsAppellMethod:
             The residuals ``dS/d(u'_r) - Q_r`` (zero along a motion).
         """
         MM, nonMM = self._inertia(route)
+        if len(self.u) > PROGRESS_SPEEDS:
+            print("pendulum: the generalized active forces (the loads on the partial velocities)",
+                  file=sys.stderr, flush=True)
         Q = self.generalized_active_forces()
         self._k_d, self._f_d = MM, Q - nonMM
         self._formed = route
@@ -726,8 +729,11 @@ class GibbsAppellMethod:
         free = sorted(me.find_dynamicsymbols(M) | (M.free_symbols - {_t}), key=str)
         number = me.msubs(M, {s: rng.uniform(0.3, 1.3) for s in free})
         try:
-            _, _, vh = np.linalg.svd(np.array(number.evalf(), dtype=float))
+            _, s, vh = np.linalg.svd(np.array(number.evalf(), dtype=float))
         except TypeError:
             return [str(s.func) for s in self._u_ind + self._u_dep]
-        null = np.abs(vh[-1])
+        # every direction of the null space (a zero matrix: every speed)
+        null = np.abs(vh[s <= 1e-10 * max(1.0, s.max())]).max(axis=0, initial=0.0)
+        if not null.any():
+            null = np.abs(vh[-1])
         return [str(self.u[j].func) for j in np.flatnonzero(null > 0.1 * null.max())]
