@@ -31,7 +31,7 @@ import numpy as np
 
 from pendulum.checks import check_number, real_array
 
-__all__ = ["LQRResult", "check_Q", "check_R", "check_weights", "lqr_design", "pbh_test", "caller_stacklevel"]
+__all__ = ["LQRResult", "check_Q", "check_R", "check_weights", "check_plant", "lqr_design", "pbh_test", "caller_stacklevel"]
 
 #: A closed-loop eigenvalue counts as decaying when ``Re < -STABLE_MARGIN * max(1, |E|)``:
 #: far above the rounding of a zero eigenvalue the solver leaves (2e-16), far below any
@@ -92,14 +92,15 @@ def check_weights(Q, R, size, inputs=1):
     return check_Q(Q, size), check_R(R, inputs)
 
 
-def _plant(A, B):
+def check_plant(A, B):
+    """``(A, B)`` as float arrays: ``A`` square ``(n, n)``, ``B`` ``(n, m)``, both finite; else naming them."""
     A = real_array("A", A, "real numbers (an (n, n) matrix)")
     B = real_array("B", B, "real numbers (an (n, m) matrix)")
     n = A.shape[0] if A.ndim else 0
     if A.shape != (n, n) or B.ndim != 2 or B.shape[0] != n:
         raise ValueError(f"A must be square (n, n) and B (n, m), got {A.shape} and {B.shape}")
     if not (np.all(np.isfinite(A)) and np.all(np.isfinite(B))):
-        raise ValueError("A and B must be finite (the linearization could not be evaluated)")
+        raise ValueError("A and B must be finite")
     return A, B
 
 
@@ -127,7 +128,7 @@ def pbh_test(A, B, Q):
         does not see it, it is undetectable), both divided by the plant's size
         ``max(1, |A|, |B|, |Q^(1/2)|)``.
     """
-    A, B = _plant(A, B)
+    A, B = check_plant(A, B)
     Qh = _sqrt_psd(check_Q(Q, A.shape[0]))
     n = A.shape[0]
     scale = max(1.0, np.linalg.norm(A, 2), np.linalg.norm(B, 2) if B.size else 0.0, np.linalg.norm(Qh, 2))
@@ -193,7 +194,7 @@ def lqr_design(A, B, Q=None, R=1.0, *, state_names=None, where=""):
         A bad ``Q`` or ``R`` (naming it); a plant without a stabilizing solution, naming the mode
         that is not stabilizable or not detectable when the PBH test finds it.
     """
-    A, B = _plant(A, B)
+    A, B = check_plant(A, B)
     if B.shape[1] == 0:
         raise ValueError("B has no columns: an LQR design needs at least one input")
     Q = np.eye(A.shape[0]) if Q is None else Q

@@ -293,14 +293,17 @@ class MultibodyModel:
             raise ValueError(f"{name} must be {what}, got {r.tolist()}")
         return r
 
+    def _solve(self, M, F, where):
+        """``u' = M^-1 F``, or a ``ValueError`` naming the speeds a singular ``M`` does not resist."""
+        try:
+            return np.linalg.solve(M, np.asarray(F, dtype=float).reshape(-1))
+        except np.linalg.LinAlgError:
+            raise ValueError(f"the mass matrix is singular at {where}: no inertia resists the speeds "
+                             f"{self._massless(M)} there") from None
+
     def _rhs(self, y, r):
         M, F, kin = self._eqs(y.tolist(), r.tolist(), self._pl)
-        M = np.asarray(M, dtype=float)
-        try:
-            ud = np.linalg.solve(M, np.asarray(F, dtype=float).reshape(-1))
-        except np.linalg.LinAlgError:
-            raise ValueError(f"the mass matrix is singular at y = {y.tolist()}: no inertia resists the speeds "
-                             f"{self._massless(M)} there") from None
+        ud = self._solve(np.asarray(M, dtype=float), F, f"y = {y.tolist()}")
         return np.concatenate([np.asarray(kin, dtype=float).reshape(-1), ud])
 
     def rhs(self, t, y, r=None):
@@ -504,11 +507,7 @@ class MultibodyModel:
         r = self._input(r_eq, "r_eq")
         M, F, kin = self._eqs(y, r, self._p)
         M = np.asarray(M, dtype=float)
-        try:
-            a = np.linalg.solve(M, np.asarray(F, dtype=float).reshape(-1))
-        except np.linalg.LinAlgError:
-            raise ValueError(f"the mass matrix is singular at y_eq: no inertia resists the speeds "
-                             f"{self._massless(M)} there") from None
+        a = self._solve(M, F, "y_eq")
         Jf, JMa, Bf, Jdep = (np.asarray(b, dtype=float) for b in self._jacobian_functions()(y, r, self._p, a))
         n = self.n_q
         lhs = Jf.copy()

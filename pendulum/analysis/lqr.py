@@ -28,7 +28,7 @@ from __future__ import annotations
 import numpy as np
 
 from pendulum.checks import check_choice, check_number, check_state, real_array
-from pendulum.design import LQRResult, check_Q, check_R, check_weights, lqr_design
+from pendulum.design import LQRResult, check_Q, check_plant, check_R, check_weights, lqr_design
 from pendulum.model import linearize, state_names, upright
 from pendulum.parameters import PAPER, Loads
 
@@ -291,13 +291,8 @@ def pbh_margins(A, B, modes="unstable"):
     eigenvalues : ndarray of complex, shape (k,)
     margins : ndarray, shape (k,)
     """
-    A = real_array("A", A, "real numbers (an (n, n) matrix)")
-    B = real_array("B", B, "real numbers (an (n, m) matrix)")
-    n = A.shape[0] if A.ndim else 0
-    if A.shape != (n, n) or B.ndim != 2 or B.shape[0] != n:
-        raise ValueError(f"A must be square (n, n) and B (n, m), got {A.shape} and {B.shape}")
-    if not (np.all(np.isfinite(A)) and np.all(np.isfinite(B))):
-        raise ValueError("A and B must be finite")
+    A, B = check_plant(A, B)
+    n = A.shape[0]
     check_choice("modes", modes, ("unstable", "all"))
     lam = np.linalg.eigvals(A)
     if modes == "unstable":
