@@ -5,8 +5,10 @@ and kinematic equations into NumPy functions (``lambdify`` with common
 subexpressions shared), and offers what :mod:`pendulum.model` offers for the
 cart chain: the right-hand side, simulation with the same no-hang guarantees,
 linearization about an equilibrium or a steady motion (numbers from the
-symbolic Jacobian), and an LQR gain through ``control.lqr``. States are
-KanesMethod's: ``q``, then the independent speeds, then the dependent ones.
+symbolic Jacobian, with :func:`pendulum.linearize`'s warning off an equilibrium),
+and an LQR gain by the design :func:`pendulum.lqr_gain` uses (:mod:`pendulum.design`).
+States are KanesMethod's: ``q``, then the independent speeds, then the dependent ones.
+``inputs`` always names the input symbols; their values, the input vector, are ``r``.
 
 ``import pendulum`` does not import this module, and this module imports SymPy
 only when a model is built.
@@ -140,16 +142,18 @@ class MultibodyModel:
 
     Parameters
     ----------
-    method : GibbsAppellMethod or sympy.physics.mechanics.KanesMethod
-        With its equations formed (a ``GibbsAppellMethod`` that has not run
-        ``form_equations`` is formed here, by the ``"partial"`` route).
+    method : SymbolicMethod or sympy.physics.mechanics.KanesMethod
+        A :class:`~pendulum.symbolic.GibbsAppellMethod` (one that has not run
+        ``form_equations`` is formed here, by the ``"partial"`` route), anything
+        else that implements :class:`SymbolicMethod`, or a ``KanesMethod`` with
+        its equations formed (read through :class:`KanesAdapter`).
     constants : mapping
         A value for every constant symbol of the equations, keyed by the symbol
         or its name. A symbol declared ``positive`` must get a value ``> 0``, one
         declared ``nonnegative`` a value ``>= 0``.
-    inputs : sequence of Symbol or dynamic symbol, optional
-        The symbols given numbers at run time (forces, torques), in the order of
-        the input vector ``r``.
+    inputs : sequence of Symbol, dynamic symbol or str, optional
+        The symbols given numbers at run time (forces, torques), or their names
+        (as ``constants`` takes them), in the order of the input vector ``r``.
     outputs : mapping, optional
         Name -> SymPy expression in the coordinates, speeds, constants and inputs
         (for example ``{"energy": T + V}``), evaluated by :meth:`output`.
@@ -162,9 +166,15 @@ class MultibodyModel:
 
     Raises
     ------
+    TypeError
+        A method that is not a :class:`SymbolicMethod`, ``constants`` or ``outputs``
+        not a mapping, ``inputs`` not a sequence (one symbol must be a list of one),
+        a value that is not a real number.
     ValueError
         A constant without a value, a name that is not a constant of the
-        equations, a value out of its symbol's range or not finite.
+        equations, a value out of its symbol's range or not finite, an input
+        name that is no symbol of the equations, a mass matrix singular at every
+        state (naming the speeds no inertia resists).
     """
 
     def __init__(self, method, constants, *, inputs=(), outputs=None):

@@ -31,7 +31,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pendulum.analysis.lqr import _check_K, feedback_force, feedback_loads
+from pendulum.analysis.lqr import check_gain, feedback_force, feedback_loads
 from pendulum.checks import check_names, check_number, check_state, real_array
 from pendulum.model import model_of
 from pendulum.parameters import PAPER
@@ -136,7 +136,7 @@ def basin(y0, K, params=PAPER, *, y_eq=None, limit=None, t_end=20.0, tol=1e-2,
     """
     yq = _target(y_eq, params)
     size, d = yq.size, yq.size // 2
-    k = _check_K(K, size)
+    k = check_gain(K, size)
     y0 = check_state("y0", y0, size)
     if y0.ndim != 2 or y0.shape[1] < 1:
         raise ValueError(f"y0 must have shape ({size}, N) with N >= 1, got {y0.shape}")

@@ -34,7 +34,7 @@ from pendulum.parameters import PAPER, Loads
 
 __all__ = [
     "PAPER_K", "PAPER_K_SOURCE", "PAPER_XD", "Q_READINGS", "LQRResult", "weight_matrix", "lqr_gain",
-    "lqr_design", "check_weights", "closed_loop_matrix", "closed_loop_poles", "feedback_force",
+    "lqr_design", "check_weights", "check_gain", "closed_loop_matrix", "closed_loop_poles", "feedback_force",
     "feedback_loads", "pbh_margins", "with_mass_error",
 ]
 
@@ -145,7 +145,7 @@ def lqr_gain(y_eq=None, params=PAPER, *, Q=None, R=1.0, inputs=("Fk",), equilibr
                       where=f"the plant linearised at {where}")
 
 
-def _check_K(K, size=None):
+def check_gain(K, size=None):
     """``K`` as a ``(1, 2d)`` array; ``size`` (``2d``) if known, else taken from ``K``."""
     K = real_array("K", K, "real gains (shape (1, 2d) or (2d,))")
     want = K.size if size is None else size
@@ -178,7 +178,7 @@ def closed_loop_matrix(K, params=PAPER, y_eq=None, equilibrium="warn"):
     ndarray, shape (2d, 2d)
     """
     A, B = linearize(y_eq, params, equilibrium=equilibrium)
-    return A - B @ _check_K(K, A.shape[0])
+    return A - B @ check_gain(K, A.shape[0])
 
 
 def closed_loop_poles(K, params=PAPER, y_eq=None, equilibrium="warn"):
@@ -220,7 +220,7 @@ def feedback_force(K, y, y_eq=None, limit=None):
     -------
     float or ndarray of shape ``y.shape[1:]``
     """
-    k = _check_K(K)[0]
+    k = check_gain(K)[0]
     size = k.size
     yq = _target(y_eq, size)
     y = np.asarray(y, dtype=float)
@@ -253,7 +253,7 @@ def feedback_loads(K, y_eq=None, limit=None):
     -------
     Loads
     """
-    k = _check_K(K)[0].copy()
+    k = check_gain(K)[0].copy()
     yq = _target(y_eq, k.size).copy()
     if limit is not None:
         limit = check_number("limit", limit, low=0, strict=True)
