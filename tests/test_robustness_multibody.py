@@ -323,6 +323,16 @@ def test_rhs_names_an_unknown_inv_method_and_a_singular_mass_matrix():
                    massless.rhs)
 
 
+def test_a_mass_matrix_singular_at_one_state_is_named_in_rhs():
+    # The particle's velocity u sin(x) N.x: its mass matrix m sin(x)^2 vanishes at x = 0 only, so the
+    # model is built (generic states are fine) and rhs() there names the speed, not NumPy's "Singular matrix".
+    x, u = me.dynamicsymbols("x u")
+    model = MultibodyModel(rail(velocity=u * sm.sin(x)), {"m": 1.0})
+    assert np.isfinite(model.rhs(0.0, [0.5, 0.0])).all()
+    raises_quickly(ValueError, r"mass matrix is singular at y = \[0.0, 0.0\]: no inertia resists the speeds u there",
+                   model.rhs, 0.0, [0.0, 0.0])
+
+
 def test_long_derivations_report_progress(monkeypatch):
     # Over PROGRESS_SPEEDS speeds the derivation prints a line per body on stderr, as the cart chain's
     # long derivations do; below it, nothing. A threshold of 1 stands in for an 11-bar chain (minutes).
@@ -332,7 +342,8 @@ def test_long_derivations_report_progress(monkeypatch):
         cartpole_method().form_equations()
     lines = err.getvalue().splitlines()
     assert lines[0].startswith("pendulum: forming the equations of 2 speeds and 2 bodies")
-    assert "body 'bob' (2 of 2)" in lines[2] and "formed in" in lines[-1]
+    assert "body 'bob' (2 of 2)" in lines[2] and "inertia forces formed in" in lines[3]
+    assert "generalized active forces" in lines[4] and len(lines) == 5
     monkeypatch.setattr(method_module, "PROGRESS_SPEEDS", 10)
     err = io.StringIO()
     with redirect_stderr(err):
