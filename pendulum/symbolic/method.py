@@ -27,10 +27,11 @@ from __future__ import annotations
 
 import random
 import sys
-import time
 
 import sympy as sm
 import sympy.physics.mechanics as me
+
+from pendulum.symbolic.validation import Progress, as_expression, as_sequence, numerically_singular
 
 __all__ = ["GibbsAppellMethod", "ROUTES", "INV_METHODS", "solve_linear"]
 
@@ -43,47 +44,6 @@ INV_METHODS = ("GE", "LU", "ADJ", "CH", "LDL")
 PROGRESS_SPEEDS = 10
 
 _t = me.dynamicsymbols._t
-
-
-def _sequence(name, value, what):
-    """``value`` as a list; a bare expression, string or object is a ``TypeError`` naming ``name``."""
-    if isinstance(value, (str, bytes)) or not hasattr(value, "__iter__") or (
-            isinstance(value, sm.Basic) and not getattr(value, "is_Matrix", False)):
-        raise TypeError(f"{name} must be a sequence of {what} (a list, even of one), got {value!r} "
-                        f"({type(value).__name__})")
-    return list(value)
-
-
-def _as_expression(name, value):
-    """An expression ``= 0``: ``sm.Eq(lhs, rhs)`` counts as ``lhs - rhs``; anything else must be SymPy's."""
-    if isinstance(value, sm.Equality):
-        return value.lhs - value.rhs
-    try:
-        return sm.sympify(value, strict=True)
-    except (sm.SympifyError, TypeError):
-        raise TypeError(f"{name} must be a SymPy expression (= 0) or sm.Eq(lhs, rhs), got {value!r} "
-                        f"({type(value).__name__})") from None
-
-
-class _Progress:
-    """One line per step on stderr while a long derivation runs, with the seconds gone."""
-
-    def __init__(self, what, steps, enabled):
-        self.what, self.steps, self.enabled = what, steps, enabled
-        self.start = time.perf_counter()
-        if enabled:
-            print(f"pendulum: forming the equations of {what} ({steps} steps; minutes for a long chain)",
-                  file=sys.stderr, flush=True)
-
-    def step(self, k, label):
-        if self.enabled:
-            print(f"pendulum: {label} ({k} of {self.steps}), {time.perf_counter() - self.start:.0f} s",
-                  file=sys.stderr, flush=True)
-
-    def done(self):
-        if self.enabled:
-            print(f"pendulum: inertia forces formed in {time.perf_counter() - self.start:.0f} s",
-                  file=sys.stderr, flush=True)
 
 
 def _derivatives(expr):
@@ -143,30 +103,6 @@ def solve_linear(A, B):
         rest = sum((A[p, j] * X[j, :] for j in range(n) if j != c and A[p, j] != 0), sm.zeros(1, B.shape[1]))
         X[c, :] = (B[p, :] - rest) / A[p, c]
     return X
-
-
-def _numerically_singular(matrix):
-    """Whether ``matrix`` is singular at a generic point (random values for every symbol).
-
-    A symbolic determinant of a few trigonometric entries can take longer to
-    simplify than the whole derivation; a rank at random arguments cannot be
-    fooled except on a set of measure zero, and is drawn again once to be sure.
-    """
-    import numpy as np
-
-    free = sorted(me.find_dynamicsymbols(matrix), key=str)
-    free += sorted(matrix.free_symbols - {_t}, key=str)
-    for attempt in range(2):
-        rng = random.Random(20 + attempt)
-        values = {s: rng.uniform(0.3, 1.3) for s in free}
-        number = me.msubs(matrix, values).subs(_t, rng.uniform(0.3, 1.3))
-        try:
-            a = np.array(number.evalf(), dtype=float)
-        except TypeError:
-            return True
-        if np.linalg.matrix_rank(a) == min(a.shape):
-            return False
-    return True
 
 
 class GibbsAppellMethod:
@@ -241,19 +177,19 @@ class GibbsAppellMethod:
             raise ValueError(f"q_ind, u_ind and u_dependent must not repeat a symbol: {', '.join(twice)} "
                              "appear more than once")
         self._names = {str(s.func) for s in everything}
-        self._bodies = self._check_bodies(_sequence("bodies", bodies, "RigidBody or Particle"))
-        kd_eqs = [_as_expression(f"kd_eqs[{i}]", e)
-                  for i, e in enumerate(_sequence("kd_eqs", kd_eqs, "expressions (= 0)"))]
+        self._bodies = self._check_bodies(as_sequence("bodies", bodies, "RigidBody or Particle"))
+        kd_eqs = [as_expression(f"kd_eqs[{i}]", e)
+                  for i, e in enumerate(as_sequence("kd_eqs", kd_eqs, "expressions (= 0)"))]
         for i, e in enumerate(kd_eqs):
             self._no_plain_twins(e, f"kd_eqs[{i}]")
         self._kinematics(kd_eqs)
-        constraints = [_as_expression(f"velocity_constraints[{i}]", e) for i, e in
-                       enumerate(_sequence("velocity_constraints", velocity_constraints, "expressions (= 0)"))]
+        constraints = [as_expression(f"velocity_constraints[{i}]", e) for i, e in
+                       enumerate(as_sequence("velocity_constraints", velocity_constraints, "expressions (= 0)"))]
         for i, e in enumerate(constraints):
             self._no_plain_twins(e, f"velocity_constraints[{i}]")
         self._constraints(constraints)
         self._velocities = [self._body_velocities(b) for b in self._bodies]
-        loads = [] if loads is None else _sequence("loads", loads, "(Point or ReferenceFrame, Vector) pairs")
+        loads = [] if loads is None else as_sequence("loads", loads, "(Point or ReferenceFrame, Vector) pairs")
         self._loads = self._check_loads(loads)
         self._formed = None
 
@@ -323,7 +259,7 @@ class GibbsAppellMethod:
             if k_kqdot[:, i].is_zero_matrix:
                 raise ValueError(f"coordinate {qi} has no kinematic equation: its rate {qdot[i]} appears "
                                  "in none of kd_eqs")
-        if _numerically_singular(k_kqdot):
+        if numerically_singular(k_kqdot):
             raise ValueError("kd_eqs cannot be solved for the coordinates' rates q' (their Jacobian "
                              "with respect to q' is singular)")
         solved = solve_linear(k_kqdot, -(k_ku * sm.Matrix(u) + f_k))
@@ -351,7 +287,7 @@ class GibbsAppellMethod:
         if nonlinear:
             raise ValueError(f"velocity_constraints must be linear in the speeds, but are nonlinear in {nonlinear}")
         B_ind, B_dep = k_nh[:, :p], k_nh[:, p:]
-        if _numerically_singular(B_dep):
+        if numerically_singular(B_dep):
             raise ValueError(f"velocity_constraints cannot be solved for the dependent speeds "
                              f"{self._u_dep}: their Jacobian with respect to u_dependent is singular")
         self._k_nh, self._f_nh = k_nh, f_nh
@@ -484,7 +420,7 @@ class GibbsAppellMethod:
         o = len(self.u)
         MM, nonMM = sm.zeros(o, o), sm.zeros(o, 1)
         rest = dict.fromkeys(self.udot, 0)
-        progress = _Progress(f"{o} speeds and {len(self._bodies)} bodies", len(self._bodies),
+        progress = Progress(f"{o} speeds and {len(self._bodies)} bodies", len(self._bodies),
                              o > PROGRESS_SPEEDS)
         for count, (body, (v, w)) in enumerate(zip(self._bodies, self._velocities), 1):
             progress.step(count, f"inertia forces of body {body.name!r}")
@@ -711,7 +647,7 @@ class GibbsAppellMethod:
         if inv_method is not None and inv_method not in INV_METHODS:
             raise ValueError(f"inv_method must be None or one of {INV_METHODS}, got {inv_method!r}")
         M = self.mass_matrix
-        if _numerically_singular(M):
+        if numerically_singular(M):
             raise ValueError(f"the mass matrix is singular at every state: no inertia resists the speeds "
                              f"{', '.join(self._massless(M))} (a zero mass or inertia, or a coordinate moved "
                              "only by massless points)")
