@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "cca856d6d1ae4de7db1d"
-EXACT_KEY = "c63657eed5284f97916f"
+KEY = "82926a311e6d706f6aee"
+EXACT_KEY = "e19e93c886e41f8244bf"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'CM1')
 

@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "85d0710521d9b7c32e43"
-EXACT_KEY = "d16a5a09aa7af25a7ee7"
+KEY = "3d8a6d4ec9cd6e0b863e"
+EXACT_KEY = "ac7c4df175b9719bf14c"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'CM1', 'CM2')
 

@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "f0ddb124f4ee479e678c"
-EXACT_KEY = "ec2096da08e4cc73338e"
+KEY = "17673f4645b90408ac16"
+EXACT_KEY = "7d11c27b700e843444cb"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'P3', 'CM1', 'CM2', 'CM3')
 

@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "d1044b8038781018fb2b"
-EXACT_KEY = "118220daf0b7f62f2c45"
+KEY = "7dd316ee0a8bf557171c"
+EXACT_KEY = "3ab14c2352c50f4e9197"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'P3', 'P4', 'CM1', 'CM2', 'CM3', 'CM4')
 

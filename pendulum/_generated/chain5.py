@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "27a392abaf3e9675e4e2"
-EXACT_KEY = "a85de991c93ef088f841"
+KEY = "7b84a6fc463a6eaa1074"
+EXACT_KEY = "975804d3936dc7a57c0d"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'P3', 'P4', 'P5', 'CM1', 'CM2', 'CM3', 'CM4', 'CM5')
 
