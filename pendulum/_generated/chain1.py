@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "68150e0355fb9deed921"
-EXACT_KEY = "c66b9d601915823f68ee"
+KEY = "238dc9bb7c92fb2aa28f"
+EXACT_KEY = "563d2888603c0964c983"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'CM1')
 

@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "3a8579b1c1fa50775658"
-EXACT_KEY = "b345ef2ddf96a6fc22bb"
+KEY = "9123b1f2a741f8f90739"
+EXACT_KEY = "14fdba4b14eadc730616"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'CM1', 'CM2')
 

@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "cd496ca1d23634ea8e05"
-EXACT_KEY = "9bef52d9eabcbca0c51a"
+KEY = "8b1347fb3cb56f315cab"
+EXACT_KEY = "59a1f71e962bd9fad909"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'P3', 'P4', 'CM1', 'CM2', 'CM3', 'CM4')
 

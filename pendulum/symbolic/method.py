@@ -26,16 +26,23 @@ Two routes give the same equations:
 from __future__ import annotations
 
 import random
+import sys
 
 import sympy as sm
 import sympy.physics.mechanics as me
 
 from pendulum.symbolic.algebra import Dots, jacobian, pythagoras, rate
+from pendulum.symbolic.validation import Progress, as_expression, as_sequence, numerically_singular
 
-__all__ = ["GibbsAppellMethod", "ROUTES"]
+__all__ = ["GibbsAppellMethod", "ROUTES", "INV_METHODS", "solve_linear"]
 
 #: The ways :meth:`GibbsAppellMethod.form_equations` can derive ``dS/d(udot)``.
 ROUTES = ("partial", "gibbs")
+#: The ``inv_method`` values :meth:`GibbsAppellMethod.rhs` passes to SymPy's ``Matrix.inv``.
+INV_METHODS = ("GE", "LU", "ADJ", "CH", "LDL")
+#: Above this many speeds, :meth:`GibbsAppellMethod.form_equations` reports its progress on
+#: stderr (a 16-bar chain takes minutes), as the package does for a long cart-chain derivation.
+PROGRESS_SPEEDS = 10
 
 _t = me.dynamicsymbols._t
 
@@ -54,7 +61,7 @@ def _sub_vector(vec, mapping):
     return me.msubs(vec, mapping) if vec != 0 else me.Vector(0)
 
 
-def _solve(A, B):
+def solve_linear(A, B):
     """``X`` with ``A X = B``: no spurious singularities from the choice of pivots.
 
     SymPy's ``LUsolve`` pivots on the first nonzero entry of a column; a pivot such
@@ -97,30 +104,6 @@ def _solve(A, B):
         rest = sum((A[p, j] * X[j, :] for j in range(n) if j != c and A[p, j] != 0), sm.zeros(1, B.shape[1]))
         X[c, :] = (B[p, :] - rest) / A[p, c]
     return X
-
-
-def _numerically_singular(matrix):
-    """Whether ``matrix`` is singular at a generic point (random values for every symbol).
-
-    A symbolic determinant of a few trigonometric entries can take longer to
-    simplify than the whole derivation; a rank at random arguments cannot be
-    fooled except on a set of measure zero, and is drawn again once to be sure.
-    """
-    import numpy as np
-
-    free = sorted(me.find_dynamicsymbols(matrix), key=str)
-    free += sorted(matrix.free_symbols - {_t}, key=str)
-    for attempt in range(2):
-        rng = random.Random(20 + attempt)
-        values = {s: rng.uniform(0.3, 1.3) for s in free}
-        number = me.msubs(matrix, values).subs(_t, rng.uniform(0.3, 1.3))
-        try:
-            a = np.array(number.evalf(), dtype=float)
-        except TypeError:
-            return True
-        if np.linalg.matrix_rank(a) == min(a.shape):
-            return False
-    return True
 
 
 class GibbsAppellMethod:
@@ -194,12 +177,37 @@ class GibbsAppellMethod:
         if twice:
             raise ValueError(f"q_ind, u_ind and u_dependent must not repeat a symbol: {', '.join(twice)} "
                              "appear more than once")
-        self._bodies = self._check_bodies(bodies)
-        self._kinematics(list(kd_eqs))
-        self._constraints(list(velocity_constraints))
+        self._names = {str(s.func) for s in everything}
+        self._bodies = self._check_bodies(as_sequence("bodies", bodies, "RigidBody or Particle"))
+        kd_eqs = [as_expression(f"kd_eqs[{i}]", e)
+                  for i, e in enumerate(as_sequence("kd_eqs", kd_eqs, "expressions (= 0)"))]
+        for i, e in enumerate(kd_eqs):
+            self._no_plain_twins(e, f"kd_eqs[{i}]")
+        self._kinematics(kd_eqs)
+        constraints = [as_expression(f"velocity_constraints[{i}]", e) for i, e in
+                       enumerate(as_sequence("velocity_constraints", velocity_constraints, "expressions (= 0)"))]
+        for i, e in enumerate(constraints):
+            self._no_plain_twins(e, f"velocity_constraints[{i}]")
+        self._constraints(constraints)
         self._velocities = [self._body_velocities(b) for b in self._bodies]
+        loads = [] if loads is None else as_sequence("loads", loads, "(Point or ReferenceFrame, Vector) pairs")
         self._loads = self._check_loads(loads)
         self._formed = None
+
+    def _no_plain_twins(self, expr, what):
+        """Refuse a plain ``sm.Symbol('u')`` that stands where the speed ``u(t)`` was meant.
+
+        SymPy takes it as a constant, so its rate is zero and the equations come out ``0 = 0``
+        or the speed seems to have no kinematic equation.
+        """
+        parts = [m for m, _ in expr.args] if isinstance(expr, me.Vector) else [sm.sympify(expr)]
+        twins = sorted({str(x) for p in parts for x in p.free_symbols
+                        if isinstance(x, sm.Symbol) and str(x) in self._names})
+        if twins:
+            raise ValueError(f"{what} holds the plain symbol{'s' * (len(twins) > 1)} {', '.join(twins)}, where "
+                             f"the coordinate or speed {twins[0]}(t) was meant: make it with "
+                             "sympy.physics.mechanics.dynamicsymbols, not sympy.Symbol (a plain symbol is a "
+                             "constant, its rate zero)")
 
     # -- the inputs --------------------------------------------------------
     @staticmethod
@@ -226,6 +234,10 @@ class GibbsAppellMethod:
             for j in range(i):
                 if out[j] is b:
                     raise ValueError(f"bodies lists body {b.name!r} twice (positions {j} and {i})")
+            mass = sm.sympify(b.mass)
+            if mass.is_negative or mass.is_extended_real is False:
+                raise ValueError(f"bodies[{i}] ({b.name!r}) has mass {mass}: a mass must be a real number >= 0 "
+                                 "(or a symbol not declared negative)")
         return out
 
     def _kinematics(self, kd_eqs):
@@ -248,10 +260,10 @@ class GibbsAppellMethod:
             if k_kqdot[:, i].is_zero_matrix:
                 raise ValueError(f"coordinate {qi} has no kinematic equation: its rate {qdot[i]} appears "
                                  "in none of kd_eqs")
-        if _numerically_singular(k_kqdot):
+        if numerically_singular(k_kqdot):
             raise ValueError("kd_eqs cannot be solved for the coordinates' rates q' (their Jacobian "
                              "with respect to q' is singular)")
-        solved = _solve(k_kqdot, -(k_ku * sm.Matrix(u) + f_k))
+        solved = solve_linear(k_kqdot, -(k_ku * sm.Matrix(u) + f_k))
         self._qdot_map = dict(zip(qdot, solved))
         # q'' in u' and u, for accelerations built by differentiating velocities in q'.
         # (The q' of v.diff(t) are first derivatives of coordinates: xreplace finds them, faster than msubs.)
@@ -279,11 +291,11 @@ class GibbsAppellMethod:
         if nonlinear:
             raise ValueError(f"velocity_constraints must be linear in the speeds, but are nonlinear in {nonlinear}")
         B_ind, B_dep = k_nh[:, :p], k_nh[:, p:]
-        if _numerically_singular(B_dep):
+        if numerically_singular(B_dep):
             raise ValueError(f"velocity_constraints cannot be solved for the dependent speeds "
                              f"{self._u_dep}: their Jacobian with respect to u_dependent is singular")
         self._k_nh, self._f_nh = k_nh, f_nh
-        solved = _solve(B_dep, B_ind.row_join(f_nh))
+        solved = solve_linear(B_dep, B_ind.row_join(f_nh))
         self._Ars = -solved[:, :p]
         self._dependent = self._Ars * sm.Matrix(self._u_ind) - solved[:, p:]
         f_dnh = (k_nh.applyfunc(lambda e: rate(e, self._rates)) * sm.Matrix(u)
@@ -292,6 +304,7 @@ class GibbsAppellMethod:
 
     def _in_speeds(self, vec, what):
         """``vec`` with q' replaced by the speeds; raise if another rate remains."""
+        self._no_plain_twins(vec, what)
         out = _sub_vector(vec, self._qdot_map)
         stray = _derivatives(out) - set(self._u_ind + self._u_dep)
         if stray:
@@ -331,6 +344,14 @@ class GibbsAppellMethod:
                 raise ValueError(f"loads[{i}] acts on {kind} {where.name}, which is not part of the system: "
                                  f"its {'velocity' if kind == 'point' else 'angular velocity'} in {N.name} "
                                  "is not defined") from None
+            for frame in {f for _, f in vec.args}:
+                try:
+                    frame.dcm(N)
+                except ValueError:
+                    raise ValueError(f"loads[{i}]'s vector is expressed in frame {frame.name}, which is not "
+                                     f"oriented relative to {N.name} (orient it, or write the vector in a "
+                                     "frame of the system)") from None
+            self._no_plain_twins(vec, f"loads[{i}]'s vector")
             vel = self._in_speeds(vel, f"loads[{i}]'s {where.name}")
             out.append((where, vec, vel))
         return out
@@ -405,7 +426,10 @@ class GibbsAppellMethod:
         MM, nonMM = sm.zeros(o, o), sm.zeros(o, 1)
         rest = dict.fromkeys(self.udot, 0)
         dot = Dots()
-        for body, (v, w) in zip(self._bodies, self._velocities):
+        progress = Progress(f"{o} speeds and {len(self._bodies)} bodies", len(self._bodies),
+                             o > PROGRESS_SPEEDS)
+        for count, (body, (v, w)) in enumerate(zip(self._bodies, self._velocities), 1):
+            progress.step(count, f"inertia forces of body {body.name!r}")
             a, alpha, omega, I = self._accelerations(body)
             vk, wk = self._partials(v), self._partials(w)
             ma_rest = body.mass * _sub_vector(a, rest)
@@ -424,6 +448,7 @@ class GibbsAppellMethod:
         for k in range(o):
             for j in range(k):
                 MM[k, j] = MM[j, k]
+        progress.done()
         return MM, nonMM
 
     def _plain_rates(self):
@@ -518,6 +543,9 @@ class GibbsAppellMethod:
             The residuals ``dS/d(u'_r) - Q_r`` (zero along a motion).
         """
         MM, nonMM = self._inertia(route)
+        if len(self.u) > PROGRESS_SPEEDS:
+            print("pendulum: the generalized active forces (the loads on the partial velocities)",
+                  file=sys.stderr, flush=True)
         Q = self.generalized_active_forces()
         self._k_d, self._f_d = MM, Q - nonMM
         self._formed = route
@@ -617,10 +645,47 @@ class GibbsAppellMethod:
         return sm.Matrix.vstack(self.forcing_kin, self.forcing)
 
     def rhs(self, inv_method=None):
-        """``[q'; u']`` solved symbolically (small systems; a numerical model solves numerically)."""
+        """``[q'; u']`` solved symbolically (small systems; a numerical model solves numerically).
+
+        Parameters
+        ----------
+        inv_method : {None, "GE", "LU", "ADJ", "CH", "LDL"}, optional
+            ``None``: SymPy's ``LUsolve``; otherwise how ``Matrix.inv`` inverts the mass matrix.
+
+        Raises
+        ------
+        ValueError
+            An unknown ``inv_method``; a mass matrix singular at every state (a zero mass or
+            inertia, a coordinate moved only by massless points), naming the speeds it does
+            not resist.
+        """
         self._need()
+        if inv_method is not None and inv_method not in INV_METHODS:
+            raise ValueError(f"inv_method must be None or one of {INV_METHODS}, got {inv_method!r}")
+        M = self.mass_matrix
+        if numerically_singular(M):
+            raise ValueError(f"the mass matrix is singular at every state: no inertia resists the speeds "
+                             f"{', '.join(self._massless(M))} (a zero mass or inertia, or a coordinate moved "
+                             "only by massless points)")
         if inv_method is None:
-            ud = self.mass_matrix.LUsolve(self.forcing)
+            ud = M.LUsolve(self.forcing)
         else:
-            ud = self.mass_matrix.inv(inv_method) * self.forcing
+            ud = M.inv(inv_method) * self.forcing
         return sm.Matrix.vstack(self.forcing_kin, ud)
+
+    def _massless(self, M):
+        """The speeds along the null vector of ``M`` at a generic point."""
+        import numpy as np
+
+        rng = random.Random(20)
+        free = sorted(me.find_dynamicsymbols(M) | (M.free_symbols - {_t}), key=str)
+        number = me.msubs(M, {s: rng.uniform(0.3, 1.3) for s in free})
+        try:
+            _, s, vh = np.linalg.svd(np.array(number.evalf(), dtype=float))
+        except TypeError:
+            return [str(s.func) for s in self._u_ind + self._u_dep]
+        # every direction of the null space (a zero matrix: every speed)
+        null = np.abs(vh[s <= 1e-10 * max(1.0, s.max())]).max(axis=0, initial=0.0)
+        if not null.any():
+            null = np.abs(vh[-1])
+        return [str(self.u[j].func) for j in np.flatnonzero(null > 0.1 * null.max())]
