@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "238dc9bb7c92fb2aa28f"
-EXACT_KEY = "563d2888603c0964c983"
+KEY = "f66515c6f48897215de8"
+EXACT_KEY = "5f82e3a31eac0bd8e2e8"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'CM1')
 

@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "9123b1f2a741f8f90739"
-EXACT_KEY = "14fdba4b14eadc730616"
+KEY = "cfdb3d2c48b1c412cce1"
+EXACT_KEY = "494c0f85a28a2724f2b5"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'CM1', 'CM2')
 

@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "4c79f938d515c6039359"
-EXACT_KEY = "e74090daac50ecd682c0"
+KEY = "11678199558c53231bbc"
+EXACT_KEY = "41651c131abeb97388a5"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'P3', 'CM1', 'CM2', 'CM3')
 

@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "8b1347fb3cb56f315cab"
-EXACT_KEY = "59a1f71e962bd9fad909"
+KEY = "4a0dcabf78d2d2acd828"
+EXACT_KEY = "8214a0df654e9d8a2ea7"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'P3', 'P4', 'CM1', 'CM2', 'CM3', 'CM4')
 

@@ -7,8 +7,8 @@ to NumPy's sin, cos for arrays.
 """
 from math import cos, sin
 
-KEY = "a6c1c016da520dbe39b0"
-EXACT_KEY = "e906fa40758bf83dbd36"
+KEY = "fef83eef5356b6f32891"
+EXACT_KEY = "01907a667eb1565e3c15"
 NAMES = ('accelerations', 'mass_matrix', 'forcing', 'energy', 'power', 'positions', 'jacobians')
 POINTS = ('A', 'P1', 'P2', 'P3', 'P4', 'P5', 'CM1', 'CM2', 'CM3', 'CM4', 'CM5')
 

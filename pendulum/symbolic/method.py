@@ -279,7 +279,7 @@ class GibbsAppellMethod:
                              f"got {len(constraints)} for {m} speeds in u_dependent")
         u = self._u_ind + self._u_dep
         if not m:
-            self._k_nh, self._f_nh = sm.zeros(0, len(u)), sm.zeros(0, 1)
+            self._constraint_k, self._constraint_f = sm.zeros(0, len(u)), sm.zeros(0, 1)
             self._Ars = sm.zeros(0, p)
             self._f_dnh = sm.zeros(0, 1)
             self._dependent = sm.zeros(0, 1)
@@ -294,7 +294,7 @@ class GibbsAppellMethod:
         if numerically_singular(B_dep):
             raise ValueError(f"velocity_constraints cannot be solved for the dependent speeds "
                              f"{self._u_dep}: their Jacobian with respect to u_dependent is singular")
-        self._k_nh, self._f_nh = k_nh, f_nh
+        self._constraint_k, self._constraint_f = k_nh, f_nh
         solved = solve_linear(B_dep, B_ind.row_join(f_nh))
         self._Ars = -solved[:, :p]
         self._dependent = self._Ars * sm.Matrix(self._u_ind) - solved[:, p:]
@@ -613,13 +613,13 @@ class GibbsAppellMethod:
     @property
     def velocity_constraints(self):
         """The constraints with ``q'`` replaced: ``k_nh u + f_nh`` (a column, zero along a motion)."""
-        return self._k_nh * self.u + self._f_nh if self._u_dep else sm.zeros(0, 1)
+        return self._constraint_k * self.u + self._constraint_f if self._u_dep else sm.zeros(0, 1)
 
     @property
     def mass_matrix(self):
         """Rows: ``dS/d(u'_r) - Q_r = 0`` for the independent speeds, then the differentiated constraints."""
         self._need()
-        return sm.Matrix.vstack(self._k_d, self._k_nh)
+        return sm.Matrix.vstack(self._k_d, self._constraint_k)
 
     @property
     def forcing(self):
