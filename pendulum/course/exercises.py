@@ -91,6 +91,13 @@ class Exercise:
         and inserted by the instructor copy between the answer and the check.
     explanation : str
         A few sentences on the physics of the solution, shown with it.
+    kinematics : tuple of (str, str)
+        For expressions: ``(coordinate, speed)`` pairs, the kinematic equations ``coordinate' = speed``;
+        an answer written in the coordinate's rates (``Derivative`` objects or plain ``alpha_dot``) is
+        compared after they are replaced by the speeds (:mod:`pendulum.course.expressions`).
+    aliases : tuple of (str, str)
+        For expressions: ``(name, expected name)``, other names a student may give a symbol (the
+        notebook's variable ``m_bar`` for the symbol ``m``).
     """
 
     id: str
@@ -107,6 +114,8 @@ class Exercise:
     mistakes: tuple = field(default=())
     solution: str = ""
     explanation: str = ""
+    kinematics: tuple = ()
+    aliases: tuple = ()
 
     @property
     def notebook(self):
@@ -179,6 +188,10 @@ def register(id, solve, kind, **options):
             raise ValueError(f"solution must assign {answer_variable(id)} (a line '{answer_variable(id)} = ...')")
     if "explanation" in options:
         options["explanation"] = " ".join(str(options["explanation"]).split())
+    for name in ("kinematics", "aliases"):
+        if name in options:
+            pairs = options[name].items() if isinstance(options[name], dict) else options[name]
+            options[name] = tuple((str(a), str(b)) for a, b in pairs)
     if "shape" in options and options["shape"] is not None:
         options["shape"] = tuple(options["shape"])
     if not options.get("question") and solve.__doc__:
@@ -471,30 +484,16 @@ def _check_choice(answer, e, ex):
         raise _Wrong(slip or f"{words[a]!r} is not right")
 
 
-def _plain(expr):
-    """``expr`` with time functions ``gamma_1(t)`` (and their derivatives) replaced by
-    plain symbols and every symbol by an assumption-free symbol of the same name,
-    so that a student's ``sm.symbols('gamma_1 m_2')`` compares equal to the package's."""
-    import sympy as sm
-
-    expr = sm.sympify(expr)
-    derivs = sorted(expr.atoms(sm.Derivative), key=lambda d: -d.derivative_count)
-    subs = {}
-    for d in derivs:
-        f = d.expr
-        name = getattr(getattr(f, "func", None), "__name__", str(f))
-        subs[d] = sm.Symbol(name + "_" + "d" * d.derivative_count + "ot")
-    expr = expr.xreplace(subs)
-    from sympy.core.function import AppliedUndef
-
-    expr = expr.xreplace({f: sm.Symbol(f.func.__name__) for f in expr.atoms(AppliedUndef)})
-    return expr.xreplace({s: sm.Symbol(s.name) for s in expr.free_symbols if isinstance(s, sm.Symbol)})
-
-
 def _check_expression(answer, e, ex):
     import sympy as sm
 
-    e = _plain(e)
+    from pendulum.course import expressions as xp
+
+    e = xp.standard_form(e, ex.kinematics, ex.aliases)
+
+    def standard(expr):
+        return xp.standard_form(expr, ex.kinematics, ex.aliases, like=e)
+
     names = {s.name: s for s in e.free_symbols}
     if isinstance(answer, str):
         try:
@@ -507,44 +506,25 @@ def _check_expression(answer, e, ex):
         answer = sm.sympify(answer)
     if not _is_sympy(answer) or not isinstance(answer, sm.Expr):
         raise _Wrong(f"expected a SymPy expression, got {type(answer).__name__} {_show(answer)}")
-    a = _plain(answer)
+    a = standard(answer)
     missing = sorted(set(names) - {s.name for s in a.free_symbols})
     extra = sorted({s.name for s in a.free_symbols} - set(names))
     if extra:
+        rates = [n for n in extra if n.endswith("dot")]
         raise _Wrong(f"the expected expression does not contain {', '.join(extra)}"
-                     + (f" (but does contain {', '.join(missing)})" if missing else ""))
+                     + (f" (but does contain {', '.join(missing)})" if missing else "")
+                     + ("; write each rate with the speeds of the kinematic equations" if rates else ""))
     try:
-        same = _same_expression(a, e)
+        point = xp.differing_point(a, e)
     except Exception:
-        raise _Wrong("your expression cannot be evaluated (division by zero?)") from None
-    if not same:
-        slip = _mistake(a, ex, lambda x, w: _same_expression(x, _plain(w)))
+        raise _Wrong("your expression cannot be evaluated at any point tried (division by zero?)") from None
+    if point is not None:
+        slip = _mistake(a, ex, lambda x, w: xp.same_expression(x, standard(w)))
         if slip:
             raise _Wrong(slip)
         if missing:
             raise _Wrong(f"not equal to the expected expression; it should also contain {', '.join(missing)}")
-        raise _Wrong("not equal to the expected expression")
-
-
-def _same_expression(a, e, points=5):
-    """Whether two SymPy expressions agree at random points.
-
-    Equal at random points is equality with probability one; it is also much
-    faster than ``simplify`` and never hangs on a long expression.
-    """
-    import sympy as sm
-
-    rng = np.random.default_rng(20261213)
-    symbols = sorted(e.free_symbols | a.free_symbols, key=lambda s: s.name)
-    diff = sm.lambdify(symbols, a - e, "numpy")
-    scale = sm.lambdify(symbols, e, "numpy")
-    for _ in range(points):
-        point = rng.uniform(0.3, 2.0, len(symbols))
-        d = complex(diff(*point))
-        size = abs(complex(scale(*point)))
-        if not abs(d) <= 1e-9 * max(1.0, size):
-            return False
-    return True
+        raise _Wrong(xp.what_differs(a, e, point))
 
 
 _CHECKERS = {"number": _check_number, "integer": _check_integer, "array": _check_array,

@@ -238,8 +238,8 @@ def free_body_loads(mech=None):
     spring-damper torques written as the paper's ``M_l1``, ``M_l2``. A torque
     is drawn at the joint of its motor (``M_e`` at the end effector). The
     loads that do no work are added with ``works=False``: the cart's weight,
-    the rail's normal force, and the pin force of each joint on the two bodies
-    it joins (equal and opposite).
+    the rail's normal force, the pin force of each joint on the two bodies
+    it joins (equal and opposite), and a couple on the cart (which cannot turn).
 
     Parameters
     ----------
@@ -271,7 +271,10 @@ def free_body_loads(mech=None):
         motors = [i for i, Mi in enumerate(s["M"]) if Mi in c.free_symbols]
         site = joints[motors[0]] if motors else "E"
         sign, text = _signed(c, reading)
-        loads.append(FreeBodyArrow(frames[frame], site, "torque", (sign,), text))
+        # A couple on a body that cannot turn (the cart: eq. 20's reaction) does no work along any partial
+        # angular velocity: drawn like the other loads that drop out.
+        turns = frame.ang_vel_in(mech.N) != 0
+        loads.append(FreeBodyArrow(frames[frame], site, "torque", (sign,), text, works=turns))
     # No work in eq. 1: the cart moves along the rail only (its weight, the rail's forces); pin forces are internal.
     loads.append(FreeBodyArrow(0, "A", "force", (0.0, -1.0), r"m_{a} g", works=False))
     for side in (-0.2, 0.2):

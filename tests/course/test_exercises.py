@@ -408,3 +408,107 @@ def test_broken_solver_is_reported_not_raised(capsys):
         assert ok is False and "bug in the course" in out and "boom" in out
     finally:
         ex.REGISTRY.pop("99.5", None)
+
+
+# --------------------------------------------------------------------------- expressions (issue 32)
+# An expression answer is compared after the kinematic equations and the names are made the same, then
+# simplified, then evaluated at random points over every branch (angles over more than a full turn and
+# negative, the other symbols over decades and both signs): see pendulum/course/expressions.py.
+
+_M2, _L1, _L2, _G1, _G2 = sm.symbols("m_2 l_1 l_2 gamma_1 gamma_2")
+_RIGHT_02_1 = _M2 * _L1 * _L2 * sm.cos(_G1 - _G2) / 2      # by hand (test_expression_exercise_accepts_the_hand_form)
+
+
+@pytest.mark.parametrize("answer, words", [
+    (_M2 * _L1 * _L2 * sm.Abs(sm.cos(_G1 - _G2)) / 2, "Abs(cos(gamma_1 - gamma_2))"),   # the issue's two cases
+    (_M2 * _L1 * _L2 * sm.cos(sm.sqrt(_G1**2) - _G2) / 2, "sqrt(gamma_1**2)"),
+    (sm.Piecewise((_RIGHT_02_1, _G1 - _G2 < sm.pi / 2), (0, True)), "Piecewise"),
+    (-_RIGHT_02_1, "sign of the whole expression"),
+    (_M2 * _L1 * _L2 * (sm.cos(_G1) * sm.cos(_G2) - sm.sin(_G1) * sm.sin(_G2)) / 2, "sign of the term"),
+    (_M2 * _L1 * _L2 * sm.cos(_G1 + _G2) / 2, "sign of the term"),   # cos(a + b): the sin sin term flipped
+    (_M2 * _L1 * _L2 * sm.sin(_G1 - _G2) / 2, "not equal"),
+])
+def test_02_1_wrong_forms_are_refused_and_say_what_differs(answer, words):
+    v = ex.verdict("02.1", answer)
+    assert not v.correct and words in v.text, v.text
+
+
+def _paper_names(expr):
+    # The paper's names: m2, l1, gamma1 for m_2, l_1, gamma_1.
+    return expr.xreplace({s: sm.Symbol(s.name.replace("_", "")) for s in expr.free_symbols})
+
+
+def _time_functions(expr):
+    t = sm.Symbol("t")
+    return expr.xreplace({s: sm.Function(s.name)(t) for s in expr.free_symbols if s.name.startswith("gamma")})
+
+
+def _positive(expr):
+    return expr.xreplace({s: sm.Symbol(s.name, positive=True) for s in expr.free_symbols})
+
+
+_REWRITES = {"expand_trig": lambda e: sm.expand(sm.expand_trig(e)), "factor": sm.factor,
+             "trigsimp": sm.trigsimp, "paper names": _paper_names, "functions of time": _time_functions,
+             "positive symbols": _positive, "float half": lambda e: e.xreplace({sm.Rational(1, 2): 0.5}),
+             "even cosine": lambda e: e.subs(sm.cos(_G1 - _G2), sm.cos(_G2 - _G1), evaluate=False),
+             "text": str}
+
+
+@settings(max_examples=30, deadline=None)
+@given(steps=st.lists(st.sampled_from(sorted(_REWRITES)), min_size=1, max_size=3))
+def test_02_1_every_right_form_is_accepted(steps):
+    answer = _RIGHT_02_1
+    for step in steps:
+        if isinstance(answer, str):
+            answer = sm.sympify(answer, locals={s.name: s for s in (_M2, _L1, _L2, _G1, _G2)})
+        answer = _REWRITES[step](answer)
+    v = ex.verdict("02.1", answer)
+    assert v.correct, (steps, answer, v.text)
+
+
+def _wrong_variants(e, data):
+    """A variant of ``e`` drawn by hypothesis: a sign slip in one term, an absolute value, sqrt(x**2), a
+    case split, a factor, a sine for a cosine, a symbol negated."""
+    terms = sm.Add.make_args(sm.expand(sm.expand_trig(e)))
+    symbols = sorted(e.free_symbols, key=lambda s: s.name)
+    kind = data.draw(st.sampled_from(["term sign", "Abs", "sqrt", "Piecewise", "factor", "sin", "negated"]))
+    s = data.draw(st.sampled_from(symbols))
+    if kind == "term sign":
+        k = data.draw(st.integers(0, len(terms) - 1))
+        return kind, sm.Add(*terms) - 2 * terms[k]
+    if kind == "Abs":
+        return kind, e.xreplace({s: sm.Abs(s)}) if data.draw(st.booleans()) else sm.Abs(e)
+    if kind == "sqrt":
+        return kind, e.xreplace({s: sm.sqrt(s**2)})
+    if kind == "Piecewise":
+        return kind, sm.Piecewise((e, s > 0), (data.draw(st.sampled_from([0, -e, 2 * e])), True))
+    if kind == "factor":
+        return kind, e * data.draw(st.sampled_from([2, 3, -1, sm.Rational(1, 2), sm.Rational(2, 3)]))
+    if kind == "sin":
+        return kind, e.replace(sm.cos, sm.sin)
+    return kind, e.xreplace({s: -s})
+
+
+def _differs_by_hand(a, e):
+    # The oracle, independent of the checker's points: SymPy's own evaluation at a few fixed points with
+    # negative values and angles beyond a quarter turn.
+    symbols = sorted(a.free_symbols | e.free_symbols, key=lambda s: s.name)
+    for values in ([-1.3, 0.7, 2.9, -0.4, 1.9, -2.6, 4.1, 0.9], [2.2, -3.7, -0.8, 1.6, -5.0, 0.35, -1.1, 3.3]):
+        at = {s: sm.Float(v, 40) for s, v in zip(symbols, values * 2)}
+        if abs(sm.N((a - e).xreplace(at), 40)) > 1e-20:
+            return True
+    return False
+
+
+@settings(max_examples=40, deadline=None)
+@given(id_=st.sampled_from(["02.1", "02.4"]), data=st.data())
+def test_wrong_variants_are_refused(id_, data):
+    from hypothesis import assume
+
+    from pendulum.course import expressions as xp
+
+    e = xp.standard_form(ex.expected(id_), ex.REGISTRY[id_].kinematics)
+    kind, wrong = _wrong_variants(e, data)
+    assume(_differs_by_hand(wrong, e))       # e.g. Abs(l)**2 = l**2 is right, not a slip
+    v = ex.verdict(id_, wrong)
+    assert not v.correct and v.text.startswith(f"[{id_}] not yet"), (kind, wrong)

@@ -87,13 +87,16 @@ def test_free_body_loads_are_eqs_19_to_21():
     applied = {(ld.body, ld.label, ld.kind, ld.direction) for ld in loads if ld.works}
     # Eq. 19: F_k along +x on the cart (and the reaction of joint 1's torques, erratum eq19-cart-reaction).
     # Eq. 20: -m1 g along y; M2 + Ml2 - M1 - Ml1. Eq. 21: Fex, Fey - m2 g; -M2 - Ml2 + Me.
-    expected = {(0, "F_{k}", "force", (1.0, 0.0)), (0, "M_{1} + M_{l1}", "torque", (1,)),
+    # The cart's couple does no work (the cart cannot turn): drawn, but dashed like the reactions.
+    expected = {(0, "F_{k}", "force", (1.0, 0.0)),
                 (1, "g m_{1}", "force", (0.0, -1.0)), (1, "M_{1} + M_{l1}", "torque", (-1,)),
                 (1, "M_{2} + M_{l2}", "torque", (1,)),
                 (2, "g m_{2}", "force", (0.0, -1.0)), (2, "F_{ex}", "force", (1.0, 0.0)),
                 (2, "F_{ey}", "force", (0.0, 1.0)), (2, "M_{2} + M_{l2}", "torque", (-1,)),
                 (2, "M_{e}", "torque", (1,))}
     assert applied == expected
+    assert [(ld.kind, ld.direction) for ld in loads if ld.body == 0 and ld.label == "M_{1} + M_{l1}"] == [("torque", (1,))]
+    assert not any(ld.works for ld in loads if ld.body == 0 and ld.kind == "torque")
     # The tip force is drawn at E, the weights at the mass centres.
     sites = {ld.label: ld.site for ld in loads if ld.works and ld.kind == "force"}
     assert sites == {"F_{k}": "A", "g m_{1}": "CM1", "g m_{2}": "CM2", "F_{ex}": "E", "F_{ey}": "E"}

@@ -5,6 +5,7 @@ formula; ``solution=`` is the code a student would write in the notebook (the in
 copy inserts it between the answer cell and the check). See ``pendulum/exercises.py``.
 """
 import math
+from functools import lru_cache
 
 import numpy as np
 
@@ -77,10 +78,19 @@ def _bar_one_released_horizontal():
 
 
 
-def _rotary_arm():
-    """The rotary arm of exercise 02.3 as notebook 02 types it, formed by ``GibbsAppellMethod``.
+#: Exercises 02.3-02.4 compare after the arm's kinematic equations alpha' = omega_a, beta' = omega_b (an answer
+#: built from ``G_bar.acc(N_arm)`` holds alpha'', beta'' ...), and accept the notebook's variable names.
+_ARM_KINEMATICS = (("alpha", "omega_a"), ("beta", "omega_b"))
+_ARM_ALIASES = (("m_bar", "m"), ("l_bar", "l"), ("g_arm", "g"), ("L_arm", "L"), ("J_arm", "J_r"), ("tau_arm", "tau"))
 
-    Returns ``(method, symbols)``, ``symbols`` the names the answer is written in.
+
+@lru_cache(maxsize=None)
+def _rotary_arm(point_mass=False):
+    """The rotary arm of exercises 02.3-02.4 as notebook 02 types it, formed by ``GibbsAppellMethod``
+    (cached: it is the same mechanism at every check).
+
+    ``point_mass=True`` gives the bar no inertia about its centre (a known slip). Returns ``(method,
+    symbols)``, ``symbols`` the names the answers are written in.
     """
     import sympy as sm
     import sympy.physics.mechanics as me
@@ -99,12 +109,18 @@ def _rotary_arm():
     P.v2pt_theory(O, N, A)
     G = P.locatenew("G_bar", -l / 2 * B.z)
     G.v2pt_theory(P, N, B)
+    J = 0 if point_mass else m * l**2 / 12
     arm = me.RigidBody("arm", O, A, 0, (me.inertia(A, 0, 0, J_r), O))
-    bar = me.RigidBody("bar", G, B, m, (me.inertia(B, m * l**2 / 12, m * l**2 / 12, 0), G))
+    bar = me.RigidBody("bar", G, B, m, (me.inertia(B, J, J, 0), G))
     method = GibbsAppellMethod(N, [alpha, beta], [omega_a, omega_b], [alpha.diff() - omega_a, beta.diff() - omega_b],
                                bodies=[arm, bar], loads=[(G, -m * g * N.z), (A, tau * N.z)])
     method.form_equations()
-    return method, {"m": m, "l": l, "g": g, "beta": beta, "omega_a": omega_a}
+    return method, {"m": m, "l": l, "L": L, "g": g, "beta": beta, "omega_a": omega_a}
+
+
+def _arm_dS(method):
+    """dS/d(omega_b'), the beta row of the hand work, from a formed method."""
+    return method.generalized_inertia_forces()[1]
 
 
 def _arm_f_beta(centrifugal_inertia):
@@ -116,29 +132,82 @@ def _arm_f_beta(centrifugal_inertia):
     return centrifugal_inertia(m, l) * w**2 * sm.sin(beta) * sm.cos(beta) - m * g * l / 2 * sm.sin(beta)
 
 
-@exercise("02.3", "expression",
-          hint=("S needs the accelerations themselves, a_G = G_bar.acc(N_arm) and alpha_B = B_bar.ang_acc_in(N_arm), "
-                "with the rotational term 1/2 alpha.I.alpha + alpha.(omega x I.omega); dS/d(omega_b') = Q_beta, and "
-                "f_beta is what is left on the right when the terms with accelerations stay on the left"),
+def _arm_dS_without_linear_part():
+    # S taken as 1/2 u'^T M u': its derivative is the M row times u', the part linear in u' (b) lost.
+    import sympy as sm
+
+    method = _rotary_arm()[0]
+    return (method.mass_matrix[1, :] * sm.Matrix(method.udot))[0]
+
+
+_ANGULAR_ACCELERATION = ("the bar's angular acceleration B_bar.ang_acc_in(N_arm) (name it eps_B or w_dot_B: "
+                         "alpha is already the arm's angle)")
+
+
+@exercise("02.3", "expression", kinematics=_ARM_KINEMATICS, aliases=_ARM_ALIASES,
+          hint=("by hand: a_G = G_bar.acc(N_arm) and " + _ANGULAR_ACCELERATION + ", w_B = B_bar.ang_vel_in(N_arm), "
+                "I_G = bar.central_inertia; S_bar = 1/2 m a_G.a_G + 1/2 eps_B.I_G.eps_B + eps_B.(w_B x I_G.w_B), and "
+                "the arm adds 1/2 J_r omega_a'^2. Differentiate by omega_b' (sm.diff(S, omega_b.diff())); "
+                "alpha', alpha'' may stay as they are, the check reads them as omega_a, omega_a'"),
+          mistakes=((_arm_dS_without_linear_part,
+                     "that is the derivative of 1/2 u'^T M u' (the kinetic energy's second derivatives with "
+                     "accelerations in place of speeds): it keeps M but loses the term of S linear in the "
+                     "accelerations, here the centrifugal pull of the arm's turning, omega_a^2"),
+                    (lambda: _arm_dS(_rotary_arm(point_mass=True)[0]),
+                     "that treats the bar as a point mass at G: its own rotation adds 1/2 eps_B.I_G.eps_B + "
+                     "eps_B.(w_B x I_G.w_B), with I = m l^2/12 across the bar")),
+          explanation=("The tip P turns on a circle and the bar swings about the arm: a_G has the arm's "
+                       "centripetal and tangential parts and the swing's; with the bar's rotational terms, "
+                       "dS/d(omega_b') = (m l^2/3) omega_b' + (m L l/2) cos(beta) omega_a' - (m l^2/3) "
+                       "omega_a^2 sin(beta) cos(beta). The last term, linear in the accelerations in S, is what "
+                       "1/2 u'^T M u' would lose."),
+          solution="""
+# S of the bar (the arm, massless but for J_r, adds 1/2 J_r omega_a'^2, free of omega_b'), by its definition.
+a_G_02_3 = G_bar.acc(N_arm)
+w_B_02_3 = B_bar.ang_vel_in(N_arm)
+eps_B_02_3 = B_bar.ang_acc_in(N_arm)
+I_G_02_3 = bar.central_inertia
+S_02_3 = (m_bar * a_G_02_3.dot(a_G_02_3) / 2 + eps_B_02_3.dot(I_G_02_3.dot(eps_B_02_3)) / 2
+          + eps_B_02_3.dot(w_B_02_3.cross(I_G_02_3.dot(w_B_02_3))))
+answer_02_3 = sm.expand(S_02_3.diff(beta.diff(me.dynamicsymbols._t, 2)))
+""")
+def _rotary_arm_dS():
+    """dS/d(omega_b'), by hand from S = 1/2 m a_G.a_G + 1/2 eps.I.eps + eps.(w x I w), for notebook 02's rotary arm."""
+    # GibbsAppellMethod's generalized inertia forces; tests/course/test_exercise_02_3.py holds it against the hand
+    # result (m l^2/3) omega_b' + (m L l/2) cos(beta) omega_a' - (m l^2/3) omega_a^2 sin(beta) cos(beta).
+    return _arm_dS(_rotary_arm()[0])
+
+
+@exercise("02.4", "expression", kinematics=_ARM_KINEMATICS, aliases=_ARM_ALIASES,
+          hint=("dS/d(omega_b') = Q_beta (answer 02.3 on the left; Q_beta = the weight -m g N_arm.z dotted with "
+                "G's partial velocity in omega_b, the motor's torque does no work on beta). f_beta is what is left "
+                "on the right when the terms with accelerations stay on the left; the method's forcing[1] "
+                "checks it"),
           mistakes=((lambda: _arm_f_beta(lambda m, l: 0),
                      "that is S taken as 1/2 u'^T M u' (the kinetic energy's second derivatives with accelerations "
                      "in place of speeds): it keeps M but loses the terms of S linear in the accelerations, here the "
                      "centrifugal pull of the arm's turning, omega_a^2"),
                     (lambda: _arm_f_beta(lambda m, l: m * l**2 / 4),
-                     "that treats the bar as a point mass at G: its own rotation adds 1/2 alpha.I.alpha + "
-                     "alpha.(omega x I.omega), with I = m l^2/12 across the bar"),
+                     "that treats the bar as a point mass at G: its own rotation adds 1/2 eps_B.I_G.eps_B + "
+                     "eps_B.(w_B x I_G.w_B), with I = m l^2/12 across the bar"),
                     (lambda: -_rotary_arm()[0].forcing[1],
                      "the sign is flipped: f is on the right of M u' = f, with Q_beta and minus the "
                      "acceleration-free part of dS/d(omega_b')")),
-          explanation=("The tip P turns on a circle and the bar swings about the arm: with the bar's rotational "
-                       "terms, dS/d(omega_b') = (m l^2/3) omega_b' + (m L l/2) cos(beta) omega_a' - (m l^2/3) "
-                       "omega_a^2 sin(beta) cos(beta), and Q_beta = -(m g l/2) sin(beta), so f_beta = (m l^2/3) "
-                       "omega_a^2 sin(beta) cos(beta) - (m g l/2) sin(beta): the arm's turning flings the bar out."),
+          explanation=("Q_beta = -(m g l/2) sin(beta), and the acceleration-free part of dS/d(omega_b') is "
+                       "-(m l^2/3) omega_a^2 sin(beta) cos(beta), so f_beta = (m l^2/3) omega_a^2 sin(beta) "
+                       "cos(beta) - (m g l/2) sin(beta): the arm's turning flings the bar out. GibbsAppellMethod's "
+                       "forcing[1] is the same."),
           solution="""
-# The rotary arm typed above, by GibbsAppellMethod: f_beta is the second row of its forcing.
-ga_02_3 = GibbsAppellMethod(N_arm, [alpha, beta], [omega_a, omega_b], kd_arm, bodies=[arm, bar], loads=loads_arm)
-residual_02_3 = ga_02_3.form_equations()
-answer_02_3 = ga_02_3.forcing[1]
+# From 02.3: f_beta = Q_beta - (dS/d omega_b' at zero accelerations); Q_beta from G's partial velocity in omega_b.
+t_02_4 = me.dynamicsymbols._t
+rates_02_4 = {alpha.diff(t_02_4, 2): 0, beta.diff(t_02_4, 2): 0, alpha.diff(t_02_4): omega_a, beta.diff(t_02_4): omega_b}
+v_G_02_4 = G_bar.vel(N_arm).subs({alpha.diff(t_02_4): omega_a, beta.diff(t_02_4): omega_b})
+Q_beta_02_4 = v_G_02_4.diff(omega_b, N_arm).dot(-m_bar * g_arm * N_arm.z)
+answer_02_4 = sm.simplify(Q_beta_02_4 - answer_02_3.subs(rates_02_4))
+# The method is the check: GibbsAppellMethod's beta row of the forcing is the same expression.
+ga_02_4 = GibbsAppellMethod(N_arm, [alpha, beta], [omega_a, omega_b], kd_arm, bodies=[arm, bar], loads=loads_arm)
+residual_02_4 = ga_02_4.form_equations()
+assert sm.simplify(ga_02_4.forcing[1] - answer_02_4) == 0
 """)
 def _rotary_arm_f_beta():
     """The beta row f_beta of M u' = f for notebook 02's rotary arm (speeds omega_a, omega_b), in omega_a, beta, m, l, g."""
