@@ -110,8 +110,8 @@ def draw_robot(y, values, *, axes=None):
     return fig
 
 
-def plot_drive(t, y, torques, values, *, path_reference=None, title=None):
-    """A drive: the path from above with both wheel tracks, the motor torques and the pitch.
+def plot_drive(t, y, torques, values, *, path_reference=None, speed_reference=None, title=None):
+    """A drive: the path from above with both wheel tracks, the motor torques, the forward speed and the pitch.
 
     Parameters
     ----------
@@ -125,6 +125,8 @@ def plot_drive(t, y, torques, values, *, path_reference=None, title=None):
         The robot's parameters by name.
     path_reference : array_like, shape (2, k), optional
         A reference path to draw under the drive's.
+    speed_reference : array_like, shape (m,), optional
+        The reference forward speed at ``t`` [m/s], drawn under ``v``.
     title : str, optional
 
     Returns
@@ -134,8 +136,8 @@ def plot_drive(t, y, torques, values, *, path_reference=None, title=None):
     import matplotlib.pyplot as plt
 
     t, y, torques = (np.asarray(a, dtype=float) for a in (t, y, torques))
-    fig = plt.figure(figsize=(10, 5.4))
-    grid = fig.add_gridspec(2, 2, width_ratios=[1.1, 1])
+    fig = plt.figure(figsize=(10, 6.6))
+    grid = fig.add_gridspec(3, 2, width_ratios=[1.1, 1])
     top = fig.add_subplot(grid[:, 0])
     left, right = wheel_tracks(y, values)
     if path_reference is not None:
@@ -155,11 +157,18 @@ def plot_drive(t, y, torques, values, *, path_reference=None, title=None):
     ax_tau.plot(t, torques[1], color="C2", ls="--", label=r"$\tau_R$ (right)")
     ax_tau.set(ylabel="motor torque [N m]")
     ax_tau.legend(fontsize="small")
-    ax_pitch = fig.add_subplot(grid[1, 1], sharex=ax_tau)
+    ax_v = fig.add_subplot(grid[1, 1], sharex=ax_tau)
+    if speed_reference is not None:
+        ax_v.plot(t, np.asarray(speed_reference, dtype=float), color="0.6", lw=3, alpha=0.6, label="reference")
+    ax_v.plot(t, y[6], color="C0", label="forward speed $v$")
+    ax_v.axhline(0.0, color="0.3", lw=0.8)
+    ax_v.set(ylabel="speed [m/s]")
+    ax_v.legend(fontsize="small")
+    ax_pitch = fig.add_subplot(grid[2, 1], sharex=ax_tau)
     ax_pitch.plot(t, np.degrees(y[3]), color="C0", label=r"pitch $\theta$")
     ax_pitch.set(xlabel="$t$ [s]", ylabel="pitch [deg]")
     ax_pitch.legend(fontsize="small")
-    for ax in (ax_tau, ax_pitch):
+    for ax in (ax_tau, ax_v, ax_pitch):
         ax.grid(True, alpha=0.3)
     if title:
         fig.suptitle(title)

@@ -74,3 +74,42 @@ def test_09_hand_linearization_matches_the_package():
         A_hand, B_hand = _hand_linearization(v0)
         assert np.allclose(A[np.ix_(keep, keep)], A_hand, atol=1e-12)
         assert np.allclose(B[keep], B_hand, atol=1e-12)
+
+
+def test_09_4_the_difference_integrates_by_hand():
+    import sympy as sm
+    import sympy.physics.mechanics as me
+
+    from pendulum.symbolic.robot import two_wheeled_robot
+
+    rb = two_wheeled_robot()
+    t = me.dynamicsymbols._t
+    x, y, psi, theta, phi_L, phi_R = rb.q
+    r, d = (s for s in rb.params if s.name in ("r", "d"))
+    left, right, sideways = rb.rolling
+    # By hand: right minus left is the rate of h = 2 d psi - r (phi_R - phi_L), so it integrates.
+    assert sm.expand(right - left - (2 * d * psi - r * (phi_R - phi_L)).diff(t)) == 0
+    # The sum, as a one-form in (x, y, psi, phi_L, phi_R), has coefficients 2 cos(psi), 2 sin(psi) on dx, dy:
+    # d(2 cos psi)/dpsi = -2 sin psi != 0 = d(coefficient of dpsi)/dx, and no entry divides that away (the
+    # dx and dy coefficients would need a common factor making cos and sin both exact in psi alone).
+    rates = [qi.diff(t) for qi in (x, y, psi, phi_L, phi_R)]
+    w = sm.Matrix([sm.expand(left + right).coeff(rate) for rate in rates])
+    assert w[0] == 2 * sm.cos(psi) and w[1] == 2 * sm.sin(psi) and w[2] == 0
+    assert ex.expected("09.4") == "difference"
+    for slip, words in (("sideways", "parallel parking"), ("sum", "turns with psi"), ("none", "subtract")):
+        v = ex.verdict("09.4", slip)
+        assert not v.correct and words in v.text
+    assert ex.verdict("09.4", " Difference ").correct
+
+
+def test_09_4_is_asked_before_the_notebook_answers_it():
+    import nbformat
+    from pathlib import Path
+
+    from pendulum.course.lint import exercise_cells
+
+    name = "09-two-wheeled-robot.ipynb"
+    nb = nbformat.read(str(Path(__file__).resolve().parents[2] / "notebooks" / name), as_version=4)
+    (found,) = [e for e in exercise_cells(nb, name).exercises if e.id == "09.4"]
+    answers = [i for i, c in enumerate(nb.cells) if "2d\\,\\dot\\psi" in c.source or "constraint_count(" in c.source]
+    assert answers and found.check < min(answers)

@@ -36,7 +36,7 @@ def test_figures_have_units_and_legends():
     plt.close(fig)
     fig = vr.plot_drive(t, y, np.vstack([np.sin(t), np.cos(t)]) * 0.1, ROBOT_VALUES)
     assert all(ax.get_legend() is not None for ax in fig.axes)
-    assert {"motor torque [N m]", "pitch [deg]", "$y$ [m]"} <= {ax.get_ylabel() for ax in fig.axes}
+    assert {"motor torque [N m]", "speed [m/s]", "pitch [deg]", "$y$ [m]"} <= {ax.get_ylabel() for ax in fig.axes}
     # the robots drawn along the path are in the top view's legend too, not only the paths
     top_legend = {text.get_text() for text in fig.axes[0].get_legend().get_texts()}
     assert {"axle midpoint $O$", "left wheel", "right wheel", "axle", "wheels", "heading"} <= top_legend

@@ -144,3 +144,57 @@ def _sideways_ranks():
         keep = SIDEWAYS_STATES
         ranks.append(np.linalg.matrix_rank(control.ctrb(A[np.ix_(keep, keep)], B[keep])))
     return np.array(ranks)
+
+
+#: The rolling constraints' order in ``two_wheeled_robot().rolling``: left forward, right forward, sideways.
+_COMBINATIONS = {"sum": (1, 1, 0), "difference": (-1, 1, 0), "sideways": (0, 0, 1)}
+
+
+@lru_cache(maxsize=None)
+def _integrable_combination():
+    """Which combination of the three rolling constraints integrates: 'sum', 'difference', 'sideways' or 'none'."""
+    import sympy as sm
+
+    from pendulum.symbolic.integrability import constraint_matrix, integrable_combinations
+    from pendulum.symbolic.robot import two_wheeled_robot
+
+    # The Frobenius test of pendulum.symbolic.integrability on the robot's constraints; tests/course/
+    # test_exercises_09.py holds it against the hand derivation (right minus left: 2 d psi' = r (phi_R' - phi_L'),
+    # constant coefficients) and against a hand test of the sum and the sideways constraint.
+    rb = two_wheeled_robot()
+    found = integrable_combinations(constraint_matrix(rb.rolling, rb.q), rb.q)
+    if not found:
+        return "none"
+    (weights, _), = found
+    for word, pattern in _COMBINATIONS.items():
+        if sm.Matrix(pattern).cross(weights[:, 0]).applyfunc(sm.simplify).is_zero_matrix:
+            return word
+    raise RuntimeError(f"the integrable combination {list(weights)} is none of {sorted(_COMBINATIONS)}")
+
+
+@exercise("09.4", "choice", choices=("sum", "difference", "sideways", "none"),
+          hint="write each combination out: which one loses x' and y', and are the coefficients of what is left "
+               "constant (a rate of a function of the coordinates) or do they turn with psi?",
+          mistakes=((lambda: "sideways", "the sideways constraint x' sin(psi) - y' cos(psi) = 0 is the one "
+                     "that cannot be integrated: its coefficients turn with psi, and driving and turning make a "
+                     "sideways step (parallel parking)"),
+                    (lambda: "sum", "the sum ties the forward motion x' cos(psi) + y' sin(psi) to the wheels, but "
+                     "its direction turns with psi: no function of position has it as its rate"),
+                    (lambda: "none", "subtract the left wheel's forward constraint from the right's: x' and y' "
+                     "drop out, and what is left has constant coefficients")),
+          explanation=("Right minus left: 2 d psi' - r (phi_R' - phi_L') = 0, with constant coefficients, is the "
+                       "rate of 2 d psi - r (phi_R - phi_L): the heading is fixed by the wheel angles, psi = "
+                       "r (phi_R - phi_L) / (2 d) + const. The Frobenius test finds that allowed motions and their "
+                       "brackets reach five of the six directions: that one combination integrates, the other "
+                       "two constraints do not."),
+          solution="""
+# The Frobenius test on the three rolling constraints: the integrable combination's weights (left, right, sideways).
+from pendulum.symbolic.integrability import constraint_matrix, integrable_combinations
+(weights_09_4, form_09_4), = integrable_combinations(constraint_matrix(rb.rolling, rb.q), rb.q)
+answer_09_4 = {(1, 1, 0): "sum", (-1, 1, 0): "difference", (1, -1, 0): "difference",
+               (0, 0, 1): "sideways"}[tuple(int(sm.sign(w)) for w in weights_09_4)]
+""")
+def _which_combination_integrates():
+    """Which combination of the three rolling constraints (left forward, right forward, sideways) integrates to a
+    relation h(q) = const: the 'sum' of the forward ones, their 'difference', the 'sideways' one, or 'none'."""
+    return _integrable_combination()
