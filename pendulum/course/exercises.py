@@ -484,6 +484,9 @@ def _check_choice(answer, e, ex):
         raise _Wrong(slip or f"{words[a]!r} is not right")
 
 
+_TOO_DEEP = "your expression is nested too deeply to compare: expand or simplify it first (sm.expand, sm.simplify)"
+
+
 def _check_expression(answer, e, ex):
     import sympy as sm
 
@@ -506,7 +509,10 @@ def _check_expression(answer, e, ex):
         answer = sm.sympify(answer)
     if not _is_sympy(answer) or not isinstance(answer, sm.Expr):
         raise _Wrong(f"expected a SymPy expression, got {type(answer).__name__} {_show(answer)}")
-    a = standard(answer)
+    try:
+        a = standard(answer)
+    except RecursionError:
+        raise _Wrong(_TOO_DEEP) from None
     missing = sorted(set(names) - {s.name for s in a.free_symbols})
     extra = sorted({s.name for s in a.free_symbols} - set(names))
     if extra:
@@ -516,8 +522,12 @@ def _check_expression(answer, e, ex):
                      + ("; write each rate with the speeds of the kinematic equations" if rates else ""))
     try:
         point = xp.differing_point(a, e)
-    except Exception:
-        raise _Wrong("your expression cannot be evaluated at any point tried (division by zero?)") from None
+    except RecursionError:
+        raise _Wrong(_TOO_DEEP) from None
+    except ZeroDivisionError:
+        raise _Wrong("your expression is infinite or undefined at every point tried (a division by zero?)") from None
+    except Exception as exc:
+        raise _Wrong(f"your expression cannot be evaluated ({type(exc).__name__}: {_show(exc)})") from None
     if point is not None:
         slip = _mistake(a, ex, lambda x, w: xp.same_expression(x, standard(w)))
         if slip:

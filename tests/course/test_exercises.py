@@ -427,6 +427,7 @@ _RIGHT_02_1 = _M2 * _L1 * _L2 * sm.cos(_G1 - _G2) / 2      # by hand (test_expre
     (_M2 * _L1 * _L2 * (sm.cos(_G1) * sm.cos(_G2) - sm.sin(_G1) * sm.sin(_G2)) / 2, "sign of the term"),
     (_M2 * _L1 * _L2 * sm.cos(_G1 + _G2) / 2, "sign of the term"),   # cos(a + b): the sin sin term flipped
     (_M2 * _L1 * _L2 * sm.sin(_G1 - _G2) / 2, "not equal"),
+    (_RIGHT_02_1 + 1 / (_G1 - _G1), "infinite or undefined"),                       # zoo: no point to compare at
 ])
 def test_02_1_wrong_forms_are_refused_and_say_what_differs(answer, words):
     v = ex.verdict("02.1", answer)
@@ -512,3 +513,18 @@ def test_wrong_variants_are_refused(id_, data):
     assume(_differs_by_hand(wrong, e))       # e.g. Abs(l)**2 = l**2 is right, not a slip
     v = ex.verdict(id_, wrong)
     assert not v.correct and v.text.startswith(f"[{id_}] not yet"), (kind, wrong)
+
+
+def test_a_deeply_nested_answer_is_named_as_such():
+    import sys
+
+    deep = _G1
+    for _ in range(150):
+        deep = sm.cos(deep)
+    limit = sys.getrecursionlimit()
+    sys.setrecursionlimit(250)          # the depth a deeper answer would reach at the default limit
+    try:
+        v = ex.verdict("02.1", deep * _M2 * _L1 * _L2 * _G2)
+    finally:
+        sys.setrecursionlimit(limit)
+    assert not v.correct and "nested too deeply" in v.text, v.text
