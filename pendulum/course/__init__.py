@@ -6,6 +6,8 @@ runs its command line (:mod:`pendulum.course.cli`). Its modules:
 
 * :mod:`~pendulum.course.exercises`: the engine (``check``, ``solution``);
   the exercises themselves are in :mod:`pendulum.course.bank`, one file per notebook;
+* :mod:`~pendulum.course.expressions`: how an expression answer is compared (kinematic
+  equations, names, random points over every branch);
 * :mod:`~pendulum.course.copies`: the student and instructor copies;
 * :mod:`~pendulum.course.grading`: nbgrader's metadata of the exercise cells;
 * :mod:`~pendulum.course.lint`: the exercise cells' convention;

@@ -13,7 +13,8 @@ solution: the code a student would write in the notebook to get the answer.
 shows it once, with no ``Out[...]``). The line starts with ``[NN.K] correct``,
 ``[NN.K] not yet`` or ``[NN.K] no answer yet`` (the notebooks' tests look for
 these words), followed by what was wrong -- the type, the shape, how far off the
-value is, a known slip (a wrong sign, a common mistake) -- and the hint. It never
+value is, a known slip (a wrong sign, a common mistake; for an expression, what differs:
+:mod:`pendulum.course.expressions`) -- and the hint. It never
 raises on whatever a student passes. :func:`verdict` returns the same as a
 :class:`Verdict` (``.correct``, ``.status``, ``.text``) without printing.
 :func:`solution` shows an exercise's solution: a student asks for it on purpose.

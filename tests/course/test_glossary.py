@@ -40,6 +40,13 @@ def _links(path):
                 yield i, text, anchor
 
 
+def test_slug_is_the_books():
+    # The book (MyST, myst_heading_anchors) makes the anchors; they must be the ones the links use.
+    slugs = pytest.importorskip("myst_parser.slugs")
+    for heading in _headings(2) + _headings(3):
+        assert slug(heading) == slugs.github_slugify(heading), heading
+
+
 def test_slug_is_githubs():
     # GitHub's rule, by hand: "Bryson's rule" -> "brysons-rule", "Hermite-Simpson" -> "hermite-simpson".
     assert slug("Bryson's rule") == "brysons-rule" and slug("Hermite-Simpson") == "hermite-simpson"
