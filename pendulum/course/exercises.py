@@ -493,6 +493,7 @@ def _check_expression(answer, e, ex):
 
     from pendulum.course import expressions as xp
 
+    positive = xp.positive_names(e, ex.kinematics, ex.aliases)       # masses, lengths: drawn positive
     e = xp.standard_form(e, ex.kinematics, ex.aliases)
 
     def standard(expr):
@@ -522,7 +523,7 @@ def _check_expression(answer, e, ex):
                      + (f" (but does contain {', '.join(missing)})" if missing else "")
                      + ("; write each rate with the speeds of the kinematic equations" if rates else ""))
     try:
-        point = xp.differing_point(a, e)
+        point = xp.differing_point(a, e, positive=positive)
     except RecursionError:
         raise _Wrong(_TOO_DEEP) from None
     except ZeroDivisionError:
@@ -530,12 +531,12 @@ def _check_expression(answer, e, ex):
     except Exception as exc:
         raise _Wrong(f"your expression cannot be evaluated ({type(exc).__name__}: {_show(exc)})") from None
     if point is not None:
-        slip = _mistake(a, ex, lambda x, w: xp.same_expression(x, standard(w)))
+        slip = _mistake(a, ex, lambda x, w: xp.same_expression(x, standard(w), positive=positive))
         if slip:
             raise _Wrong(slip)
         if missing:
             raise _Wrong(f"not equal to the expected expression; it should also contain {', '.join(missing)}")
-        raise _Wrong(xp.what_differs(a, e, point))
+        raise _Wrong(xp.what_differs(a, e, point, positive))
 
 
 _CHECKERS = {"number": _check_number, "integer": _check_integer, "array": _check_array,

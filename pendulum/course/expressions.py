@@ -12,9 +12,11 @@ Both sides are first written in the same names (:func:`standard_form`):
 
 Then the difference is simplified (cheaply: expansion, bounded in size) and, if that does not
 prove it zero, evaluated at random points (:func:`differing_point`) drawn so that every branch is
-reached: each symbol over both signs, angles over more than a full turn, the others over three
-decades. An answer with ``Abs(cos(gamma_1 - gamma_2))`` or ``sqrt(gamma_1**2)`` for
-``gamma_1`` is therefore refused; :func:`what_differs` says how it differs (a sign, one term's
+reached: angles over more than a full turn and both signs, the other symbols over three decades and
+both signs -- but for those the expected expression declares positive (``positive=True``: the
+package's masses and lengths), drawn positive, so that ``sqrt(g/l)`` and ``sqrt(g)/sqrt(l)`` agree
+as they do for a real pendulum. An answer with ``Abs(cos(gamma_1 - gamma_2))`` or
+``sqrt(gamma_1**2)`` for ``gamma_1`` is therefore refused; :func:`what_differs` says how it differs (a sign, one term's
 sign, an absolute value or case split the expected expression does not have, or the values at a
 point).
 """
@@ -25,7 +27,7 @@ import re
 
 import numpy as np
 
-__all__ = ["standard_form", "canonical_name", "same_expression", "differing_point", "what_differs",
+__all__ = ["standard_form", "canonical_name", "positive_names", "same_expression", "differing_point", "what_differs",
            "POINTS", "ANGLE_RANGE", "DECADES"]
 
 #: How many random points an expression is evaluated at.
@@ -118,6 +120,16 @@ def standard_form(expr, kinematics=(), aliases=(), like=None):
     return expr.xreplace(subs)
 
 
+def positive_names(expr, kinematics=(), aliases=()):
+    """The names, in :func:`standard_form`, of the symbols ``expr`` declares positive (``positive=True``)."""
+    import sympy as sm
+
+    expr = sm.sympify(expr)
+    positive = [s for s in expr.free_symbols if isinstance(s, sm.Symbol) and s.is_positive]
+    renames = _renames(kinematics, aliases)
+    return frozenset(renames.get(canonical_name(s.name), canonical_name(s.name)) for s in positive)
+
+
 def _angles(*exprs):
     """The symbols inside a trigonometric function of any of ``exprs``."""
     from sympy.functions.elementary.hyperbolic import HyperbolicFunction
@@ -130,9 +142,9 @@ def _angles(*exprs):
     return out
 
 
-def _points(symbols, angles, count, seed=20261223):
-    """``count`` random points: each symbol over both signs; angles up to :data:`ANGLE_RANGE` in size,
-    the others over :data:`DECADES` decades around 1."""
+def _points(symbols, angles, count, positive=frozenset(), seed=20261223):
+    """``count`` random points: angles up to :data:`ANGLE_RANGE` in size, of both signs; the others over
+    :data:`DECADES` decades around 1, of both signs unless their canonical name is in ``positive``."""
     rng = np.random.default_rng(seed)
     for _ in range(count):
         point = {}
@@ -140,7 +152,9 @@ def _points(symbols, angles, count, seed=20261223):
             if s in angles:
                 point[s] = rng.uniform(-ANGLE_RANGE, ANGLE_RANGE)
             else:
-                point[s] = rng.choice((-1.0, 1.0)) * 10.0 ** rng.uniform(-DECADES / 2, DECADES / 2)
+                sign = rng.choice((-1.0, 1.0))
+                point[s] = (1.0 if canonical_name(s.name) in positive else sign) * 10.0 ** rng.uniform(
+                    -DECADES / 2, DECADES / 2)
         yield point
 
 
@@ -166,7 +180,7 @@ def _evaluator(symbols, expr):
     return value
 
 
-def _values(a, e, count=POINTS):
+def _values(a, e, count=POINTS, positive=frozenset()):
     """``[(point, a's value, e's value)]`` at ``count`` random points where both are finite (points
     at a pole are skipped, at most as many again are drawn)."""
     import mpmath
@@ -174,7 +188,7 @@ def _values(a, e, count=POINTS):
     symbols = sorted(a.free_symbols | e.free_symbols, key=lambda s: s.name)
     fa, fe = _evaluator(symbols, a), _evaluator(symbols, e)
     out = []
-    for point in _points(symbols, _angles(a, e), 2 * count):
+    for point in _points(symbols, _angles(a, e), 2 * count, positive):
         try:
             va, ve = fa(point), fe(point)
         except (ZeroDivisionError, ValueError, OverflowError):
@@ -223,9 +237,10 @@ def _cheaply_zero(d, limit=400):
 
 
 @_precise
-def differing_point(a, e, count=POINTS):
+def differing_point(a, e, count=POINTS, positive=frozenset()):
     """A point where ``a`` and ``e`` (in standard form) differ, as ``(point, a value, e value)``, or
     ``None`` if they agree (symbolically, or at ``count`` random points: equality with probability one).
+    ``positive``: the names drawn positive only (:func:`positive_names` of the expected expression).
 
     Raises
     ------
@@ -234,15 +249,15 @@ def differing_point(a, e, count=POINTS):
     """
     if _cheaply_zero(a - e):
         return None
-    for point, va, ve in _values(a, e, count):
+    for point, va, ve in _values(a, e, count, positive):
         if not _agree(va, ve):
             return point, va, ve
     return None
 
 
-def same_expression(a, e, count=POINTS):
+def same_expression(a, e, count=POINTS, positive=frozenset()):
     """Whether ``a`` and ``e`` (in standard form) are equal: :func:`differing_point` finds none."""
-    return differing_point(a, e, count) is None
+    return differing_point(a, e, count, positive) is None
 
 
 #: Functions that make an expression non-smooth or split it into cases.
@@ -268,7 +283,7 @@ def _show_value(v):
 
 
 @_precise
-def what_differs(a, e, point=None):
+def what_differs(a, e, point=None, positive=frozenset()):
     """Why ``a`` is not ``e`` (both in standard form), in words: the whole sign, one term's sign, an
     absolute value or case split that ``e`` does not have, or their values at a point.
 
@@ -276,10 +291,10 @@ def what_differs(a, e, point=None):
     import sympy as sm
 
     if point is None:
-        point = differing_point(a, e)
+        point = differing_point(a, e, positive=positive)
     if point is None:
         return "equal"
-    values = _values(a, e)
+    values = _values(a, e, positive=positive)
     if all(_agree(va, -ve) for _, va, ve in values):
         return "the sign of the whole expression is wrong"
     terms = list(dict.fromkeys(sm.Add.make_args(sm.expand(e)) + sm.Add.make_args(sm.expand(sm.expand_trig(e)))))

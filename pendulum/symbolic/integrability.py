@@ -50,7 +50,8 @@ def constraint_matrix(constraints, q):
     constraints : sequence of sympy.Expr
         Each ``= 0``, linear and homogeneous in the rates ``q_i'`` (``Derivative(q_i(t), t)``).
     q : sequence
-        The coordinates, functions of time (``dynamicsymbols``).
+        The coordinates, functions of time (``dynamicsymbols``); plain symbols work too, their rates
+        then being the symbols ``<name>_dot``.
 
     Returns
     -------

@@ -490,12 +490,13 @@ def _wrong_variants(e, data):
     return kind, e.xreplace({s: -s})
 
 
-def _differs_by_hand(a, e):
+def _differs_by_hand(a, e, positive):
     # The oracle, independent of the checker's points: SymPy's own evaluation at a few fixed points with
-    # negative values and angles beyond a quarter turn.
+    # negative values (but for the symbols the exercise declares positive, masses and lengths) and angles
+    # beyond a quarter turn.
     symbols = sorted(a.free_symbols | e.free_symbols, key=lambda s: s.name)
     for values in ([-1.3, 0.7, 2.9, -0.4, 1.9, -2.6, 4.1, 0.9], [2.2, -3.7, -0.8, 1.6, -5.0, 0.35, -1.1, 3.3]):
-        at = {s: sm.Float(v, 40) for s, v in zip(symbols, values * 2)}
+        at = {s: sm.Float(abs(v) if s.name in positive else v, 40) for s, v in zip(symbols, values * 2)}
         if abs(sm.N((a - e).xreplace(at), 40)) > 1e-20:
             return True
     return False
@@ -508,9 +509,11 @@ def test_wrong_variants_are_refused(id_, data):
 
     from pendulum.course import expressions as xp
 
-    e = xp.standard_form(ex.expected(id_), ex.REGISTRY[id_].kinematics)
+    raw = ex.expected(id_)
+    positive = {s.name for s in raw.free_symbols if s.is_positive}     # the package's masses and lengths
+    e = xp.standard_form(raw, ex.REGISTRY[id_].kinematics)
     kind, wrong = _wrong_variants(e, data)
-    assume(_differs_by_hand(wrong, e))       # e.g. Abs(l)**2 = l**2 is right, not a slip
+    assume(_differs_by_hand(wrong, e, positive))      # Abs(l) for a length l > 0 is right, not a slip
     v = ex.verdict(id_, wrong)
     assert not v.correct and v.text.startswith(f"[{id_}] not yet"), (kind, wrong)
 
@@ -528,3 +531,16 @@ def test_a_deeply_nested_answer_is_named_as_such():
     finally:
         sys.setrecursionlimit(limit)
     assert not v.correct and "nested too deeply" in v.text, v.text
+
+
+def test_symbols_the_exercise_declares_positive_are_drawn_positive():
+    # sqrt(g/l) and sqrt(g)/sqrt(l) are the same for g, l > 0 (a pendulum's rate), not for g > 0 > l; and
+    # Abs(m_2) is m_2 for a mass. Angles and speeds keep both signs: Abs(cos(...)) is still refused above.
+    g, l = sm.symbols("g l", positive=True)
+    try:
+        ex.register("99.8", lambda: sm.sqrt(g / l), "expression")
+        assert ex.verdict("99.8", sm.sqrt(sm.Symbol("g")) / sm.sqrt(sm.Symbol("l"))).correct
+        assert not ex.verdict("99.8", sm.sqrt(l / g)).correct
+    finally:
+        ex.REGISTRY.pop("99.8", None)
+    assert ex.verdict("02.1", sm.Abs(_M2) * _L1 * _L2 * sm.cos(_G1 - _G2) / 2).correct
