@@ -501,8 +501,12 @@ def _check_expression(answer, e, ex):
 
     names = {s.name: s for s in e.free_symbols}
     if isinstance(answer, str):
+        # The expected names as symbols (so that "beta" is not SymPy's beta function), but a name written
+        # as a function of time, "gamma_1(t)" as SymPy prints it, as a function.
+        timed = set(re.findall(r"([A-Za-z_]\w*)\(\s*t\s*\)", answer))
+        local = {n: (sm.Function(n) if n in timed else sm.Symbol(n)) for n in set(names) | timed}
         try:
-            answer = sm.sympify(answer, locals=dict(names))
+            answer = sm.sympify(answer, locals=local)
         except Exception:
             raise _Wrong(f"could not read {_show(answer)} as a formula") from None
     if isinstance(answer, (bool, np.bool_)) or answer is None:

@@ -140,6 +140,8 @@ def test_expression_exercise_accepts_the_hand_form(capsys):
     assert ok, out
     ok, out = _check(capsys, "02.1", "m_2*l_1*l_2*cos(gamma_1 - gamma_2)/2")
     assert ok, out
+    ok, out = _check(capsys, "02.1", "l_1*l_2*m_2*cos(gamma_1(t) - gamma_2(t))/2")   # as SymPy prints it
+    assert ok, out
     ok, out = _check(capsys, "02.1", m2 * l1 * sm.cos(g1 - g2) / 2)
     assert not ok and "l_2" in out
 
@@ -459,9 +461,8 @@ _REWRITES = {"expand_trig": lambda e: sm.expand(sm.expand_trig(e)), "factor": sm
 @given(steps=st.lists(st.sampled_from(sorted(_REWRITES)), min_size=1, max_size=3))
 def test_02_1_every_right_form_is_accepted(steps):
     answer = _RIGHT_02_1
+    steps = [s for s in steps if s != "text"] + ["text"] * ("text" in steps)   # typed text comes last
     for step in steps:
-        if isinstance(answer, str):
-            answer = sm.sympify(answer, locals={s.name: s for s in (_M2, _L1, _L2, _G1, _G2)})
         answer = _REWRITES[step](answer)
     v = ex.verdict("02.1", answer)
     assert v.correct, (steps, answer, v.text)
