@@ -140,6 +140,8 @@ def test_expression_exercise_accepts_the_hand_form(capsys):
     assert ok, out
     ok, out = _check(capsys, "02.1", "m_2*l_1*l_2*cos(gamma_1 - gamma_2)/2")
     assert ok, out
+    ok, out = _check(capsys, "02.1", "l_1*l_2*m_2*cos(gamma_1(t) - gamma_2(t))/2")   # as SymPy prints it
+    assert ok, out
     ok, out = _check(capsys, "02.1", m2 * l1 * sm.cos(g1 - g2) / 2)
     assert not ok and "l_2" in out
 
@@ -408,3 +410,138 @@ def test_broken_solver_is_reported_not_raised(capsys):
         assert ok is False and "bug in the course" in out and "boom" in out
     finally:
         ex.REGISTRY.pop("99.5", None)
+
+
+# --------------------------------------------------------------------------- expressions (issue 32)
+# An expression answer is compared after the kinematic equations and the names are made the same, then
+# simplified, then evaluated at random points over every branch (angles over more than a full turn and
+# negative, the other symbols over decades and both signs): see pendulum/course/expressions.py.
+
+_M2, _L1, _L2, _G1, _G2 = sm.symbols("m_2 l_1 l_2 gamma_1 gamma_2")
+_RIGHT_02_1 = _M2 * _L1 * _L2 * sm.cos(_G1 - _G2) / 2      # by hand (test_expression_exercise_accepts_the_hand_form)
+
+
+@pytest.mark.parametrize("answer, words", [
+    (_M2 * _L1 * _L2 * sm.Abs(sm.cos(_G1 - _G2)) / 2, "Abs(cos(gamma_1 - gamma_2))"),   # the issue's two cases
+    (_M2 * _L1 * _L2 * sm.cos(sm.sqrt(_G1**2) - _G2) / 2, "sqrt(gamma_1**2)"),
+    (sm.Piecewise((_RIGHT_02_1, _G1 - _G2 < sm.pi / 2), (0, True)), "Piecewise"),
+    (-_RIGHT_02_1, "sign of the whole expression"),
+    (_M2 * _L1 * _L2 * (sm.cos(_G1) * sm.cos(_G2) - sm.sin(_G1) * sm.sin(_G2)) / 2, "sign of the term"),
+    (_M2 * _L1 * _L2 * sm.cos(_G1 + _G2) / 2, "sign of the term"),   # cos(a + b): the sin sin term flipped
+    (_M2 * _L1 * _L2 * sm.sin(_G1 - _G2) / 2, "not equal"),
+    (_RIGHT_02_1 + 1 / (_G1 - _G1), "infinite or undefined"),                       # zoo: no point to compare at
+])
+def test_02_1_wrong_forms_are_refused_and_say_what_differs(answer, words):
+    v = ex.verdict("02.1", answer)
+    assert not v.correct and words in v.text, v.text
+
+
+def _paper_names(expr):
+    # The paper's names: m2, l1, gamma1 for m_2, l_1, gamma_1.
+    return expr.xreplace({s: sm.Symbol(s.name.replace("_", "")) for s in expr.free_symbols})
+
+
+def _time_functions(expr):
+    t = sm.Symbol("t")
+    return expr.xreplace({s: sm.Function(s.name)(t) for s in expr.free_symbols if s.name.startswith("gamma")})
+
+
+def _positive(expr):
+    return expr.xreplace({s: sm.Symbol(s.name, positive=True) for s in expr.free_symbols})
+
+
+_REWRITES = {"expand_trig": lambda e: sm.expand(sm.expand_trig(e)), "factor": sm.factor,
+             "trigsimp": sm.trigsimp, "paper names": _paper_names, "functions of time": _time_functions,
+             "positive symbols": _positive, "float half": lambda e: e.xreplace({sm.Rational(1, 2): 0.5}),
+             "even cosine": lambda e: e.subs(sm.cos(_G1 - _G2), sm.cos(_G2 - _G1), evaluate=False),
+             "text": str}
+
+
+@settings(max_examples=30, deadline=None)
+@given(steps=st.lists(st.sampled_from(sorted(_REWRITES)), min_size=1, max_size=3))
+def test_02_1_every_right_form_is_accepted(steps):
+    answer = _RIGHT_02_1
+    steps = [s for s in steps if s != "text"] + ["text"] * ("text" in steps)   # typed text comes last
+    for step in steps:
+        answer = _REWRITES[step](answer)
+    v = ex.verdict("02.1", answer)
+    assert v.correct, (steps, answer, v.text)
+
+
+def _wrong_variants(e, data):
+    """A variant of ``e`` drawn by hypothesis: a sign slip in one term, an absolute value, sqrt(x**2), a
+    case split, a factor, a sine for a cosine, a symbol negated."""
+    terms = sm.Add.make_args(sm.expand(sm.expand_trig(e)))
+    symbols = sorted(e.free_symbols, key=lambda s: s.name)
+    kind = data.draw(st.sampled_from(["term sign", "Abs", "sqrt", "Piecewise", "factor", "sin", "negated"]))
+    s = data.draw(st.sampled_from(symbols))
+    if kind == "term sign":
+        k = data.draw(st.integers(0, len(terms) - 1))
+        return kind, sm.Add(*terms) - 2 * terms[k]
+    if kind == "Abs":
+        return kind, e.xreplace({s: sm.Abs(s)}) if data.draw(st.booleans()) else sm.Abs(e)
+    if kind == "sqrt":
+        return kind, e.xreplace({s: sm.sqrt(s**2)})
+    if kind == "Piecewise":
+        return kind, sm.Piecewise((e, s > 0), (data.draw(st.sampled_from([0, -e, 2 * e])), True))
+    if kind == "factor":
+        return kind, e * data.draw(st.sampled_from([2, 3, -1, sm.Rational(1, 2), sm.Rational(2, 3)]))
+    if kind == "sin":
+        return kind, e.replace(sm.cos, sm.sin)
+    return kind, e.xreplace({s: -s})
+
+
+def _differs_by_hand(a, e, positive):
+    # The oracle, independent of the checker's points: SymPy's own evaluation at a few fixed points with
+    # negative values (but for the symbols the exercise declares positive, masses and lengths) and angles
+    # beyond a quarter turn.
+    symbols = sorted(a.free_symbols | e.free_symbols, key=lambda s: s.name)
+    for values in ([-1.3, 0.7, 2.9, -0.4, 1.9, -2.6, 4.1, 0.9], [2.2, -3.7, -0.8, 1.6, -5.0, 0.35, -1.1, 3.3]):
+        at = {s: sm.Float(abs(v) if s.name in positive else v, 40) for s, v in zip(symbols, values * 2)}
+        if abs(sm.N((a - e).xreplace(at), 40)) > 1e-20:
+            return True
+    return False
+
+
+@settings(max_examples=40, deadline=None)
+@given(id_=st.sampled_from(["02.1", "02.4"]), data=st.data())
+def test_wrong_variants_are_refused(id_, data):
+    from hypothesis import assume
+
+    from pendulum.course import expressions as xp
+
+    raw = ex.expected(id_)
+    positive = {s.name for s in raw.free_symbols if s.is_positive}     # the package's masses and lengths
+    e = xp.standard_form(raw, ex.REGISTRY[id_].kinematics)
+    kind, wrong = _wrong_variants(e, data)
+    assume(_differs_by_hand(wrong, e, positive))      # Abs(l) for a length l > 0 is right, not a slip
+    v = ex.verdict(id_, wrong)
+    assert not v.correct and v.text.startswith(f"[{id_}] not yet"), (kind, wrong)
+
+
+def test_a_deeply_nested_answer_is_named_as_such():
+    import sys
+
+    deep = _G1
+    for _ in range(150):
+        deep = sm.cos(deep)
+    limit = sys.getrecursionlimit()
+    sys.setrecursionlimit(250)          # the depth a deeper answer would reach at the default limit
+    try:
+        v = ex.verdict("02.1", deep * _M2 * _L1 * _L2 * _G2)
+    finally:
+        sys.setrecursionlimit(limit)
+    assert not v.correct and "nested too deeply" in v.text, v.text
+
+
+def test_symbols_the_exercise_declares_positive_are_drawn_positive():
+    # sqrt(g/l) and sqrt(g)/sqrt(l) are the same for g, l > 0 (a pendulum's rate), not for g > 0 > l; and
+    # Abs(m_2) is m_2 for a mass. Angles and speeds keep both signs: Abs(cos(...)) is still refused above.
+    g, l = sm.symbols("g l", positive=True)
+    try:
+        ex.register("99.8", lambda: sm.sqrt(g / l), "expression")
+        assert ex.verdict("99.8", sm.sqrt(sm.Symbol("g")) / sm.sqrt(sm.Symbol("l"))).correct
+        assert not ex.verdict("99.8", sm.sqrt(l / g)).correct
+    finally:
+        ex.REGISTRY.pop("99.8", None)
+    assert ex.verdict("02.1", sm.Abs(_M2) * _L1 * _L2 * sm.cos(_G1 - _G2) / 2).correct
