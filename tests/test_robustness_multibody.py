@@ -61,7 +61,7 @@ def cartpole():
 @pytest.fixture(scope="module")
 def robot():
     rb = robot_module.two_wheeled_robot()
-    return MultibodyModel(robot_module.equations(), rb.values(), inputs=rb.inputs)
+    return MultibodyModel(rb.method, rb.values(), inputs=rb.inputs)
 
 
 def rail(velocity=None, kd_eqs=None, mass=None, loads=None, bodies=None, force=None):
