@@ -1,12 +1,5 @@
-"""pendulum.lab: the digital LQR of a rig, run on a plant written here, not on the package's model.
-
-The plant is tests/oracles.py's cart with uniform bars by Lagrange's equations (written out by
-hand, independent of the generated code), driven by the motor law of issue 31 typed here from
-its formula, read through encoders rounded here, with the hold and the delay kept here, and
-integrated by classical Runge-Kutta at two steps a sample. The verdict's thresholds are the
-issue's: over the last second angles within 0.01 rad of upright, the cart within 0.05 m of the
-centre and slower than 0.1 m/s; the cart always inside the rail, the volts inside the limit.
-"""
+"""pendulum.lab: the digital LQR of a rig, run on a plant written in the tests (tests/lab_oracle.py),
+not on the package's model; its validation; its C export against its step."""
 import dataclasses
 import math
 
@@ -15,65 +8,18 @@ import pytest
 
 import pendulum.lab as lab
 from pendulum.lab.export import c_compiler, compile_c
-from oracles import chain_accelerations
+from lab_oracle import balance_failures, motor_force, oracle_loop
+
+
+
+def assert_balanced(rig, t, ys, commanded):
+    failures = balance_failures(rig, t, ys, commanded)
+    assert not failures, failures
+
 
 # A start tilt of 2-3 degrees on both bars, in the three sign patterns that matter (the same
 # way, opposite ways), for the balance tests.
 TILTS = [(2.5, 2.0), (3.0, -2.0), (-2.0, 3.0)]
-
-
-def motor_force(motor, V, xdot):
-    # issue 31: F = eta_g K_g eta_m K_t (V - K_g K_m xdot / r) / (R_m r)
-    m = motor
-    return m.eta_g * m.K_g * m.eta_m * m.K_t * (V - m.K_g * m.K_m * xdot / m.r) / (m.R_m * m.r)
-
-
-def oracle_loop(controller, rig, tilt_deg, *, params=None, motor=None, duration=8.0, substeps=2):
-    """The sampled loop on the oracle plant: (times, states, volts applied, volts commanded)."""
-    p = rig.params if params is None else params
-    mot = rig.motor if motor is None else motor
-    n, d = p.n, p.n + 1
-    y = np.zeros(2 * d)
-    y[1:d] = math.pi + np.radians(tilt_deg)
-    T, h = rig.sample_time, rig.sample_time / substeps
-    steps = int(round(duration / T))
-    queue = [0.0] * rig.delay_samples
-
-    def f(y, V):
-        F = motor_force(mot, V, y[d])
-        return np.concatenate([y[d:], chain_accelerations(y, F, p.g, p.ma, p.m, p.l)])
-
-    controller.reset()
-    ys, applied, commanded = [y.copy()], [], []
-    for _ in range(steps):
-        counts = [round(y[0] / rig.cart_resolution)] + [round(g * rig.counts_per_rev / (2 * math.pi))
-                                                         for g in y[1:d]]
-        u = controller.step(counts)
-        commanded.append(u)
-        queue.append(u)
-        V = queue.pop(0)
-        applied.append(V)
-        for _ in range(substeps):
-            k1 = f(y, V)
-            k2 = f(y + h / 2 * k1, V)
-            k3 = f(y + h / 2 * k2, V)
-            k4 = f(y + h * k3, V)
-            y = y + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-        ys.append(y.copy())
-        if abs(y[0]) > rig.rail or np.abs(y[1:d] - math.pi).max() > 1.0:
-            break  # off the rail or fallen: the verdict below fails it
-    return np.arange(len(ys)) * T, np.array(ys), np.array(applied), np.array(commanded)
-
-
-def assert_balanced(rig, t, ys, commanded, duration=8.0):
-    d = rig.n + 1
-    assert t[-1] >= duration - 1e-9, f"lost at t = {t[-1]:.2f} s (fell or left the rail)"
-    last = t >= t[-1] - 1.0
-    assert np.abs(ys[:, 0]).max() <= rig.rail
-    assert np.abs(np.asarray(commanded)).max() <= rig.voltage_limit
-    assert np.abs(ys[last, 1:d] - math.pi).max() < 0.01
-    assert np.abs(ys[last, 0]).max() < 0.05
-    assert np.abs(ys[last, d]).max() < 0.1
 
 
 @pytest.fixture(scope="module")
@@ -206,7 +152,10 @@ def test_every_pole_inside_the_unit_circle():
 
 def test_continuous_gain_fails_when_sampled_slowly():
     # The continuous K, sampled: stable at the rig's 5 ms, unstable at 0.5 s (half a second
-    # between corrections is longer than the fastest unstable time constant, 1/3.6 s).
+    # between corrections is longer than the fastest unstable time constant, about 0.14 s:
+    # the largest eigenvalue of the voltage plant's A, checked here too).
+    A, _ = lab.voltage_plant(lab.RIG)
+    assert 0.12 < 1 / np.linalg.eigvals(A).real.max() < 0.16
     rig = lab.RIG
     K = lab.continuous_gain(rig)
     assert lab.sampled_feedback_radius(K, rig, 0.005) < 1

@@ -133,7 +133,8 @@ class DigitalController:
     :meth:`step` does, with the measured offsets ``e = (counts - upright) * step``:
 
     * after :meth:`reset`, first ``w = W0 e`` (the bars where the counts say, at rest);
-    * ``u = clip(H w + J e + Kb buf, +-voltage_limit)``;
+    * the state estimate ``x_hat = Xw w + Xe e`` and ``u = clip(-K [x_hat, buf], +-voltage_limit)``,
+      computed as ``H w + J e + Kb buf`` with ``H = -K_x Xw``, ``J = -K_x Xe``;
     * ``w <- P w + Rm e + E a`` with ``a`` the voltage applied during this sample
       (``u`` with no delay, else the oldest of ``buf``), then ``buf <- [u, buf[:-1]]``.
 
@@ -160,7 +161,9 @@ class DigitalController:
         self.K = K
         self.L = L
         self.poles = poles
-        self.W0, self.H, self.J, self.Kb, self.P, self.Rm, self.E = matrices
+        self.W0, self.Xw, self.Xe, self.Kb, self.P, self.Rm, self.E = matrices
+        Kx = K[:, :self.Xw.shape[0]]
+        self.H, self.J = -Kx @ self.Xw, -Kx @ self.Xe
         self.delay = rig.delay_samples
         self._ref = upright_counts(rig)
         self._scale = _scales(rig)
@@ -212,6 +215,34 @@ class DigitalController:
         self._first = False
         return float(u)
 
+    def estimates(self, counts):
+        """The state estimates ``x_hat = Xw w + Xe e`` this controller forms from a run of counts.
+
+        Replays the counts from :meth:`reset` (and resets again after), computing its own
+        voltages as in the loop: for its own run's counts, the estimates it used.
+
+        Parameters
+        ----------
+        counts : array_like, shape (n + 1, K)
+
+        Returns
+        -------
+        ndarray, shape (2(n + 1), K)
+            ``[x, gamma - pi, xdot, gammadot]`` estimated at each sample.
+        """
+        c = real_array("counts", counts, "integers (the encoders' counts)")
+        if c.ndim != 2 or c.shape[0] != self.rig.n + 1:
+            raise ValueError(f"counts must have shape ({self.rig.n + 1}, K), got {c.shape}")
+        self.reset()
+        out = np.empty((self.Xw.shape[0], c.shape[1]))
+        for k in range(c.shape[1]):
+            e = (c[:, k] - self._ref) * self._scale
+            w = self.W0 @ e if k == 0 else self._w
+            out[:, k] = self.Xw @ w + self.Xe @ e
+            self.step(c[:, k])
+        self.reset()
+        return out
+
     def to_c(self):
         """C99 source of this controller: ``void pendulum_reset(void)`` and
         ``double pendulum_step(const long counts[])`` (see :mod:`pendulum.lab.export`)."""
@@ -235,7 +266,7 @@ def _kalman(rig, Phi, Gamma, C, process_noise):
     return P @ C.T @ np.linalg.inv(C @ P @ C.T + RN), np.asarray(L_pred)
 
 
-def digital_lqr(rig, *, Q=None, R=None, estimator="kalman", process_noise=1.0, cutoff=20.0):
+def digital_lqr(rig, *, Q=None, R=None, estimator="kalman", process_noise=1.0, cutoff=None):
     """The digital LQR of a rig, with an estimator of the velocities from the counts.
 
     Parameters
@@ -256,7 +287,8 @@ def digital_lqr(rig, *, Q=None, R=None, estimator="kalman", process_noise=1.0, c
         [V rms], in ``(0, 1e3]``; the Kalman filter's process noise (default 1 V: the
         model's errors as an unknown voltage).
     cutoff : float, optional
-        [Hz], in ``(0, 1 / (2 sample_time)]``; the filtered difference's low-pass corner.
+        [Hz], in ``(0, 1 / (2 sample_time)]``; the filtered difference's low-pass corner (default
+        20 Hz, or a quarter of the sample rate if that is lower).
 
     Returns
     -------
@@ -268,7 +300,8 @@ def digital_lqr(rig, *, Q=None, R=None, estimator="kalman", process_noise=1.0, c
     check_choice("estimator", estimator, ESTIMATORS)
     process_noise = check_number("process_noise", process_noise, low=0.0, high=1e3, strict=True, unit="V")
     T = rig.sample_time
-    cutoff = check_number("cutoff", cutoff, low=0.0, high=0.5 / T, strict=True, unit="Hz")
+    cutoff = min(20.0, 0.25 / T) if cutoff is None else check_number("cutoff", cutoff, low=0.0, high=0.5 / T,
+                                                                      strict=True, unit="Hz")
     Q, R = _weights(rig, Q, R)
     d, delay = rig.n + 1, rig.delay_samples
     nx = 2 * d
@@ -278,13 +311,13 @@ def digital_lqr(rig, *, Q=None, R=None, estimator="kalman", process_noise=1.0, c
     Qa[:nx, :nx] = Q
     K, _, E_reg = control.dlqr(Pa, Ga, Qa, R)
     K = np.asarray(K)
-    Kx, Kb = K[:, :nx], -K[:, nx:]
+    Kb = -K[:, nx:]
     C = np.hstack([np.eye(d), np.zeros((d, d))])  # the encoders read positions only
     W0 = C.T.copy()  # at rest where the counts say
     if estimator == "kalman":
         L, _ = _kalman(rig, Phi, Gamma, C, process_noise)
         IL = np.eye(nx) - L @ C
-        matrices = (W0, -Kx @ IL, -Kx @ L, Kb, Phi @ IL, Phi @ L, Gamma[:, 0])
+        matrices = (W0, IL, L, Kb, Phi @ IL, Phi @ L, Gamma[:, 0])  # x_hat = (I - L C) w + L e
         poles = np.concatenate([E_reg, np.linalg.eigvals(Phi @ IL)])
     else:
         L = None
@@ -293,6 +326,6 @@ def digital_lqr(rig, *, Q=None, R=None, estimator="kalman", process_noise=1.0, c
         I, Z = np.eye(d), np.zeros((d, d))
         Fe = np.block([[Z, Z], [-beta * I, alpha * I]])  # memory [p_{k-1}, v_{k-1}] -> [0, v part]
         Ge = np.vstack([I, beta * I])
-        matrices = (W0, -Kx @ Fe, -Kx @ Ge, Kb, Fe, Ge, np.zeros(nx))
+        matrices = (W0, Fe, Ge, Kb, Fe, Ge, np.zeros(nx))  # x_hat = Fe w + Ge e, kept as the memory
         poles = np.asarray(E_reg)
     return DigitalController(rig, K, matrices, estimator, L, poles)

@@ -24,12 +24,16 @@ from pendulum.model import model_for, upright
 from pendulum.parameters import Parameters
 
 __all__ = ["LoopResult", "closed_loop", "balanced", "catch_rate", "CatchRate", "wilson_interval",
-           "perturbed_trials", "tilted_starts", "BALANCE"]
+           "perturbed_trials", "tilted_starts", "BALANCE", "MAX_STEP"]
 
 #: The verdict's thresholds (issue 31): over the last ``window`` seconds every angle within
 #: ``angle`` of upright [rad], the cart within ``cart`` of the centre [m], its speed under
 #: ``speed`` [m/s]; and the cart never past the rail.
 BALANCE = {"window": 1.0, "angle": 0.01, "cart": 0.05, "speed": 0.1}
+
+#: The longest Runge-Kutta step of :func:`closed_loop` by default [s]: a fifth of the fastest open-loop
+#: time constant of the presets (TEACHING_RIG: about 1/40 s), where RK4 is accurate to well under a count.
+MAX_STEP = 0.005
 
 # A trial is given up once a bar is this far from upright [rad] (it has fallen) or the cart
 # has left the rail; its state is then frozen, so a fallen trial cannot overflow the batch.
@@ -58,7 +62,7 @@ def _per_trial(name, values, kind, size):
     return values
 
 
-def closed_loop(controller, rig, y0, duration, *, params=None, motor=None, friction=0.0, substeps=2):
+def closed_loop(controller, rig, y0, duration, *, params=None, motor=None, friction=0.0, substeps=None):
     """Run ``controller`` on the rig's nonlinear model, through its encoders, hold and delay.
 
     At each sample ``k`` (``t = k T``) the encoders read the state
@@ -83,7 +87,8 @@ def closed_loop(controller, rig, y0, duration, *, params=None, motor=None, frict
     friction : float or array_like (N,), optional
         Viscous cart friction [N s/m], in ``[0, 1e4]``, on top of the back-EMF.
     substeps : int, optional
-        Runge-Kutta steps per sample, in ``[1, 100]``.
+        Runge-Kutta steps per sample, in ``[1, 100]``; default: steps of at most
+        :data:`MAX_STEP`.
 
     Returns
     -------
@@ -92,6 +97,8 @@ def closed_loop(controller, rig, y0, duration, *, params=None, motor=None, frict
     if not isinstance(rig, Rig):
         raise ArgumentTypeError(f"rig must be a pendulum.lab.Rig, got {type(rig).__name__}")
     duration = check_number("duration", duration, low=0.0, high=600.0, strict=True, unit="s")
+    if substeps is None:
+        substeps = max(1, math.ceil(rig.sample_time / MAX_STEP - 1e-9))
     substeps = check_integer("substeps", substeps, low=1, high=100)
     d = rig.n + 1
     y = real_array("y0", y0)
@@ -133,6 +140,12 @@ def closed_loop(controller, rig, y0, duration, *, params=None, motor=None, frict
         a = acc(*state, F, *others, *p)
         return np.concatenate([state[d:], np.array(np.broadcast_arrays(*a, zeros))[:-1]])
 
+    with np.errstate(all="ignore"):  # a fallen trial may overflow before it is frozen: it is then lost
+        _run(K, ys, y, lost, volts, pending, controller, batch, w, buf, rig, f, h, substeps, up, d)
+    return LoopResult(np.arange(K + 1) * T, ys, volts, lost)
+
+
+def _run(K, ys, y, lost, volts, pending, controller, batch, w, buf, rig, f, h, substeps, up, d):
     for k in range(K):
         ys[:, :, k] = y
         counts = encoder_counts(y, rig)
@@ -154,10 +167,9 @@ def closed_loop(controller, rig, y0, duration, *, params=None, motor=None, frict
             k3 = f(y + h / 2 * k2, V)
             k4 = f(y + h * k3, V)
             y = np.where(lost, y, y + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4))
-        lost |= (np.abs(y[0]) > rig.rail) | (np.abs(y[1:d] - up[1:d]) > _FALLEN).any(axis=0)
-        lost |= ~np.isfinite(y).all(axis=0)
+            lost |= (np.abs(y[0]) > rig.rail) | (np.abs(y[1:d] - up[1:d]) > _FALLEN).any(axis=0)
+            lost |= ~np.isfinite(y).all(axis=0)
     ys[:, :, K] = y
-    return LoopResult(np.arange(K + 1) * T, ys, volts, lost)
 
 
 def balanced(result, rig):

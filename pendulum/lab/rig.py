@@ -281,10 +281,10 @@ TEACHING_RIG = Rig(params=Parameters(g=9.81, ma=1.0, m=(0.2, 0.12), l=(0.5, 0.35
 
 #: The paper's Table 1 cart (1 kg, bars of 2 kg and 1 m, g = 9.98 as printed), with a motor
 #: sized for it: a 24 V servo motor (R_m = 1 ohm, K_t = K_m = 0.1, the class of a 200 W
-#: brushed motor) through a 4:1 gearbox on a 2.5 cm pinion, about 380 N at standstill from
-#: 24 V (the paper's LQR asks for tens of newtons from a few degrees) with a back-EMF
-#: damping of 64 N s/m; 4096-count encoders, 1e-5 m per count on the cart; 200 Hz, one
-#: sample of delay, +-24 V, a rail of +-1.5 m.
+#: brushed motor) through a 4:1 gearbox on a 2.5 cm pinion: 16 N/V, so 384 N at standstill
+#: from 24 V (the paper's LQR asks for tens of newtons from a few degrees), a back-EMF
+#: damping of 256 N s/m and a no-load speed of 1.5 m/s; 4096-count encoders on the bars,
+#: 1e-5 m per count on the cart; 200 Hz, one sample of delay, +-24 V, a rail of +-1.5 m.
 RIG = Rig(params=PAPER, motor=Motor(R_m=1.0, K_t=0.1, K_m=0.1, K_g=4.0, r=0.025),
           counts_per_rev=4096, cart_resolution=1e-5, sample_time=0.005, delay_samples=1,
           voltage_limit=24.0, rail=1.5)

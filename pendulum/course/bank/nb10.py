@@ -1,0 +1,130 @@
+"""Exercises of notebook 10 (from the paper's LQR to a rig): registry entries and their solutions.
+
+Each entry computes its expected value at check time from :mod:`pendulum.lab`;
+``solution=`` is the code a student would write in the notebook (the instructor copy
+inserts it between the answer cell and the check). ``tests/course/test_exercises_10.py``
+holds each against an independent source.
+"""
+import math
+
+from pendulum.course.exercises import exercise
+
+# 10 -- beyond the paper: a lab rig (motor, encoders, sampling, delay, observer, C)
+
+#: The sample times [s] exercise 10.4 chooses among, and its start tilt [deg] on bars 1 and 2.
+SAMPLE_TIMES_10_4 = (0.01, 0.02, 0.05, 0.10, 0.20)
+TILT_10_4 = (3.0, -2.0)
+_STABILITY = ("stable", "unstable")
+
+
+def _rig():
+    from pendulum.lab import RIG
+
+    return RIG
+
+
+@exercise("10.1", "number", unit="N s/m", rtol=1e-6,
+          hint="the force is gain (V - K_g K_m xdot / r) with gain = eta_g K_g eta_m K_t / (R_m r): "
+               "the coefficient of xdot.",
+          mistakes=((lambda: _rig().motor.gain * _rig().motor.K_m / _rig().motor.r,
+                     "the motor turns K_g times faster than the pinion: K_g enters twice, once in the "
+                     "torque and once in the back-EMF"),
+                    (lambda: _rig().motor.K_g * _rig().motor.K_m / _rig().motor.r,
+                     "that is the back-EMF in volts per m/s; the damping is that times the force per volt")),
+          explanation="The motor turns at K_g xdot / r, so its back-EMF is K_g K_m xdot / r volts, subtracted "
+                      "from the supply; the force per volt is eta_g K_g eta_m K_t / (R_m r). Their product, "
+                      "(K_g^2 K_t K_m) / (R_m r^2) with lossless gears, is a viscous damper on the cart.",
+          solution="""
+mot = pendulum.lab.RIG.motor
+answer_10_1 = mot.eta_g * mot.K_g * mot.eta_m * mot.K_t / (mot.R_m * mot.r) * mot.K_g * mot.K_m / mot.r
+""")
+def _back_emf_damping():
+    """The back-EMF damping of RIG's motor [N s/m]: the force lost per m/s of cart speed at a fixed voltage."""
+    m = _rig().motor
+    # Motor.force at two speeds and the same voltage: its slope. tests/course/test_exercises_10.py holds it
+    # against the issue's formula written out.
+    return float(m.force(0.0, 0.0) - m.force(0.0, 1.0))
+
+
+@exercise("10.2", "number", unit="rad/s", rtol=1e-6,
+          hint="two successive counts differ by a whole number of counts; one count is 2 pi / counts_per_rev "
+               "rad, and the difference is divided by the sample time.",
+          mistakes=((lambda: 1 / (_rig().counts_per_rev * _rig().sample_time),
+                     "a count is a fraction 1/counts_per_rev of a revolution, which is 2 pi rad"),
+                    (lambda: 360 / (_rig().counts_per_rev * _rig().sample_time),
+                     "that is in degrees per second; the answer is in rad/s")),
+          explanation="The difference of two counts over T is a whole number times q / T with q = 2 pi / 4096 rad "
+                      "and T = 5 ms: 0.307 rad/s. A bar at rest reads 0 or +-0.307 rad/s, nothing between.",
+          solution="""
+answer_10_2 = 2 * np.pi / pendulum.lab.RIG.counts_per_rev / pendulum.lab.RIG.sample_time
+""")
+def _velocity_quantum():
+    """The smallest non-zero bar speed [rad/s] a difference of two successive counts of RIG can report."""
+    rig = _rig()
+    return rig.angle_resolution / rig.sample_time
+
+
+@exercise("10.3", "choice", choices=_STABILITY,
+          hint="sampling at T holds each correction for T, and the delay adds T more; compare 2 T with the time "
+               "the fastest unstable motion of the paper's bars takes to grow by a factor e (about 0.14 s).",
+          explanation="Every state measured exactly, the continuous K sampled at 50 ms with one sample of delay acts "
+                      "on information 50-100 ms old. The loop's eigenvalues leave the unit circle at about 35 ms "
+                      "(section 2's figure): at 50 ms it is unstable. The redesign for the sample time "
+                      "(section 6) does better.",
+          solution="""
+K_10_3 = pendulum.lab.continuous_gain(pendulum.lab.RIG)
+radius_10_3 = pendulum.lab.sampled_feedback_radius(K_10_3, pendulum.lab.RIG, 0.05, delay=1)
+answer_10_3 = "stable" if radius_10_3 < 1 else "unstable"
+""")
+def _continuous_k_at_50ms():
+    """Does the continuous K, sampled at 50 ms with one sample of delay and every state measured exactly,
+    still stabilise RIG's linearised plant?"""
+    from pendulum.lab import continuous_gain, sampled_feedback_radius
+
+    # The spectral radius of the sampled loop. tests/course/test_exercises_10.py holds the verdict against a
+    # simulation of the sampled linear loop and against the radius at a time well inside and well outside.
+    radius = sampled_feedback_radius(continuous_gain(_rig()), _rig(), 0.05, delay=1)
+    return _STABILITY[radius >= 1]
+
+
+def balances_at(sample_time):
+    """Whether digital_lqr, redesigned for ``sample_time`` [s], balances RIG from :data:`TILT_10_4`."""
+    import dataclasses
+
+    import numpy as np
+
+    from pendulum.lab import balanced, closed_loop, digital_lqr
+
+    rig = dataclasses.replace(_rig(), sample_time=sample_time)
+    y0 = np.array([0.0, math.pi, math.pi, 0.0, 0.0, 0.0])
+    y0[1:3] += np.radians(TILT_10_4)
+    return bool(balanced(closed_loop(digital_lqr(rig), rig, y0, 8.0), rig)[0])
+
+
+@exercise("10.4", "number", unit="s", atol=1e-9,
+          hint="redesign for each sample time (dataclasses.replace(pendulum.lab.RIG, sample_time=T), then "
+               "pendulum.lab.digital_lqr), run pendulum.lab.closed_loop for 8 s from the tilt and judge with "
+               "pendulum.lab.balanced.",
+          mistakes=((lambda: 0.20, "that is the largest time of the list, not the largest that balances: run each"),),
+          explanation="Redesigned at each sample time, with the delay in the state and the Kalman filter on the "
+                      "counts, the LQR balances the paper's cart from this tilt at 50 ms, and not at 100 ms: "
+                      "there a sample and its delay leave the loop blind for 200 ms, longer than the "
+                      "0.14 s in which the fastest unstable motion grows by a factor e.",
+          solution="""
+import dataclasses
+ok_10_4 = []
+for T_10_4 in (0.01, 0.02, 0.05, 0.10, 0.20):
+    rig_10_4 = dataclasses.replace(pendulum.lab.RIG, sample_time=T_10_4)
+    y0_10_4 = np.array([0.0, np.pi, np.pi, 0.0, 0.0, 0.0])
+    y0_10_4[1:3] += np.radians([3.0, -2.0])
+    run_10_4 = pendulum.lab.closed_loop(pendulum.lab.digital_lqr(rig_10_4), rig_10_4, y0_10_4, 8.0)
+    if pendulum.lab.balanced(run_10_4, rig_10_4)[0]:
+        ok_10_4.append(T_10_4)
+answer_10_4 = max(ok_10_4)
+""")
+def _largest_sample_time():
+    """The largest of 10, 20, 50, 100 and 200 ms at which digital_lqr, redesigned for it, balances RIG within 8 s
+    from gamma = pi + (3, -2) degrees [s]."""
+    # The package's loop at each time. tests/course/test_exercises_10.py runs the oracle loop (Lagrange's
+    # equations by hand) at the answer and at the next time.
+    return max(T for T in SAMPLE_TIMES_10_4 if balances_at(T))
