@@ -182,11 +182,19 @@ class DigitalController:
         u = self.H @ w + self.J @ e
         if self.delay:
             u = u + self.Kb @ buf
-        u = np.clip(u[0], -self.rig.voltage_limit, self.rig.voltage_limit)
+        lim = self.rig.voltage_limit
+        if w.ndim == 1:  # one controller: Python floats (np.clip on a scalar costs more than the rest)
+            u = min(max(float(u[0]), -lim), lim)
+            a = float(buf[-1]) if self.delay else u
+            w = self.P @ w + self.Rm @ e + self.E * a
+            if self.delay:
+                buf = np.concatenate(([u], buf[:-1]))
+            return u, w, buf
+        u = np.minimum(np.maximum(u[0], -lim), lim)
         a = buf[-1] if self.delay else u
         w = self.P @ w + self.Rm @ e + np.multiply.outer(self.E, a)
         if self.delay:
-            buf = np.concatenate([np.reshape(u, (1,) + np.shape(u)), buf[:-1]])
+            buf = np.concatenate([u[None], buf[:-1]])
         return u, w, buf
 
     def step(self, counts):
@@ -206,10 +214,11 @@ class DigitalController:
         if c.shape != (size,):
             raise ValueError(f"counts must hold {size} integers (the cart's count, then one per bar), "
                              f"got shape {c.shape}")
-        if not np.all(np.isfinite(c)):
-            raise ValueError(f"counts must be finite integers, got {c.tolist()}")
-        if not np.all(c == np.rint(c)) or np.abs(c).max() > 2 ** 62:
-            raise ValueError(f"counts must be whole numbers of counts within +-2^62, got {c.tolist()}")
+        values = c.tolist()
+        if not all(map(math.isfinite, values)):
+            raise ValueError(f"counts must be finite integers, got {values}")
+        if any(v != round(v) or abs(v) > 2 ** 62 for v in values):
+            raise ValueError(f"counts must be whole numbers of counts within +-2^62, got {values}")
         e = (c - self._ref) * self._scale
         u, self._w, self._buf = self._advance(self._w, self._buf, e, self._first)
         self._first = False
