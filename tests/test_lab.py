@@ -245,3 +245,37 @@ def test_wilson_interval_known_values():
     assert low == 0.0 and high == pytest.approx(1.959963984540054 ** 2 / (10 + 1.959963984540054 ** 2))
     low, high = lab.wilson_interval(10, 10)
     assert high == 1.0 and low == pytest.approx(10 / (10 + 1.959963984540054 ** 2))
+
+
+@pytest.mark.parametrize("n", [1, 3])
+def test_any_number_of_bars(n):
+    # The same design for a cart-pole and a triple (paper bars): stable poles, n + 1 counts, and for the
+    # cart-pole a balance on the oracle plant (tests/oracles.py's chain is written for any n).
+    import pendulum as pd
+
+    rig = dataclasses.replace(lab.RIG, params=pd.paper_bars(n))
+    c = lab.digital_lqr(rig)
+    assert np.abs(c.poles).max() < 1
+    assert c.K.shape == (1, 2 * (n + 1) + rig.delay_samples)
+    with pytest.raises(ValueError, match=f"counts must hold {n + 1}"):
+        c.step([0] * (n + 2))
+    if n == 1:
+        t, ys, _, u = oracle_loop(c, rig, (2.5,), duration=8.0)
+        assert_balanced(rig, t, ys, u)
+
+
+def test_perturbed_trials_stay_in_their_ranges():
+    rng = np.random.default_rng(3)
+    params, motors, friction = lab.perturbed_trials(lab.RIG, 200, rng, friction=10.0)
+    p0 = lab.RIG.params
+    ratios = np.array([[p.ma / p0.ma, *(m / m0 for m, m0 in zip(p.m, p0.m))] for p in params])
+    assert 0.95 <= ratios.min() < 0.96 and 1.04 < ratios.max() <= 1.05
+    r = np.array([m.R_m for m in motors]) / lab.RIG.motor.R_m
+    assert 0.90 <= r.min() < 0.92 and 1.08 < r.max() <= 1.10
+    assert 0.0 <= friction.min() and friction.max() <= 10.0
+
+
+def test_estimates_of_a_rig_at_rest_upright_are_zero(rig_controller):
+    counts = np.repeat(lab.upright_counts(lab.RIG)[:, None], 50, axis=1)
+    np.testing.assert_array_equal(rig_controller.estimates(counts), 0.0)
+    np.testing.assert_array_equal(lab.counts_to_deviation(counts, lab.RIG), 0.0)
