@@ -264,16 +264,17 @@ def voltage_plant(rig, params=None):
     return A, B * rig.motor.gain
 
 
-# The motor of commercial teaching carts: the values printed in Quanser's IP02 cart manual
-# (a 6 V Faulhaber 2338S006 motor, planetary gearbox 3.71:1, a 6.35 mm pinion on a rack;
-# R_m = 2.6 ohm, K_t = K_m = 7.68e-3), run here from a 12 V amplifier as the issue asks.
+# The motor of commercial teaching carts: values as printed, to the digits kept here, in Quanser's IP02
+# cart manuals (R_m = 2.6 ohm, K_t = K_m of about 7.7e-3 in SI units, a 3.71:1 planetary gearbox, a
+# 6.35 mm pinion on a rack), with lossless gears (the manuals' efficiencies are left out), run here from
+# a 12 V amplifier as issue 31 asks.
 _TEACHING_MOTOR = Motor(R_m=2.6, K_t=7.68e-3, K_m=7.68e-3, K_g=3.71, r=6.35e-3)
 
 #: A rig of the size of commercial teaching rigs: a cart of 1 kg, a lower bar of 0.2 kg and
 #: 0.5 m, an upper bar of 0.12 kg and 0.35 m (the 0.1-0.25 kg, 0.3-0.6 m bars of such rigs),
 #: g = 9.81; the IP02-class motor above (about 21 N per 12 V at standstill, back-EMF damping
 #: about 8 N s/m); 4096-count encoders on the bars (1024-line quadrature encoders, the usual
-#: ones), 2.3e-5 m per count on the cart (the IP02's rack encoder); 500 Hz, one sample of
+#: ones), 2.3e-5 m per count on the cart (of the order of the IP02's rack encoder); 500 Hz, one sample of
 #: delay, +-12 V, a rail of +-0.4 m (an 0.8 m track's usable half).
 TEACHING_RIG = Rig(params=Parameters(g=9.81, ma=1.0, m=(0.2, 0.12), l=(0.5, 0.35)), motor=_TEACHING_MOTOR,
                    counts_per_rev=4096, cart_resolution=2.3e-5, sample_time=0.002, delay_samples=1,
@@ -282,8 +283,8 @@ TEACHING_RIG = Rig(params=Parameters(g=9.81, ma=1.0, m=(0.2, 0.12), l=(0.5, 0.35
 #: The paper's Table 1 cart (1 kg, bars of 2 kg and 1 m, g = 9.98 as printed), with a motor
 #: sized for it: a 24 V servo motor (R_m = 1 ohm, K_t = K_m = 0.1, the class of a 200 W
 #: brushed motor) through a 4:1 gearbox on a 2.5 cm pinion: 16 N/V, so 384 N at standstill
-#: from 24 V (the paper's LQR asks for tens of newtons from a few degrees), a back-EMF
-#: damping of 256 N s/m and a no-load speed of 1.5 m/s; 4096-count encoders on the bars,
+#: from 24 V (notebook 10's design uses most of that for a moment after a 3 degree tilt), a
+#: back-EMF damping of 256 N s/m and a no-load speed of 1.5 m/s; 4096-count encoders on the bars,
 #: 1e-5 m per count on the cart; 200 Hz, one sample of delay, +-24 V, a rail of +-1.5 m.
 RIG = Rig(params=PAPER, motor=Motor(R_m=1.0, K_t=0.1, K_m=0.1, K_g=4.0, r=0.025),
           counts_per_rev=4096, cart_resolution=1e-5, sample_time=0.005, delay_samples=1,
