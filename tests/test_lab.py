@@ -90,12 +90,14 @@ def test_the_delay_is_one_sample_as_built(rig_controller):
 def test_the_package_loop_agrees_with_the_oracle_loop(rig_controller):
     # The package's closed_loop (its generated equations, its RK4) against the loop here (Lagrange's
     # equations by hand, the motor, encoders and delay written here): the same controller, start,
-    # rig and steps give the same counts, so the runs agree to rounding, not just to the verdict.
+    # rig and steps give the same counts, so the runs agree far below the verdict's thresholds: to
+    # 1e-6, not to the last bit, because the two ways of solving for the accelerations round
+    # differently and under other BLAS kernels (OPENBLAS_CORETYPE) that grows to about 3e-9 in 2 s.
     rig = lab.RIG
     t, ys, applied, _ = oracle_loop(rig_controller, rig, (2.5, -2.0), duration=2.0)
     res = lab.closed_loop(rig_controller, rig, ys[0], 2.0, substeps=2)
-    assert np.abs(res.y[:, 0, :len(t)].T - ys).max() < 1e-9
-    assert np.abs(res.volts[0] - applied).max() < 1e-9
+    assert np.abs(res.y[:, 0, :len(t)].T - ys).max() < 1e-6
+    assert np.abs(res.volts[0] - applied).max() < 1e-6
 
 
 def test_motor_force_is_the_issue_formula():
