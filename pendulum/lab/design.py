@@ -25,7 +25,7 @@ import math
 import numpy as np
 
 from pendulum.checks import ArgumentTypeError, check_choice, check_number, real_array
-from pendulum.lab.rig import Rig, _scales, upright_counts, voltage_plant
+from pendulum.lab.rig import Rig, count_scales, upright_counts, voltage_plant
 
 __all__ = ["digital_lqr", "DigitalController", "continuous_gain", "default_weights", "discrete_plant",
            "delayed_plant", "sampled_feedback_radius", "ESTIMATORS"]
@@ -152,6 +152,10 @@ class DigitalController:
     poles : ndarray
         The eigenvalues of the regulator (``Phi_a - Gamma_a K``) and, for the Kalman filter,
         of the estimator (``Phi - Phi L C``): the design's closed-loop poles.
+    reference_counts : ndarray, shape (n + 1,)
+        The counts read upright at the centre, which the controller subtracts.
+    count_scale : ndarray, shape (n + 1,)
+        The size of one count of each encoder [m, rad].
     """
 
     def __init__(self, rig, K, matrices, estimator, L, poles):
@@ -165,9 +169,14 @@ class DigitalController:
         Kx = K[:, :self.Xw.shape[0]]
         self.H, self.J = -Kx @ self.Xw, -Kx @ self.Xe
         self.delay = rig.delay_samples
-        self._ref = upright_counts(rig)
-        self._scale = _scales(rig)
+        self.reference_counts = upright_counts(rig)
+        self.count_scale = count_scales(rig)
         self.reset()
+
+    @property
+    def memory(self):
+        """``(w, pending)``: copies of the estimator's state and of the voltages computed but not yet applied."""
+        return self._w.copy(), self._buf.copy()
 
     def reset(self):
         """Forget the past: the next :meth:`step` starts the estimator from its counts, no voltage pending."""
@@ -175,7 +184,7 @@ class DigitalController:
         self._buf = np.zeros(self.delay)
         self._first = True
 
-    def _advance(self, w, buf, e, first):
+    def advance(self, w, buf, e, first):
         """One sample on the memory ``(w, buf)``; arrays of one state or a batch (a column each)."""
         if first:
             w = self.W0 @ e
@@ -219,8 +228,8 @@ class DigitalController:
             raise ValueError(f"counts must be finite integers, got {values}")
         if any(v != round(v) or abs(v) > 2 ** 62 for v in values):
             raise ValueError(f"counts must be whole numbers of counts within +-2^62, got {values}")
-        e = (c - self._ref) * self._scale
-        u, self._w, self._buf = self._advance(self._w, self._buf, e, self._first)
+        e = (c - self.reference_counts) * self.count_scale
+        u, self._w, self._buf = self.advance(self._w, self._buf, e, self._first)
         self._first = False
         return float(u)
 
@@ -245,7 +254,7 @@ class DigitalController:
         self.reset()
         out = np.empty((self.Xw.shape[0], c.shape[1]))
         for k in range(c.shape[1]):
-            e = (c[:, k] - self._ref) * self._scale
+            e = (c[:, k] - self.reference_counts) * self.count_scale
             w = self.W0 @ e if k == 0 else self._w
             out[:, k] = self.Xw @ w + self.Xe @ e
             self.step(c[:, k])
@@ -268,7 +277,7 @@ def _kalman(rig, Phi, Gamma, C, process_noise):
     """
     import control
 
-    RN = np.diag(_scales(rig) ** 2 / 12)  # a rounding to a step q: uniform, variance q^2 / 12
+    RN = np.diag(count_scales(rig) ** 2 / 12)  # a rounding to a step q: uniform, variance q^2 / 12
     QN = np.array([[process_noise ** 2]])
     L_pred, P, _ = control.dlqe(Phi, Gamma, C, QN, RN)
     P = np.asarray(P)

@@ -66,7 +66,7 @@ def c_source(controller):
         "#include <stddef.h>",
         "",
         f"#define PENDULUM_N_COUNTS {d}",
-        _array("REF", c._ref), _array("SCALE", c._scale), _array("W0", c.W0), _array("H", c.H),
+        _array("REF", c.reference_counts), _array("SCALE", c.count_scale), _array("W0", c.W0), _array("H", c.H),
         _array("J", c.J), *([_array("KB", c.Kb)] if delay else []), _array("P", c.P), _array("RM", c.Rm), _array("E", c.E),
         f"static double w[{nw}];",
         f"static double buf[{max(delay, 1)}];",

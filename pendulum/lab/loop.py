@@ -19,7 +19,7 @@ from typing import NamedTuple
 import numpy as np
 
 from pendulum.checks import ArgumentTypeError, check_integer, check_number, real_array
-from pendulum.lab.rig import Motor, Rig, _scales, encoder_counts
+from pendulum.lab.rig import Motor, Rig, encoder_counts
 from pendulum.model import model_for, upright
 from pendulum.parameters import Parameters
 
@@ -132,7 +132,8 @@ def closed_loop(controller, rig, y0, duration, *, params=None, motor=None, frict
     lost = np.zeros(N, dtype=bool)
     pending = [np.zeros(N)] * rig.delay_samples  # computed, not yet applied: oldest last
     controller.reset()
-    w, buf = (controller._w[:, None] * np.ones(N), controller._buf[:, None] * np.ones(N)) if batch else (None, None)
+    memory = controller.memory
+    w, buf = (memory[0][:, None] * np.ones(N), memory[1][:, None] * np.ones(N)) if batch else (None, None)
     up = upright(rig.n)[:, None]
 
     def f(state, V):
@@ -150,8 +151,8 @@ def _run(K, ys, y, lost, volts, pending, controller, batch, w, buf, rig, f, h, s
         ys[:, :, k] = y
         counts = encoder_counts(y, rig)
         if batch:
-            e = (counts - controller._ref[:, None]) * controller._scale[:, None]
-            u, w, buf = controller._advance(w, buf, e, k == 0)
+            e = (counts - controller.reference_counts[:, None]) * controller.count_scale[:, None]
+            u, w, buf = controller.advance(w, buf, e, k == 0)
         else:
             u = np.array([controller.step(counts[:, 0])])
         if rig.delay_samples:

@@ -201,7 +201,8 @@ def upright_counts(rig):
     return np.array([0.0] + [rig.counts_per_rev / 2] * rig.n)
 
 
-def _scales(rig):
+def count_scales(rig):
+    """The size of one count of each encoder, ``[cart_resolution, angle_resolution, ...]`` [m, rad]."""
     return np.array([rig.cart_resolution] + [rig.angle_resolution] * rig.n)
 
 
@@ -226,14 +227,14 @@ def encoder_counts(y, rig):
     if y.ndim not in (1, 2) or y.shape[0] != 2 * d:
         raise ValueError(f"y must have shape ({2 * d},) or ({2 * d}, N), got {y.shape}")
     q = y[:d]
-    s = _scales(rig)
+    s = count_scales(rig)
     return np.rint(q / (s if q.ndim == 1 else s[:, None])).astype(np.int64)
 
 
 def counts_to_deviation(counts, rig):
     """Counts as the measured offsets from upright at the centre, ``[x, gamma_1 - pi, ...]`` [m, rad]."""
     c = np.asarray(counts, dtype=float)
-    ref, s = upright_counts(rig), _scales(rig)
+    ref, s = upright_counts(rig), count_scales(rig)
     if c.ndim == 2:
         ref, s = ref[:, None], s[:, None]
     return (c - ref) * s
