@@ -4,7 +4,9 @@ Run: ``python benchmarks/swing_up.py [--trials 100] [--n3] [--only 3] [--store-t
 so each time is quoted next to one ``pd.simulate`` of the paper's free motion over 20 s (DOP853,
 rtol = atol = 1e-10), timed in the same process just before it. The catch rate is the share of
 ``--trials`` random perturbed plants (``pendulum.analysis.catch``: masses +-8 %, lengths +-2 %,
-g down to 9.81, x0 up to 0.3 m, 2 N rms during the swing) at rest upright by T + 5 s.
+g down to 9.81, x0 up to 0.3 m, 2 N rms during the swing) at rest upright by T + 5 s, with its
+95 % Wilson score interval. Notebook 08 loads stored runs of 100 (``python -m pendulum.analysis.stored_plans
+catch-paper``, ``catch-cart-pole``).
 ``--store-triple`` also writes the triple's cold plan to the package's data
 (``pendulum.analysis.stored_plans``, which notebook 08 loads).
 """
@@ -63,7 +65,9 @@ def main():
             t0 = time.perf_counter()
             rate, trials = catch.catch_rate(plan, args.trials, controller=ctl)
             settles = [tr.settle for tr in trials if tr.caught]
-            print(f"   catch rate {rate:.0%} of {args.trials} perturbed plants; slowest settle "
+            lo, hi = catch.wilson_interval(sum(tr.caught for tr in trials), len(trials))
+            print(f"   catch rate {rate:.0%} of {args.trials} perturbed plants (95 % Wilson interval "
+                  f"{lo:.1%} to {hi:.1%}); slowest settle "
                   f"{max(settles):.2f} s after T; largest |x| {max(tr.x_max for tr in trials):.2f} m "
                   f"({time.perf_counter() - t0:.0f} s)", flush=True)
 

@@ -18,6 +18,7 @@ plan against it.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -25,9 +26,10 @@ import numpy as np
 from pendulum.analysis.cart_input import CartPath
 from pendulum.analysis.swingup import BVPResult, SwingUp, _frozen, swing_up, tracking_q, weights_key
 from pendulum.model import model_of
-from pendulum.parameters import Parameters, paper_bars
+from pendulum.parameters import PAPER, Parameters, paper_bars
 
-__all__ = ["PLANS", "FORMAT", "stored_plan", "store", "plan_path"]
+__all__ = ["PLANS", "FORMAT", "stored_plan", "store", "plan_path", "CATCH_RUNS", "CatchRun", "store_catch_run",
+           "stored_catch_run"]
 
 #: The stored plans: name -> (parameters, keyword arguments of :func:`swing_up`).
 PLANS = {"triple": (paper_bars(3), {"rail": 2.5, "force_limit": 160.0})}
@@ -75,14 +77,15 @@ def store(name, plan=None, path=None):
     return plan, path
 
 
-def stored_plan(name="triple", path=None):
+def stored_plan(name="triple", path=None, *, stored_gains=True):
     """The stored plan ``name`` as a :class:`~pendulum.analysis.swingup.SwingUp`, without planning.
 
     Its nominal state and feed-forward are those of the stored BVP solution and
     path; :meth:`SwingUp.gains` and :meth:`SwingUp.controller` with the default
-    weights (:func:`tracking_q`, ``R = 1``) use the stored gains, other weights
-    integrate the Riccati equation as for a fresh plan. ``collocation`` is ``None``
-    (the initial guess is not kept).
+    weights (:func:`tracking_q`, ``R = 1``) use the stored gains (with
+    ``stored_gains=False`` they are integrated afresh along the stored plan), other
+    weights integrate the Riccati equation as for a fresh plan. ``collocation`` is
+    ``None`` (the initial guess is not kept).
 
     Raises
     ------
@@ -129,6 +132,8 @@ def stored_plan(name="triple", path=None):
                    float(data["force_limit"]), _frozen(y_final), params, cart, bvp, None, tried)
     object.__setattr__(plan, "y", _frozen(plan.state(t)))
     object.__setattr__(plan, "force", _frozen(plan.feedforward(t)))
+    if not stored_gains:
+        return plan
     # The stored gains stand for the default weights' Riccati solution (SwingUp._design's cache);
     # K_up is recomputed, the upright LQR being a matter of milliseconds.
     Q, R = check_weights(tracking_q(n), 1.0, y_final.size)
@@ -137,14 +142,101 @@ def stored_plan(name="triple", path=None):
     return plan
 
 
+# --------------------------------------------------------------------------------------
+# Catch rates over many trials, kept as data: 100 trials of the two-bar plan take minutes
+
+#: The stored catch runs: name -> (parameters, keyword arguments of swing_up, trials, seed).
+CATCH_RUNS = {"cart-pole": (paper_bars(1), {}, 100, 0), "paper": (PAPER, {}, 100, 0)}
+
+
+@dataclass(frozen=True)
+class CatchRun:
+    """A stored catch run: ``caught`` trials of ``count`` (:func:`~pendulum.analysis.catch.catch_rate`,
+    default perturbations, ``seed``) for the plan of ``duration`` [s], each trial's ``settle`` time
+    after the plan's end [s] (``inf`` if never) and largest ``x_max`` [m]."""
+
+    name: str
+    duration: float
+    count: int
+    seed: int
+    caught: np.ndarray
+    settle: np.ndarray
+    x_max: np.ndarray
+
+    @property
+    def rate(self):
+        """The share of the trials caught."""
+        return float(np.mean(self.caught))
+
+    def interval(self, confidence=0.95):
+        """The Wilson score interval of the catch rate (:func:`~pendulum.analysis.catch.wilson_interval`)."""
+        from pendulum.analysis.catch import wilson_interval
+
+        return wilson_interval(int(np.sum(self.caught)), self.count, confidence)
+
+
+def _catch_path(name):
+    if name not in CATCH_RUNS:
+        raise ValueError(f"name must be one of {sorted(CATCH_RUNS)}, got {name!r}")
+    return _DATA / f"{name}_catch.npz"
+
+
+def store_catch_run(name, path=None):
+    """Plan ``name`` cold, run its catch trials and write them (``python -m pendulum.analysis.stored_plans
+    catch-<name>``); returns ``(CatchRun, pathlib.Path)``."""
+    from pendulum.analysis.catch import catch_rate
+
+    default = _catch_path(name)
+    path = Path(path) if path is not None else default
+    params, limits, count, seed = CATCH_RUNS[name]
+    plan = swing_up(params, **limits)
+    _, trials = catch_rate(plan, count, seed=seed)
+    np.savez_compressed(path, format=FORMAT, key=model_of(params).code.key, params=np.array(params.as_tuple()),
+                        duration=plan.duration, count=count, seed=seed,
+                        caught=np.array([tr.caught for tr in trials]),
+                        settle=np.array([tr.settle for tr in trials]), x_max=np.array([tr.x_max for tr in trials]))
+    return stored_catch_run(name, path), path
+
+
+def stored_catch_run(name, path=None):
+    """The stored catch run ``name`` (a key of :data:`CATCH_RUNS`) as a :class:`CatchRun`.
+
+    Raises
+    ------
+    ValueError
+        If the file is missing or was made for another format, model or parameters (saying how to re-make it).
+    """
+    default = _catch_path(name)
+    path = Path(path) if path is not None else default
+    remake = f"re-make it with `python -m pendulum.analysis.stored_plans catch-{name}` (minutes)"
+    params, _, count, seed = CATCH_RUNS[name]
+    if not path.is_file():
+        raise ValueError(f"the stored catch run {name!r} is missing ({path}); {remake}")
+    with np.load(path, allow_pickle=False) as f:
+        data = {k: f[k] for k in f.files}
+    if int(data["format"]) != FORMAT or str(data["key"]) != model_of(params).code.key:
+        raise ValueError(f"the stored catch run {path.name} was made by another version of the package; {remake}")
+    if tuple(data["params"].tolist()) != params.as_tuple() or (int(data["count"]), int(data["seed"])) != (count, seed):
+        raise ValueError(f"the stored catch run {path.name} was made for other parameters or trials; {remake}")
+    return CatchRun(name, float(data["duration"]), count, seed, _frozen(data["caught"].astype(bool)),
+                    _frozen(data["settle"]), _frozen(data["x_max"]))
+
+
 def main(argv=None):
     import argparse
     import time
 
-    ap = argparse.ArgumentParser(description="Plan a stored swing-up cold and write it to the package's data.")
-    ap.add_argument("name", choices=sorted(PLANS))
+    ap = argparse.ArgumentParser(description="Plan a stored swing-up cold (or run a stored catch run) and "
+                                             "write it to the package's data.")
+    ap.add_argument("name", choices=sorted(PLANS) + [f"catch-{k}" for k in sorted(CATCH_RUNS)])
     args = ap.parse_args(argv)
     t0 = time.perf_counter()
+    if args.name.startswith("catch-"):
+        run, path = store_catch_run(args.name[len("catch-"):])
+        lo, hi = run.interval()
+        print(f"{run.name}: {int(run.caught.sum())} of {run.count} caught ({lo:.0%} to {hi:.0%}, 95 % Wilson) "
+              f"in {time.perf_counter() - t0:.0f} s; written to {path}")
+        return
     plan, path = store(args.name)
     print(f"{args.name}: planned cold in {time.perf_counter() - t0:.1f} s, duration {plan.duration:.4f} s, "
           f"|x| <= {np.abs(plan.y[0]).max():.3f} m, |Fk| <= {np.abs(plan.force).max():.1f} N; "

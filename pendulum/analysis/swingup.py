@@ -43,7 +43,7 @@ from pendulum.simulation import IntegrationError
 
 __all__ = ["swing_up", "SwingUp", "CartPath", "collocate", "Collocation", "solve_internal_bvp",
            "BVPResult", "internal_accelerations", "cart_force", "tracking_q", "DEFAULT_RAIL",
-           "DEFAULT_FORCE_LIMIT", "FEEDFORWARD_SHARE", "RAIL_SHARE", "TRACKING_Q"]
+           "DEFAULT_FORCE_LIMIT", "FEEDFORWARD_SHARE", "RAIL_SHARE", "TRACKING_Q", "MAX_BARS"]
 
 #: The largest |x| allowed [m]: a 3 m track (plus the cart) for a 2 m tall pendulum.
 DEFAULT_RAIL = 1.5
@@ -82,6 +82,30 @@ TRACKING_Q.flags.writeable = False
 
 def _time_constant(params):
     return math.sqrt(sum(params.l) / params.n / params.g)
+
+
+#: The most bars :func:`swing_up` plans: the triple's cold plan takes 20-50 s here, and a four- or
+#: five-bar default duration search ran past 30 s without a plan (issue 32).
+MAX_BARS = 3
+
+
+def _check_plannable(params):
+    """Refuse, up front and naming ``params``, a model the swing-up cannot be planned for."""
+    # The bar count first: model_of would derive a four-bar model before refusing it.
+    if isinstance(params, Parameters) and params.n > MAX_BARS:
+        raise ValueError(f"params has n = {params.n} bars; swing_up plans n = 1 to {MAX_BARS} (a four-bar "
+                         f"duration search runs past 30 s without a plan; the triple's cold plan takes 20-50 s)")
+    model = model_of(params)
+    if not params.g > 0:
+        raise ValueError(f"params.g must be > 0 for a swing-up, got g = {params.g:g}: without gravity there is "
+                         f"no hanging or upright equilibrium to swing between")
+    # The plan ends upright at rest with Fk = 0 (the path's end): that state must be an equilibrium.
+    up = np.r_[0.0, [math.pi] * params.n, [0.0] * (params.n + 1)]
+    accel = np.asarray(model.rhs(0.0, up, params), dtype=float)[params.n + 1:]
+    if np.abs(accel).max() > 1e-9 * params.g / min(params.l):
+        raise ValueError(f"params: the upright at rest (x = 0, every bar at pi) is not an equilibrium of this "
+                         f"model (joint springs k = {list(params.k)} pull it back to the hanging rest angles), "
+                         f"so no plan can end there at rest; swing_up needs k = 0")
 
 
 def _frozen(a):
@@ -404,21 +428,40 @@ class SwingUp:
     _controllers: dict = field(default_factory=dict, repr=False)
     _cart: list = field(default_factory=list, repr=False)
 
-    def state(self, t):
-        """The nominal state at times ``t`` (``(2d,)`` or ``(2d, N)``), from the BVP's solution."""
+    def _times(self, t):
         t = np.asarray(t, dtype=float)
+        if not np.all(np.isfinite(t)):
+            raise ValueError(f"t must be finite times [s], got {t!r}")
+        return t
+
+    def state(self, t):
+        """The nominal state at times ``t`` (``(2d,)`` or ``(2d, N)``), from the BVP's solution.
+
+        Outside ``[0, duration]`` the plan holds its end states: hanging at rest at
+        ``x = 0`` before ``0``, :attr:`y_final` (upright at rest) after ``duration``.
+        A time that is not finite is a ``ValueError``.
+        """
+        t = self._times(t)
         n = self.params.n
-        x, xd, _ = self.path.derivatives(t)
-        z = self.bvp.sol.sol(t)
-        return np.concatenate([np.asarray(x)[None], z[:n], np.asarray(xd)[None], z[n:]])
+        inside = np.clip(t, 0.0, self.duration)
+        x, xd, _ = self.path.derivatives(inside)
+        z = self.bvp.sol.sol(inside)
+        y = np.concatenate([np.asarray(x)[None], z[:n], np.asarray(xd)[None], z[n:]])
+        y = np.where(t < 0.0, 0.0, y)
+        return np.where(t > self.duration, self.y_final.reshape((-1,) + (1,) * t.ndim), y)
 
     def feedforward(self, t):
-        """The feed-forward force ``Fk(t)`` [N] (array of the shape of ``np.atleast_1d(t)``)."""
-        t = np.atleast_1d(np.asarray(t, dtype=float))
+        """The feed-forward force ``Fk(t)`` [N] (array of the shape of ``np.atleast_1d(t)``).
+
+        Zero outside ``[0, duration]``, where the plan holds its end states at rest
+        (:meth:`state`); a time that is not finite is a ``ValueError``.
+        """
+        t = np.atleast_1d(self._times(t))
         _, _, a = self.path.derivatives(t)
         if not self._cart:
             self._cart.append(CartInput(self.params))
-        return self._cart[0].solve(self.state(t), a)[1]
+        F = self._cart[0].solve(self.state(t), a)[1]
+        return np.where((t < 0.0) | (t > self.duration), 0.0, F)
 
     def gains(self, Q=None, R=1.0):
         """Time-varying LQR gains along the plan: ``(t, K)`` with ``K`` of shape ``(N, 2d)``.
@@ -567,7 +610,8 @@ def swing_up(params=PAPER, *, duration=None, rail=DEFAULT_RAIL, force_limit=DEFA
     Parameters
     ----------
     params : Parameters
-        The model the plan is computed for (any ``n``).
+        The model the plan is computed for: ``n`` from 1 to :data:`MAX_BARS`, ``g > 0``, and no
+        joint springs (the upright at rest must be an equilibrium).
     duration : float, optional
         Time from hanging to upright [s], ``> 0``; default: searched.
     rail : float
@@ -586,12 +630,13 @@ def swing_up(params=PAPER, *, duration=None, rail=DEFAULT_RAIL, force_limit=DEFA
     Raises
     ------
     ValueError
-        On a bad argument, naming it; if no plan fits ``rail`` or ``force_limit``
+        On a bad argument, naming it (``params`` with more than :data:`MAX_BARS` bars, ``g <= 0``
+        or joint springs, refused before any planning); if no plan fits ``rail`` or ``force_limit``
         (naming which, and what the gentlest plan tried needs).
     IntegrationError
         If the collocation or the BVP does not converge.
     """
-    model_of(params)
+    _check_plannable(params)
     if duration is not None:
         duration = check_number("duration", duration, low=0, strict=True)
     rail = check_number("rail", rail, low=0, strict=True)

@@ -288,29 +288,108 @@ def test_stored_plan_refuses_a_stale_file(tmp_path):
         stored_plans.stored_plan("quadruple")
 
 
-@pytest.mark.slow  # a cold plan of the triple, 20-50 s on a loaded 2-core machine, and two oracle runs
+def test_stored_triple_gains_are_the_riccati_solution_along_it(stored_triple):
+    # A staleness check of the stored gains: the Riccati equation integrated now along the stored plan
+    # (another tracking_q or R moves them by tens of percent). The backward Riccati equation is stable,
+    # so LSODA's rtol = 1e-8 run agrees with the stored one far inside 1e-3 on any machine.
+    from pendulum.analysis.stored_plans import stored_plan
+
+    _, K_now = stored_plan("triple", stored_gains=False).gains()
+    _, K_stored = stored_triple.gains()
+    assert np.abs(K_stored - K_now).max() < 1e-3 * np.abs(K_now).max()
+
+
+def peaks(plan):
+    return np.abs(plan.y[0]).max(), np.abs(plan.force).max()
+
+
+@pytest.mark.slow  # a cold plan of the triple, 20-50 s on a loaded 2-core machine, and four oracle runs
+@pytest.mark.portable  # a cold plan: its path coefficients move with the last bit of the arithmetic
 def test_stored_triple_is_the_cold_plan(stored_triple):
+    # Issue 27: two cold plans of the triple on different CPUs or BLAS builds differ by up to 1.2 % in
+    # their path coefficients (the minimum-effort collocation is nearly flat along some directions, so
+    # where least_squares stops depends on rounding). What a plan guarantees is compared instead: the
+    # duration, the limits, and the catch on the independent model.
     from pendulum.analysis.stored_plans import PLANS
 
     params, limits = PLANS["triple"]
     fresh = pd.swing_up(params, **limits)
     # The duration search walks a fixed grid, (2 + 3 n) tau - k tau / 2: the same point of it.
     assert fresh.duration == pytest.approx(stored_triple.duration, abs=1e-12)
-    # Both are solve_bvp solutions to tol = 1e-4; tightening the tolerance tenfold moves the
-    # coefficients by delta, so two honest plans agree to a few delta. A changed planner (weights,
-    # grid, path size) moves them by orders of magnitude more.
-    tight = su.solve_internal_bvp(fresh.path, fresh.bvp.sol.x, fresh.bvp.sol.y, params, tol=1e-5)
-    assert tight.success
-    delta = np.abs(np.subtract(tight.path.coefficients, fresh.path.coefficients)).max()
-    assert len(fresh.path.coefficients) == len(stored_triple.path.coefficients)
-    np.testing.assert_allclose(stored_triple.path.coefficients, fresh.path.coefficients, rtol=0,
-                               atol=10 * delta + 1e-12)
-    # A staleness check of the stored gains (another tracking_q or R moves them by tens of percent).
-    _, K_fresh = fresh.gains()
-    _, K_stored = stored_triple.gains()
-    assert np.abs(K_stored - K_fresh).max() < 1e-3 * np.abs(K_fresh).max()
-    # The stored controller on the hand-written model, exact masses and every mass +5 %.
-    for p in (params, heavier(params)):
-        angle, speed, x_max, F_max = on_oracle(stored_triple, p)
-        assert angle < 1e-3 and speed < 1e-3, (p, angle, speed)
-        assert x_max <= stored_triple.rail and F_max <= stored_triple.force_limit, (p, x_max, F_max)
+    # Both within the limits, and needing the same: a changed planner (weights, grid, path size)
+    # moves the peaks by tens of percent, a 1.2 % change of coefficients by about as much.
+    for plan in (fresh, stored_triple):
+        x_max, F_max = peaks(plan)
+        assert x_max <= plan.rail and F_max <= plan.force_limit
+    np.testing.assert_allclose(peaks(fresh), peaks(stored_triple), rtol=0.03)
+    # Both controllers on the hand-written model, exact masses and every mass +5 %.
+    for plan in (stored_triple, fresh):
+        for p in (params, heavier(params)):
+            angle, speed, x_max, F_max = on_oracle(plan, p)
+            assert angle < 1e-3 and speed < 1e-3, (p, angle, speed)
+            assert x_max <= plan.rail and F_max <= plan.force_limit, (p, x_max, F_max)
+
+
+# --------------------------------------------------------------------------------------
+# Bad input (issue 32): refused up front or reported, each message naming the argument
+
+
+@pytest.mark.parametrize("params, words", [
+    (P.replace(k=1.0), r"params: the upright at rest .* not an equilibrium .*k = "),
+    (P.replace(g=0.0), r"params\.g must be > 0"),
+    (pd.paper_bars(4), r"params has n = 4 bars; swing_up plans n = 1 to 3"),
+    (pd.paper_bars(5), r"params has n = 5 bars"),
+])
+def test_swing_up_refuses_unplannable_models_up_front(params, words):
+    import time
+
+    t0 = time.perf_counter()
+    with pytest.raises(ValueError, match=words):
+        pd.swing_up(params, rail=3.0, force_limit=300.0)
+    # Before any planning: a cold plan of the cart-pole alone takes about a second.
+    assert time.perf_counter() - t0 < 1.0
+
+
+def test_plan_holds_its_end_states_outside_its_time_range(cart_pole):
+    # The docstring's domain: hanging at rest before 0, upright at rest after duration, zero force.
+    T = cart_pole.duration
+    np.testing.assert_array_equal(cart_pole.state(T + 5.0), pd.upright(1))
+    np.testing.assert_array_equal(cart_pole.state(-1.0), pd.hanging(1))
+    np.testing.assert_array_equal(cart_pole.feedforward([-1.0, T + 5.0]), [0.0, 0.0])
+    # Inside, unchanged: the stored samples are the state at the stored times.
+    np.testing.assert_allclose(cart_pole.state(cart_pole.t[1:-1]), cart_pole.y[:, 1:-1], rtol=0, atol=0)
+    with pytest.raises(ValueError, match="t must be finite"):
+        cart_pole.state(math.nan)
+
+
+@pytest.mark.parametrize("controller, error, words", [
+    (lambda t, y: y[99], ValueError, r"controller in trial 0 .* raised IndexError"),
+    (lambda t, y: "push", TypeError, r"controller in trial 0 .* returned 'push' \(str\)"),
+    (lambda t, y: math.nan, ValueError, r"controller in trial 0 .* returned nan"),
+])
+def test_catch_rate_reports_a_broken_controller(cart_pole, controller, error, words):
+    # A bug in the controller is not "0 % caught": the first trial stops the run, naming itself.
+    with pytest.raises(error, match=words):
+        catch.catch_rate(cart_pole, count=2, controller=controller)
+
+
+def test_catch_rate_refuses_what_is_not_a_plan(cart_pole):
+    with pytest.raises(TypeError, match="plan must be a SwingUp"):
+        catch.catch_rate("plan")
+    with pytest.raises(TypeError, match="controller must be a callable"):
+        catch.catch_rate(cart_pole, controller=3.0)
+
+
+def test_wilson_interval_against_closed_forms():
+    z2 = 1.959963984540054 ** 2       # the normal 97.5 % quantile, squared
+    # Every trial a success: the interval is [n / (n + z^2), 1] (the formula with p = 1).
+    for n in (6, 100):
+        lo, hi = catch.wilson_interval(n, n)
+        assert lo == pytest.approx(n / (n + z2), rel=1e-12) and hi == 1.0
+    # Half the trials: symmetric about 1/2, half-width z sqrt(1/4n + z^2/4n^2) / (1 + z^2/n).
+    lo, hi = catch.wilson_interval(50, 100)
+    half = math.sqrt(z2) * math.sqrt(0.25 / 100 + z2 / 4e4) / (1 + z2 / 100)
+    assert (lo, hi) == (pytest.approx(0.5 - half, rel=1e-12), pytest.approx(0.5 + half, rel=1e-12))
+    for args, field in (((3, 2), "successes"), ((1, 0), "trials"), ((1, 2, 1.0), "confidence")):
+        with pytest.raises(ValueError, match=field):
+            catch.wilson_interval(*args)
