@@ -63,13 +63,13 @@ class CartInput:
         y = np.asarray(y, dtype=float)
         a = np.asarray(a, dtype=float)
         gdd, F = self.solve(y, a)
-        A, b = self._force_held(y, np.vstack([a, gdd]), F)
+        A, b = self.force_held(y, np.vstack([a, gdd]), F)
         dFdy = -A[:, d, :] / b[:, d, None]
         dFda = 1.0 / b[:, d]
         rhs = np.concatenate([y[d:], a[None], gdd]).T
         return rhs, F, A + b[:, :, None] * dFdy[:, None, :], b * dFda[:, None], dFdy, dFda
 
-    def _force_held(self, y, qdd, F):
+    def force_held(self, y, qdd, F):
         """``A (P, 2d, 2d)``, ``b (P, 2d)``: the model linearised at each of the states ``y``
         (``(2d, P)``, accelerations ``qdd``) with ``Fk = F`` held.
 
@@ -137,32 +137,12 @@ class CartPath:
     duration: float
     coefficients: tuple
 
-    def __post_init__(self):
-        from numpy.polynomial import legendre, polynomial
-
-        q = legendre.leg2poly(np.asarray(self.coefficients, dtype=float))
-        # q(u), q'(u), q''(u) in powers of u = 2 s - 1, highest first (Horner at one time)
-        polys = [q, polynomial.polyder(q), polynomial.polyder(q, 2)]
-        object.__setattr__(self, "_horner", tuple(tuple(float(v) for v in p[::-1]) for p in polys))
-
     @staticmethod
     def _combine(s, q, dq, ddq, T):
         B, dB, ddB = _bump(s)
         # d/ds of q(2 s - 1) is 2 q'(u)
         return (B * q, (dB * q + 2.0 * B * dq) / T,
                 (ddB * q + 4.0 * dB * dq + 4.0 * B * ddq) / T ** 2)
-
-    def at(self, t):
-        """``(x, xdot, xddot)`` at one time ``t`` (floats; fast)."""
-        s = t / self.duration
-        u = 2.0 * s - 1.0
-        vals = []
-        for p in self._horner:
-            v = 0.0
-            for ck in p:
-                v = v * u + ck
-            vals.append(v)
-        return self._combine(s, *vals, self.duration)
 
     def derivatives(self, t):
         """``(x, xdot, xddot)`` at times ``t`` (arrays of the shape of ``t``)."""

@@ -14,17 +14,22 @@ which command re-makes it::
 
 ``tests/analysis/test_swingup.py`` plans the triple cold and checks the stored
 plan against it.
+
+The same way, :func:`store_catch_run` keeps a catch run of 100 perturbed plants
+(:data:`CATCH_RUNS`, minutes of simulation) that :func:`stored_catch_run` reads
+back for notebook 08::
+
+    python -m pendulum.analysis.stored_plans catch-paper
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from pendulum.analysis.cart_input import CartPath
-from pendulum.analysis.swingup import BVPResult, SwingUp, _frozen, swing_up, tracking_q, weights_key
+from pendulum.analysis.swingup import BVPResult, SwingUp, swing_up
 from pendulum.model import model_of
 from pendulum.parameters import PAPER, Parameters, paper_bars
 
@@ -96,8 +101,6 @@ def stored_plan(name="triple", path=None, *, stored_gains=True):
     from scipy.interpolate import CubicHermiteSpline
     from scipy.optimize import OptimizeResult
 
-    from pendulum.analysis.lqr import check_weights, lqr_gain
-
     default = plan_path(name)
     path = Path(path) if path is not None else default
     params, limits = PLANS[name]
@@ -117,29 +120,18 @@ def stored_plan(name="triple", path=None, *, stored_gains=True):
                          f"{Parameters.from_tuple(data['params'])}, not {params}; {_remake(name)}")
     if (float(data["rail"]), float(data["force_limit"])) != (limits["rail"], limits["force_limit"]):
         raise ValueError(f"the stored plan {path.name} has other limits than {limits}; {_remake(name)}")
-    n = params.n
-    T = float(data["duration"])
-    cart = CartPath(T, tuple(float(v) for v in data["coefficients"]))
+    path_x = CartPath(float(data["duration"]), tuple(float(v) for v in data["coefficients"]))
     # solve_bvp's solution is the cubic Hermite spline through its mesh values and derivatives.
     spline = CubicHermiteSpline(data["mesh"], data["z"], data["zp"], axis=1)
     sol = OptimizeResult(x=data["mesh"], y=data["z"], yp=data["zp"], p=data["p"], sol=spline, status=0,
                          success=True, message=f"rebuilt from {path.name}")
-    bvp = BVPResult(cart, sol, True, sol.message, int(data["mesh"].size))
+    bvp = BVPResult(path_x, sol, True, sol.message, int(data["mesh"].size))
     tried = tuple(zip(data["tried_T"].tolist(), data["tried_verdict"].tolist()))
-    t = np.linspace(0.0, T, _SAMPLES)
-    y_final = np.r_[0.0, [math.pi] * n, [0.0] * (n + 1)]
-    plan = SwingUp(_frozen(t), np.empty((2 * n + 2, 0)), np.empty(0), T, float(data["rail"]),
-                   float(data["force_limit"]), _frozen(y_final), params, cart, bvp, None, tried)
-    object.__setattr__(plan, "y", _frozen(plan.state(t)))
-    object.__setattr__(plan, "force", _frozen(plan.feedforward(t)))
-    if not stored_gains:
-        return plan
-    # The stored gains stand for the default weights' Riccati solution (SwingUp._design's cache);
-    # K_up is recomputed, the upright LQR being a matter of milliseconds.
-    Q, R = check_weights(tracking_q(n), 1.0, y_final.size)
-    K_up = np.asarray(lqr_gain(y_final, params, Q=Q, R=R)[0], dtype=float).reshape(-1)
-    plan._controllers[weights_key(Q, R)] = (_frozen(data["gain_t"]), _frozen(data["gain_K"]), K_up)
-    return plan
+    # The stored gains stand for the default weights' Riccati solution; the upright LQR's K_up is
+    # recomputed (milliseconds).
+    gains = (data["gain_t"], data["gain_K"]) if stored_gains else None
+    return SwingUp.from_bvp(params, bvp, rail=float(data["rail"]), force_limit=float(data["force_limit"]),
+                            tried=tried, samples=_SAMPLES, default_gains=gains)
 
 
 # --------------------------------------------------------------------------------------
@@ -193,7 +185,7 @@ def store_catch_run(name, path=None):
     _, trials = catch_rate(plan, count, seed=seed)
     np.savez_compressed(path, format=FORMAT, key=model_of(params).code.key, params=np.array(params.as_tuple()),
                         duration=plan.duration, count=count, seed=seed,
-                        caught=np.array([tr.caught for tr in trials]),
+                        caught=np.array([tr.caught for tr in trials], dtype=bool),
                         settle=np.array([tr.settle for tr in trials]), x_max=np.array([tr.x_max for tr in trials]))
     return stored_catch_run(name, path), path
 
@@ -218,8 +210,9 @@ def stored_catch_run(name, path=None):
         raise ValueError(f"the stored catch run {path.name} was made by another version of the package; {remake}")
     if tuple(data["params"].tolist()) != params.as_tuple() or (int(data["count"]), int(data["seed"])) != (count, seed):
         raise ValueError(f"the stored catch run {path.name} was made for other parameters or trials; {remake}")
-    return CatchRun(name, float(data["duration"]), count, seed, _frozen(data["caught"].astype(bool)),
-                    _frozen(data["settle"]), _frozen(data["x_max"]))
+    for v in data.values():
+        v.flags.writeable = False
+    return CatchRun(name, float(data["duration"]), count, seed, data["caught"], data["settle"], data["x_max"])
 
 
 def main(argv=None):

@@ -19,7 +19,7 @@ structure for the triple pendulum:
   (:meth:`SwingUp.controller`), then the upright LQR of notebook 06.
 
 The BVP needs a good initial guess: from a naive one ``solve_bvp`` diverges.
-It comes cold from **direct collocation** (:func:`collocate`: Hermite-Simpson
+It comes cold from **direct collocation** (:func:`~pendulum.analysis.collocation.collocate`: Hermite-Simpson
 defects on a grid, the minimum-``int Fk^2 dt`` plan by SciPy's ``least_squares``
 with analytic Jacobians and a continuation in the effort's weight), which
 converges from the naive guess; the BVP then polishes it into a solution of the
@@ -32,10 +32,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
 from pendulum.analysis.cart_input import CartInput, CartPath, cart_force, internal_accelerations
+from pendulum.analysis.collocation import Collocation, collocate, rescaled_guess
 from pendulum.checks import check_integer, check_number
 from pendulum.model import model_of
 from pendulum.parameters import PAPER, Parameters
@@ -115,204 +117,6 @@ def _frozen(a):
 
 
 # --------------------------------------------------------------------------------------
-# Direct collocation: the initial guess
-
-
-@dataclass(frozen=True)
-class Collocation:
-    """Result of :func:`collocate`: the trajectory on the grid, the force, and how it went."""
-
-    t: np.ndarray
-    y: np.ndarray
-    a: np.ndarray
-    force: np.ndarray
-    path: CartPath
-    iterations: int
-    defect: float
-    success: bool
-    message: str
-
-    @property
-    def internal(self):
-        """The internal states ``[gamma, gamma_dot]`` on the grid, shape ``(2 n, N)``."""
-        d = self.y.shape[0] // 2
-        return self.y[np.r_[1:d, d + 1:2 * d]]
-
-
-def _naive_guess(t, n):
-    """Every angle ``pi (3 s^2 - 2 s^3)``, the cart at rest: shape ``(2 n, N)``."""
-    s = t / t[-1]
-    Z = np.zeros((2 * n, t.size))
-    Z[:n] = math.pi * (3 * s ** 2 - 2 * s ** 3)
-    Z[n:] = math.pi * 6 * (s - s ** 2) / t[-1]
-    return Z
-
-
-def collocate(params=PAPER, *, duration, intervals=None, n_terms=None, maxiter=150, guess=None):
-    """The minimum-``int Fk^2 dt`` swing-up on a Hermite-Simpson collocation grid (SciPy's least squares).
-
-    Unknowns: the ``n_terms`` coefficients ``c`` of the cart's path
-    (:class:`CartPath`) and the internal states ``z = [gamma, gamma_dot]`` at the
-    inner nodes of ``intervals`` equal intervals (``z = 0`` first, hanging at
-    rest, and ``z = [pi..., 0...]`` last, upright at rest, are fixed). Equations:
-    the Hermite-Simpson defects ``z_{k+1} - z_k - h/6 (f_k + 4 f_m + f_{k+1}) = 0``
-    of the internal dynamics, ``f_m`` at the interpolated midpoint
-    ``(z_k + z_{k+1})/2 + h/8 (f_k - f_{k+1})``. There are more unknowns than
-    defects: :func:`scipy.optimize.least_squares` (Levenberg-Marquardt) minimises
-    the squared defects plus ``mu int (Fk / 100 N)^2 dt / T`` (the effort, which
-    picks the gentlest plan among the many), with ``mu`` lowered from ``1e-2`` to
-    ``1e-6`` (from ``1e-4`` when a ``guess`` is given; each stage started from the last), so that the defects end near
-    ``1e-7``: a penalty continuation towards the minimum-effort plan. The
-    Jacobians are analytic (the generated ones behind :meth:`pendulum.Model.jacobians`).
-    The rail and the force limit are not constraints here: :func:`swing_up` checks them.
-
-    Parameters
-    ----------
-    params : Parameters
-    duration : float
-        [s], ``> 0``.
-    intervals, n_terms : int, optional
-        Grid and path size; default ``10 + 10 n`` and ``4 n + 4``.
-    maxiter : int
-        Bound on the Jacobian evaluations of each of the solver's stages.
-    guess : (c, z), optional
-        Starting point: ``n_terms`` coefficients and ``z`` of shape ``(2 n, intervals + 1)``;
-        default the naive one (the cart at rest, every angle ``pi (3 s^2 - 2 s^3)``).
-
-    Returns
-    -------
-    Collocation
-        ``success`` when the largest defect is below ``1e-5`` rad (or rad/s): close enough for the BVP.
-    """
-    from scipy.optimize import least_squares
-
-    ci = CartInput(params)
-    n, d = ci.n, ci.d
-    T = check_number("duration", duration, low=0, strict=True)
-    force_limit = 100.0                                          # the effort's unit [N]
-    N = check_integer("intervals", 10 + 10 * n if intervals is None else intervals, low=2)
-    K = check_integer("n_terms", 4 * n + 4 if n_terms is None else n_terms, low=2 * n)
-    maxiter = check_integer("maxiter", maxiter, low=1)
-    m = 2 * n
-    h = T / N
-    t = np.linspace(0.0, T, N + 1)
-    path0 = CartPath(T, (0.0,) * K)
-    X, XD, XDD = (b.T for b in path0.terms(t))                  # x = X c, xdot = XD c, xddot = XDD c
-    Xm, XDm, XDDm = (b.T for b in path0.terms(t[:-1] + h / 2))
-    iz = np.r_[1:d, d + 1:2 * d]
-    z_end = np.r_[[math.pi] * n, [0.0] * n]
-    I = np.eye(m)
-    if guess is None:
-        c0, Z0 = np.zeros(K), _naive_guess(t, n)
-    else:
-        c0, Z0 = (np.asarray(v, dtype=float) for v in guess)
-    n_var = K + m * (N - 1)
-    memo = {}
-
-    def states(v):
-        return np.vstack([np.zeros(m), v[K:].reshape(N - 1, m), z_end])
-
-    def col(k):
-        return slice(K + m * (k - 1), K + m * k)
-
-    def points(Xp, XDp, XDDp, Z, c):
-        # f = dz/dt, Fk and their derivatives by z and by c, at many grid points at once.
-        y = np.zeros((2 * d, Z.shape[0]))
-        y[0], y[d] = Xp @ c, XDp @ c
-        y[iz] = Z.T
-        rhs, F, Df, Da, dFdy, dFda = ci.linear(y, XDDp @ c)
-        Dc = Df[:, iz, 0, None] * Xp[:, None] + Df[:, iz, d, None] * XDp[:, None] + Da[:, iz, None] * XDDp[:, None]
-        Fc = dFdy[:, :1] * Xp + dFdy[:, d:d + 1] * XDp + dFda[:, None] * XDDp
-        return rhs[:, iz], F, Df[:, iz][:, :, iz], Dc, dFdy[:, iz], Fc
-
-    def evaluate(v):
-        # Nodes: f, Fk, df/dz, df/dc, dFk/dz, dFk/dc. Midpoints: f, Fk and their derivatives
-        # by z_k, z_{k+1} and c (the midpoint state depends on all three).
-        key = v.tobytes()
-        if key not in memo:
-            memo.clear()
-            c, Z = v[:K], states(v)
-            f, F, Dz, Dc, Fz, Fc = points(X, XD, XDD, Z, c)
-            zm = (Z[:-1] + Z[1:]) / 2 + h / 8 * (f[:-1] - f[1:])
-            fm, Fm, Dzm, Dcm, Fzm, Fcm = points(Xm, XDm, XDDm, zm, c)
-            dz0, dz1, dzc = I / 2 + h / 8 * Dz[:-1], I / 2 - h / 8 * Dz[1:], h / 8 * (Dc[:-1] - Dc[1:])
-            mids = (fm, Fm, Dzm @ dz0, Dzm @ dz1, Dcm + Dzm @ dzc, np.einsum("pi,pij->pj", Fzm, dz0),
-                    np.einsum("pi,pij->pj", Fzm, dz1), Fcm + np.einsum("pi,pij->pj", Fzm, dzc))
-            memo[key] = ((f, F, Dz, Dc, Fz, Fc), mids)
-        return memo[key]
-
-    def forces(v):
-        """Fk at the nodes then the midpoints, and its Jacobian."""
-        (_, F, _, _, Fz, Fc), mids = evaluate(v)
-        J = np.zeros((2 * N + 1, n_var))
-        J[:N + 1, :K] = Fc
-        J[N + 1:, :K] = mids[7]
-        for k in range(1, N):
-            J[k, col(k)] = Fz[k]
-            J[N + k, col(k)] = mids[6][k - 1]
-            J[N + 1 + k, col(k)] = mids[5][k]
-        return np.concatenate([F, mids[1]]), J
-
-    def defects(v):
-        (f, *_), mids = evaluate(v)
-        Z = states(v)
-        return (Z[1:] - Z[:-1] - h / 6 * (f[:-1] + 4 * mids[0] + f[1:])).ravel()
-
-    def defects_jac(v):
-        (_, _, Dz, Dc, _, _), mids = evaluate(v)
-        J = np.zeros((m * N, n_var))
-        Jc = -h / 6 * (Dc[:-1] + 4 * mids[4] + Dc[1:])
-        for k in range(N):
-            r = slice(m * k, m * (k + 1))
-            if k > 0:
-                J[r, col(k)] = -I - h / 6 * (Dz[k] + 4 * mids[2][k])
-            if k + 1 < N:
-                J[r, col(k + 1)] = I - h / 6 * (Dz[k + 1] + 4 * mids[3][k])
-            J[r, :K] = Jc[k]
-        return J
-
-    w = np.sqrt(np.r_[np.full(N + 1, h / 3), np.full(N, 2 * h / 3)] / T) / force_limit
-    w[0] = w[N] = math.sqrt(h / 6 / T) / force_limit
-
-    def residuals(v, mu):
-        (_, F, *_), mids = evaluate(v)
-        return np.concatenate([defects(v), math.sqrt(mu) * w * np.concatenate([F, mids[1]])])
-
-    def jacobian(v, mu):
-        _, JF = forces(v)
-        return np.vstack([defects_jac(v), math.sqrt(mu) * w[:, None] * JF])
-
-    v = np.concatenate([c0, Z0[:, 1:-1].T.ravel()])
-    evaluations = 0
-    # From a naive guess the large weight first keeps the steps gentle; a guess from a
-    # neighbouring solution starts at the smaller ones.
-    for mu in (1e-2, 1e-4, 1e-6) if guess is None else (1e-4, 1e-6):
-        res = least_squares(residuals, v, jac=jacobian, args=(mu,), method="lm", max_nfev=maxiter,
-                            xtol=1e-12, ftol=1e-12, gtol=1e-12)
-        v = res.x
-        evaluations += res.nfev
-    c, Z = v[:K], states(v)
-    F, _ = forces(v)
-    y = np.zeros((2 * d, N + 1))
-    y[0], y[d] = X @ c, XD @ c
-    y[iz] = Z.T
-    defect = float(np.abs(defects(v)).max())
-    return Collocation(t, y, XDD @ c, F[:N + 1], CartPath(T, tuple(float(x) for x in c)), evaluations,
-                       defect, bool(defect < 1e-5), str(res.message))
-
-
-
-
-def _rescaled(col, duration):
-    """A guess for ``duration`` from a collocation at another duration: the same path and
-    angles in ``s = t / T``, the rates scaled by ``T_old / T_new``."""
-    Z = col.internal.copy()
-    n = Z.shape[0] // 2
-    Z[n:] *= col.path.duration / duration
-    return np.array(col.path.coefficients), Z
-
-
-# --------------------------------------------------------------------------------------
 # The boundary value problem
 
 
@@ -327,7 +131,7 @@ class BVPResult:
     nodes: int
 
 
-def solve_internal_bvp(path, t_guess, z_guess, params=PAPER, *, free=None, tol=1e-4, max_nodes=20000):
+def solve_internal_bvp(path, t_guess, z_guess, params=PAPER, *, free=None, tol=1e-4, max_nodes=20000, cart=None):
     """Graichen's BVP: the internal dynamics with ``free`` path coefficients unknown.
 
     Unknowns: ``z = [gamma, gamma_dot](t)`` (``2 n`` states) and the first
@@ -345,6 +149,8 @@ def solve_internal_bvp(path, t_guess, z_guess, params=PAPER, *, free=None, tol=1
         Mesh, from 0 to ``path.duration``.
     z_guess : array_like, shape (2 n, m)
         Initial guess of the internal states on the mesh.
+    cart : CartInput, optional
+        The model of ``params`` with the cart's acceleration as input (built if not given).
 
     Returns
     -------
@@ -352,7 +158,7 @@ def solve_internal_bvp(path, t_guess, z_guess, params=PAPER, *, free=None, tol=1
     """
     from scipy.integrate import solve_bvp
 
-    ci = CartInput(params)
+    ci = CartInput(params) if cart is None else cart
     n = ci.n
     free = 2 * n if free is None else check_integer("free", free, low=0)
     coeffs = np.array(path.coefficients, dtype=float)
@@ -388,45 +194,121 @@ def weights_key(Q, R):
 
 @dataclass(frozen=True, eq=False)
 class SwingUp:
-    """A swing-up plan (from :func:`swing_up`): the nominal trajectory and its controller.
+    """A swing-up plan (from :func:`swing_up`, or :meth:`from_bvp`): the nominal trajectory and its controller.
+
+    Built whole by :meth:`from_bvp`; what is derived (the sampled trajectory, the force, the end
+    state) is computed once, on first use (``functools.cached_property``).
 
     Attributes
     ----------
+    params : Parameters
+        The model the plan was computed for.
+    bvp : BVPResult
+        The BVP's solution; ``bvp.path`` is the cart's path ``x(t)``, the planned input.
+    rail, force_limit : float
+        The largest ``|x|`` allowed [m], the largest ``|Fk|`` allowed [N].
+    collocation : Collocation or None
+        The initial guess the BVP was solved from (``None`` for a stored plan).
+    tried : tuple of (float, str)
+        The durations the search tried and what each gave (``"ok"`` or the limit it broke).
+    samples : int
+        Points of ``t``, ``y``, ``force``.
+    cart : CartInput
+        The model with the cart's acceleration as input, shared by everything the plan computes.
+    default_gains : (ndarray, ndarray) or None
+        ``(t, K)`` of :meth:`gains` for the default weights, if known (a stored plan's), else integrated
+        when first asked for.
     t : ndarray, shape (N,)
         Times from 0 to ``duration`` [s] (read-only, as every array here).
     y : ndarray, shape (2d, N)
         The nominal state.
     force : ndarray, shape (N,)
         The feed-forward ``Fk`` [N].
-    duration, rail, force_limit : float
-        [s], the largest ``|x|`` allowed [m], the largest ``|Fk|`` allowed [N].
+    duration : float
+        [s].
     y_final : ndarray, shape (2d,)
         The upright state the plan ends in.
-    params : Parameters
-        The model the plan was computed for.
     path : CartPath
-        The cart's path ``x(t)``, the planned input.
-    bvp : BVPResult
-    collocation : Collocation
-        The initial guess the BVP was solved from.
-    tried : tuple of (float, str)
-        The durations the search tried and what each gave (``"ok"`` or the limit it broke).
     """
 
-    t: np.ndarray
-    y: np.ndarray
-    force: np.ndarray
-    duration: float
+    params: Parameters
+    bvp: BVPResult
     rail: float
     force_limit: float
-    y_final: np.ndarray
-    params: Parameters
-    path: CartPath
-    bvp: BVPResult
-    collocation: Collocation
+    collocation: Collocation = None
     tried: tuple = ()
-    _controllers: dict = field(default_factory=dict, repr=False)
-    _cart: list = field(default_factory=list, repr=False)
+    samples: int = 501
+    cart: CartInput = field(default=None, repr=False)
+    default_gains: tuple = field(default=None, repr=False)
+    _designs: dict = field(default_factory=dict, init=False, repr=False)
+
+    @classmethod
+    def from_bvp(cls, params, bvp, *, rail, force_limit, collocation=None, tried=(), samples=501, cart=None,
+                 default_gains=None):
+        """The plan of a converged :class:`BVPResult` of ``params``, built whole.
+
+        Parameters
+        ----------
+        params : Parameters
+        bvp : BVPResult
+        rail, force_limit : float
+            [m], [N], ``> 0``.
+        collocation : Collocation, optional
+        tried : sequence of (float, str), optional
+        samples : int
+            ``>= 2``.
+        cart : CartInput, optional
+            Of ``params`` (built if not given).
+        default_gains : (array_like, array_like), optional
+            ``(t, K)`` for the default weights (a stored plan's); checked against the plan's size.
+        """
+        if not isinstance(bvp, BVPResult):
+            raise TypeError(f"bvp must be a BVPResult, got {type(bvp).__name__}")
+        cart = CartInput(params) if cart is None else cart
+        if default_gains is not None:
+            tg, K = (_frozen(v) for v in default_gains)
+            s = 2 * params.n + 2
+            if tg.ndim != 1 or K.shape != (tg.size, s):
+                raise ValueError(f"default_gains must be (t, K) with K of shape (len(t), {s}), got {K.shape}")
+            default_gains = (tg, K)
+        return cls(params, bvp, check_number("rail", rail, low=0, strict=True),
+                   check_number("force_limit", force_limit, low=0, strict=True), collocation,
+                   tuple((float(T), str(v)) for T, v in tried), check_integer("samples", samples, low=2), cart,
+                   default_gains)
+
+    def __post_init__(self):
+        # Checks only: the fields are what from_bvp (or the caller) gave, nothing is set here.
+        if not isinstance(self.bvp, BVPResult):
+            raise TypeError(f"bvp must be a BVPResult, got {type(self.bvp).__name__}")
+        if not isinstance(self.cart, CartInput) or self.cart.params != self.params:
+            raise TypeError("cart must be the CartInput of params; build a plan with SwingUp.from_bvp")
+
+    @property
+    def path(self):
+        """The cart's path ``x(t)`` (:class:`CartPath`)."""
+        return self.bvp.path
+
+    @property
+    def duration(self):
+        """Time from hanging to upright [s]."""
+        return self.bvp.path.duration
+
+    @cached_property
+    def y_final(self):
+        n = self.params.n
+        return _frozen(np.r_[0.0, [math.pi] * n, [0.0] * (n + 1)])
+
+    @cached_property
+    def t(self):
+        return _frozen(np.linspace(0.0, self.duration, self.samples))
+
+    @cached_property
+    def y(self):
+        return _frozen(self.state(self.t))
+
+    @cached_property
+    def force(self):
+        return _frozen(self.feedforward(self.t))
 
     def _times(self, t):
         t = np.asarray(t, dtype=float)
@@ -458,9 +340,7 @@ class SwingUp:
         """
         t = np.atleast_1d(self._times(t))
         _, _, a = self.path.derivatives(t)
-        if not self._cart:
-            self._cart.append(CartInput(self.params))
-        F = self._cart[0].solve(self.state(t), a)[1]
+        F = self.cart.solve(self.state(t), a)[1]
         return np.where((t < 0.0) | (t > self.duration), 0.0, F)
 
     def gains(self, Q=None, R=1.0):
@@ -482,16 +362,20 @@ class SwingUp:
         s = self.y_final.size
         Q, R = check_weights(tracking_q(self.params.n) if Q is None else Q, R, s)
         key = weights_key(Q, R)
-        if key in self._controllers:
-            return self._controllers[key]
+        if key in self._designs:
+            return self._designs[key]
         K_up, S_up, _ = lqr_gain(self.y_final, self.params, Q=Q, R=R)
+        if self.default_gains is not None and key == weights_key(*check_weights(tracking_q(self.params.n), 1.0, s)):
+            out = (*self.default_gains, np.asarray(K_up, dtype=float).reshape(s))
+            self._designs[key] = out
+            return out
         Rinv = 1.0 / R[0, 0]
         T = self.duration
-        ci = CartInput(self.params)
+        ci = self.cart
         tg = np.linspace(0.0, T, int(round(T / 0.002)) + 1)
         Yg, Fg = self.state(tg), self.feedforward(tg)
         _, _, ag = self.path.derivatives(tg)
-        Ag, bg = ci._force_held(Yg, np.vstack([ag, ci.solve(Yg, ag)[0]]), Fg)
+        Ag, bg = ci.force_held(Yg, np.vstack([ag, ci.solve(Yg, ag)[0]]), Fg)
 
         def AB(t):
             u = min(t / tg[1], tg.size - 1.000001)
@@ -513,7 +397,7 @@ class SwingUp:
         S = sol.sol(tg).T.reshape(-1, s, s)
         K = Rinv * np.einsum("pi,pij->pj", bg, S)
         out = (_frozen(tg), _frozen(K), np.asarray(K_up, dtype=float).reshape(s))
-        self._controllers[key] = out
+        self._designs[key] = out
         return out
 
     def controller(self, Q=None, R=1.0, *, limit=True):
@@ -561,10 +445,10 @@ class SwingUp:
         return Fk
 
 
-def _attempt(params, duration, guess, rail, force_limit, intervals, maxiter):
+def _attempt(cart, duration, guess, rail, force_limit, intervals, maxiter):
     """Collocation at ``duration``; ``(collocation, verdict)``, verdict ``"ok"``, ``"force"``,
     ``"rail"`` or ``"convergence"`` against the shares of the limits the plan may use."""
-    col = collocate(params, duration=duration, intervals=intervals, maxiter=maxiter, guess=guess)
+    col = collocate(cart.params, duration=duration, intervals=intervals, maxiter=maxiter, guess=guess, cart=cart)
     if not col.success:
         return col, "convergence"
     if np.abs(col.force).max() > FEEDFORWARD_SHARE * force_limit:
@@ -643,30 +527,26 @@ def swing_up(params=PAPER, *, duration=None, rail=DEFAULT_RAIL, force_limit=DEFA
     force_limit = check_number("force_limit", force_limit, low=0, strict=True)
     samples = check_integer("samples", samples, low=2)
     tried = []
+    cart = CartInput(params)          # one per plan: the collocations, the BVP and the plan share it
     if duration is not None:
-        col, verdict = _attempt(params, duration, None, rail, force_limit, intervals, maxiter)
+        col, verdict = _attempt(cart, duration, None, rail, force_limit, intervals, maxiter)
         tried.append((duration, verdict))
         if verdict != "ok":
             raise _limit_error(col, verdict, rail, force_limit, f"of duration {duration:g} s")
         good = [col]
     else:
-        good = _search(params, rail, force_limit, intervals, maxiter, tried)
-    n = params.n
+        good = _search(cart, rail, force_limit, intervals, maxiter, tried)
     last = None
     for col in good:
-        bvp = solve_internal_bvp(col.path, col.t, col.internal, params)
+        bvp = solve_internal_bvp(col.path, col.t, col.internal, params, cart=cart)
         if not bvp.success:
             last = IntegrationError(f"the boundary value problem did not converge at duration "
                                     f"{col.path.duration:g} s: {bvp.message}")
             continue
         T = col.path.duration
-        t = np.linspace(0.0, T, samples)
-        plan = SwingUp(_frozen(t), np.empty((2 * n + 2, 0)), np.empty(0), T, rail, force_limit,
-                       _frozen(np.r_[0.0, [math.pi] * n, [0.0] * (n + 1)]), params, bvp.path, bvp, col,
-                       tuple(tried))
-        y, F = plan.state(t), plan.feedforward(t)
-        object.__setattr__(plan, "y", _frozen(y))
-        object.__setattr__(plan, "force", _frozen(F))
+        plan = SwingUp.from_bvp(params, bvp, rail=rail, force_limit=force_limit, collocation=col, tried=tried,
+                                samples=samples, cart=cart)
+        y, F = plan.y, plan.force
         x_max, F_max = float(np.abs(y[0]).max()), float(np.abs(F).max())
         if x_max > rail:
             last = ValueError(f"rail = {rail:g} m is too short for the plan of duration {T:g} s: it needs "
@@ -679,11 +559,11 @@ def swing_up(params=PAPER, *, duration=None, rail=DEFAULT_RAIL, force_limit=DEFA
     raise last
 
 
-def _search(params, rail, force_limit, intervals, maxiter, tried, steps=6):
+def _search(cart, rail, force_limit, intervals, maxiter, tried, steps=6):
     """Collocations that fit the limits, the shortest duration first (see :func:`swing_up`)."""
-    tau = _time_constant(params)
-    T = (2 + 3 * params.n) * tau
-    col, verdict = _attempt(params, T, None, rail, force_limit, intervals, maxiter)
+    tau = _time_constant(cart.params)
+    T = (2 + 3 * cart.n) * tau
+    col, verdict = _attempt(cart, T, None, rail, force_limit, intervals, maxiter)
     tried.append((T, verdict))
     if verdict == "convergence":
         raise _limit_error(col, verdict, rail, force_limit, f"at duration {T:.2f} s")
@@ -694,7 +574,7 @@ def _search(params, rail, force_limit, intervals, maxiter, tried, steps=6):
         T_next = T + direction * tau / 2
         if T_next <= tau:
             break
-        nxt, v = _attempt(params, T_next, _rescaled(col, T_next), rail, force_limit, intervals, maxiter)
+        nxt, v = _attempt(cart, T_next, rescaled_guess(col, T_next), rail, force_limit, intervals, maxiter)
         tried.append((T_next, v))
         if v == "ok":
             good.insert(0, nxt) if direction < 0 else good.append(nxt)

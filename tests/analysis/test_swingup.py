@@ -393,3 +393,60 @@ def test_wilson_interval_against_closed_forms():
     for args, field in (((3, 2), "successes"), ((1, 0), "trials"), ((1, 2, 1.0), "confidence")):
         with pytest.raises(ValueError, match=field):
             catch.wilson_interval(*args)
+
+
+def test_swing_up_plan_is_built_whole(cart_pole):
+    # Issue 30: SwingUp comes whole from SwingUp.from_bvp. Its derived parts are cached properties of
+    # what it was built from, nothing is set on the frozen object afterwards, and no module writes
+    # another's private state or sets attributes behind the dataclass's back.
+    import dataclasses
+    import inspect
+
+    from pendulum.analysis import stored_plans
+
+    rebuilt = su.SwingUp.from_bvp(cart_pole.params, cart_pole.bvp, rail=cart_pole.rail,
+                                  force_limit=cart_pole.force_limit, collocation=cart_pole.collocation,
+                                  tried=cart_pole.tried)
+    np.testing.assert_array_equal(rebuilt.y, cart_pole.y)
+    np.testing.assert_array_equal(rebuilt.force, cart_pole.force)
+    np.testing.assert_array_equal(rebuilt.state(rebuilt.t), rebuilt.y)
+    # Its fields are exactly what from_bvp was given (or derived from them: the one CartInput).
+    assert rebuilt.bvp is cart_pole.bvp and rebuilt.cart.params == cart_pole.params
+    for name in ("params", "bvp", "rail", "force_limit", "tried"):
+        with pytest.raises(dataclasses.FrozenInstanceError):
+            setattr(rebuilt, name, None)
+    for module in (su, stored_plans):
+        source = inspect.getsource(module)
+        assert "object.__setattr__" not in source, module.__name__
+    assert "._designs" not in inspect.getsource(stored_plans) and "_frozen" not in inspect.getsource(stored_plans)
+    with pytest.raises(TypeError, match="bvp must be a BVPResult"):
+        su.SwingUp.from_bvp(cart_pole.params, "bvp", rail=1.0, force_limit=1.0)
+
+
+def test_stored_catch_run_is_what_the_plan_gives(paper):
+    # The stored 100 trials (notebook 08) belong to this plan: the same duration on the search's grid,
+    # and two of its trials run again now give the stored verdicts and settle times (to two steps of
+    # run_trial's 50 Hz grid, which the last bit can move a threshold crossing by).
+    from pendulum.analysis.stored_plans import stored_catch_run
+
+    run = stored_catch_run("paper")
+    assert run.count >= 100 and run.duration == pytest.approx(paper.duration, abs=1e-12)
+    ctl = paper.controller()
+    for k, trial in enumerate(catch.perturbed_trials(paper.params, run.count, seed=run.seed)[:2]):
+        again = catch.run_trial(paper, trial, ctl, index=k)
+        assert again.caught == run.caught[k]
+        assert again.settle == pytest.approx(run.settle[k], abs=0.04)
+
+
+def test_stored_catch_run_refuses_a_stale_file(tmp_path):
+    from pendulum.analysis import stored_plans
+
+    with np.load(stored_plans.plan_path("triple").with_name("paper_catch.npz")) as f:
+        data = {k: f[k] for k in f.files}
+    for field, value in (("key", "0" * 20), ("count", 7), ("params", data["params"] * 1.01)):
+        path = tmp_path / f"{field}.npz"
+        np.savez(path, **{**data, field: value})
+        with pytest.raises(ValueError, match="python -m pendulum.analysis.stored_plans catch-paper"):
+            stored_plans.stored_catch_run("paper", path=path)
+    with pytest.raises(ValueError, match="name must be one of"):
+        stored_plans.stored_catch_run("triple")
