@@ -107,7 +107,7 @@ def closed_loop(controller, rig, y0, duration, *, params=None, motor=None, frict
     if y.ndim != 2 or y.shape[0] != 2 * d or not np.all(np.isfinite(y)):
         raise ValueError(f"y0 must be finite with shape ({2 * d},) or ({2 * d}, N), got {np.shape(y0)}")
     N = y.shape[1]
-    batch = hasattr(controller, "_advance")
+    batch = hasattr(controller, "advance")  # the Python controller steps many trials at once; the C one, one
     if not batch and N != 1:
         raise ValueError("a controller without a batch form (the compiled C) runs one trial: y0 of shape (2d,)")
     plist = _per_trial("params", rig.params if params is None else params, Parameters, N)
@@ -132,8 +132,10 @@ def closed_loop(controller, rig, y0, duration, *, params=None, motor=None, frict
     lost = np.zeros(N, dtype=bool)
     pending = [np.zeros(N)] * rig.delay_samples  # computed, not yet applied: oldest last
     controller.reset()
-    memory = controller.memory
-    w, buf = (memory[0][:, None] * np.ones(N), memory[1][:, None] * np.ones(N)) if batch else (None, None)
+    w, buf = None, None
+    if batch:
+        w, buf = controller.memory
+        w, buf = w[:, None] * np.ones(N), buf[:, None] * np.ones(N)
     up = upright(rig.n)[:, None]
 
     def f(state, V):
