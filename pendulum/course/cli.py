@@ -9,6 +9,7 @@ Commands (``python -m pendulum.course --help``)::
     python -m pendulum.course site         # notebooks/ -> build/site/index.html: the book (Sphinx)
     python -m pendulum.course lint         # the exercise cells follow CONTRIBUTING.md's convention
     python -m pendulum.course grading-metadata notebooks   # nbgrader's metadata into the exercise cells
+    python -m pendulum.course portability  # the series under floating-point variants (pendulum.course.portability)
 
 The series is every ``NN-name.ipynb`` in the source folder, in the order of
 the names. The copies are made by :mod:`pendulum.course.copies`, the lint by
@@ -19,6 +20,7 @@ from __future__ import annotations
 import argparse
 import sys
 
+from pendulum.course import portability
 from pendulum.course.book import DEFAULT_SITE, build_site
 from pendulum.course.copies import (DEFAULT_HANDOUT, DEFAULT_INSTRUCTOR, DEFAULT_STUDENT, make_instructor,
                                     make_student, write_grading_metadata)
@@ -59,6 +61,11 @@ def main(argv=None):
                        help="write nbgrader's metadata into the exercise cells (answer: solution cell, check: "
                             "autograded test), in place; nothing else changes")
     p.add_argument("notebooks", nargs="+", help=f"notebooks, or folders of {SERIES_GLOB} notebooks")
+    p = sub.add_parser("portability", help="strict nbval (and the tests marked portable) under floating-point "
+                                           "variants that stand in for other computers, one at a time")
+    p.add_argument("paths", nargs="*", help=f"notebooks or folders (default: {DEFAULT_SOURCE}/{SERIES_GLOB} and tests/)")
+    p.add_argument("--variant", action="append", choices=[*portability.VARIANTS, *portability.GROUPS],
+                   help="a variant or group (repeatable; default: every variant in turn)")
     args = parser.parse_args(argv)
     try:
         if args.command in ("student", "handout", "instructor"):
@@ -66,6 +73,8 @@ def main(argv=None):
             make(args.source, args.out, execute=args.execute, timeout=args.timeout)
         elif args.command == "grading-metadata":
             write_grading_metadata(args.notebooks)
+        elif args.command == "portability":
+            return portability.main(args.paths, args.variant)
         elif args.command == "site":
             index = build_site(args.source, args.out, execute=args.execute, timeout=args.timeout)
             print(f"open {index.resolve().as_uri()}")

@@ -151,6 +151,7 @@ def test_drift_shrinks_with_the_tolerance():
     assert work[0] < work[1] < work[2]
 
 
+@pytest.mark.portable  # 20 s of a motion that amplifies rounding: its drift changes between computers
 def test_scipy_defaults_lose_the_energy_and_the_package_default_keeps_it():
     # Energy is a constant of motion here (no dampers, no loads): the drift
     # is the integrator's error. SciPy's defaults (like MATLAB ode45's) lose

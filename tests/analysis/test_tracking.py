@@ -242,6 +242,7 @@ def test_frozen_eigenvalues_match_finite_difference_jacobian():
     assert ev[0].real > 1 and abs(ev[0].imag) < 1e-9
 
 
+@pytest.mark.portable  # amplified rounding at rtol 1e-11 sets the tight departure
 def test_departure_grows_with_tighter_tolerance():
     # The open-loop departure is amplified integration error: less error, later departure.
     traj = CircleTrajectory(SIMULATION_2)
