@@ -75,6 +75,10 @@ return outputs.map(text).join('');"""
 _OUTPUT_TYPES = _PANEL + """
 return panel.content.widgets[arguments[0]].model.outputs.toJSON().map(o => o.output_type);"""
 _COUNT = _PANEL + "return panel.content.widgets[arguments[0]].model.executionCount;"
+# Before a run the test clears the check cell's outputs (the run clears them too): the verdict that then
+# appears can only be the new one. (Its execution count cannot tell: Run All in a fresh kernel gives the
+# cell the same count as the stored one.)
+_CLEAR = _PANEL + "panel.content.widgets[arguments[0]].model.outputs.clear(); return true;"
 _IDLE = _PANEL + """
 if (!panel || !panel.sessionContext || !panel.sessionContext.session) { return false; }
 const kernel = panel.sessionContext.session.kernel;
@@ -117,15 +121,15 @@ def _run_all_from_the_menu(driver):
     item[0].click()
 
 
-def _check_output(driver, index, screenshot, before, timeout=240):
+def _check_output(driver, index, screenshot, timeout=240):
     """The check cell's verdict, once the cell has run again and printed it, and the kernel is idle.
 
-    ``before`` is the cell's execution count before the run: the wait ends only when the count has
-    moved on (JupyterLab clears it while the cell is queued or running) and an output is there, so a
-    slow kernel or a late render cannot make the test read the cell before its new verdict.
+    The outputs were cleared before the run (``_CLEAR``): the wait ends only when the cell has an
+    execution count and an output again, so a slow kernel or a late render cannot make the test read
+    the cell before its new verdict.
     """
     WebDriverWait(driver, timeout, poll_frequency=0.5).until(
-        lambda d: d.execute_script(_COUNT, index) not in (None, before) and d.execute_script(_OUTPUT, index))
+        lambda d: d.execute_script(_COUNT, index) is not None and d.execute_script(_OUTPUT, index))
     _wait_idle(driver, timeout)
     driver.execute_script(_SCROLL, index)
     time.sleep(0.5)
@@ -150,9 +154,9 @@ def test_a_student_in_jupyterlab(lab, browser, tmp_path):
 
     # 1. A wrong answer, then Run All: the check sees the student's value.
     _type_answer(browser, answer, "answer_03_1 = 5  # a wrong answer [J]")
-    before = browser.execute_script(_COUNT, check)
+    browser.execute_script(_CLEAR, check)
     _run_all_from_the_menu(browser)
-    text = _check_output(browser, check, shots / "1-wrong-answer-run-all.png", before)
+    text = _check_output(browser, check, shots / "1-wrong-answer-run-all.png")
     assert text.startswith("[03.1] not yet"), text
     # The verdict once, printed (a stream), with no Out[...] value after it.
     assert text.count("[03.1]") == 1 and browser.execute_script(_OUTPUT_TYPES, check) == ["stream"], text
@@ -160,18 +164,18 @@ def test_a_student_in_jupyterlab(lab, browser, tmp_path):
 
     # 2. No answer, then Run All: "no answer yet".
     _type_answer(browser, answer, "answer_03_1 = None  # your answer [J]")
-    before = browser.execute_script(_COUNT, check)
+    browser.execute_script(_CLEAR, check)
     _run_all_from_the_menu(browser)
-    text = _check_output(browser, check, shots / "2-no-answer-run-all.png", before)
+    text = _check_output(browser, check, shots / "2-no-answer-run-all.png")
     assert text.startswith("[03.1] no answer yet"), text
 
     # 3. Shift+Enter from the answer cell runs the answer, then the check right below it.
     _type_answer(browser, answer, "answer_03_1 = -9.0  # another wrong answer [J]")
-    before = browser.execute_script(_COUNT, check)
+    browser.execute_script(_CLEAR, check)
     _editor(browser, answer).send_keys(Keys.SHIFT, Keys.ENTER)
     _wait_idle(browser, 60)
     browser.switch_to.active_element.send_keys(Keys.SHIFT, Keys.ENTER)
-    text = _check_output(browser, check, shots / "3-shift-enter.png", before, timeout=60)
+    text = _check_output(browser, check, shots / "3-shift-enter.png", timeout=60)
     assert text.startswith("[03.1] not yet") and "-9 J" in text, text
     # The committed notebook was not touched (the server worked on a copy).
     assert (ROOT / "notebooks" / NOTEBOOK).read_bytes() == committed

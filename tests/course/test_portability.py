@@ -112,3 +112,10 @@ def test_environment_and_split_check_their_arguments():
         portability.split(["a"], 0)
     with pytest.raises(ValueError, match="timeout must be positive"):
         portability.run_all([], timeout=0)
+
+
+def test_the_command_line_names_a_bad_path(capsys):
+    from pendulum.course.cli import main
+
+    assert main(["portability", "no-such-notebook"]) == 1
+    assert "paths must be notebooks or folders of notebooks" in capsys.readouterr().err
