@@ -64,9 +64,21 @@ for (let i = 0; i < cells.length; i++) {
   if (cells[i].model.sharedModel.getSource().startsWith(arguments[0])) { return i; }
 }
 return -1;"""
+# A cell's outputs and execution count read from its model, not from the page: JupyterLab 4 renders only
+# the cells near the view, so a cell's node can be empty for a while after it has run (issue 27: on a slow
+# machine the verdict was read back empty).
 _OUTPUT = _PANEL + """
-const cell = panel.content.widgets[arguments[0]];
-return cell.outputArea ? cell.outputArea.node.innerText : null;"""
+const outputs = panel.content.widgets[arguments[0]].model.outputs.toJSON();
+const text = o => o.text !== undefined ? [].concat(o.text).join('')
+                : (o.data && o.data['text/plain'] !== undefined ? [].concat(o.data['text/plain']).join('') : '');
+return outputs.map(text).join('');"""
+_OUTPUT_TYPES = _PANEL + """
+return panel.content.widgets[arguments[0]].model.outputs.toJSON().map(o => o.output_type);"""
+_COUNT = _PANEL + "return panel.content.widgets[arguments[0]].model.executionCount;"
+# Before a run the test clears the check cell's outputs (the run clears them too): the verdict that then
+# appears can only be the new one. (Its execution count cannot tell: Run All in a fresh kernel gives the
+# cell the same count as the stored one.)
+_CLEAR = _PANEL + "panel.content.widgets[arguments[0]].model.outputs.clear(); return true;"
 _IDLE = _PANEL + """
 if (!panel || !panel.sessionContext || !panel.sessionContext.session) { return false; }
 const kernel = panel.sessionContext.session.kernel;
@@ -110,6 +122,14 @@ def _run_all_from_the_menu(driver):
 
 
 def _check_output(driver, index, screenshot, timeout=240):
+    """The check cell's verdict, once the cell has run again and printed it, and the kernel is idle.
+
+    The outputs were cleared before the run (``_CLEAR``): the wait ends only when the cell has an
+    execution count and an output again, so a slow kernel or a late render cannot make the test read
+    the cell before its new verdict.
+    """
+    WebDriverWait(driver, timeout, poll_frequency=0.5).until(
+        lambda d: d.execute_script(_COUNT, index) is not None and d.execute_script(_OUTPUT, index))
     _wait_idle(driver, timeout)
     driver.execute_script(_SCROLL, index)
     time.sleep(0.5)
@@ -134,21 +154,24 @@ def test_a_student_in_jupyterlab(lab, browser, tmp_path):
 
     # 1. A wrong answer, then Run All: the check sees the student's value.
     _type_answer(browser, answer, "answer_03_1 = 5  # a wrong answer [J]")
+    browser.execute_script(_CLEAR, check)
     _run_all_from_the_menu(browser)
     text = _check_output(browser, check, shots / "1-wrong-answer-run-all.png")
     assert text.startswith("[03.1] not yet"), text
-    assert text.count("[03.1]") == 1 and "Out[" not in browser.execute_script(
-        _PANEL + "return panel.content.widgets[arguments[0]].node.innerText;", check), "the verdict once, no Out"
+    # The verdict once, printed (a stream), with no Out[...] value after it.
+    assert text.count("[03.1]") == 1 and browser.execute_script(_OUTPUT_TYPES, check) == ["stream"], text
     assert browser.execute_script(_OUTPUT, later).startswith("[03.3] no answer yet")
 
     # 2. No answer, then Run All: "no answer yet".
     _type_answer(browser, answer, "answer_03_1 = None  # your answer [J]")
+    browser.execute_script(_CLEAR, check)
     _run_all_from_the_menu(browser)
     text = _check_output(browser, check, shots / "2-no-answer-run-all.png")
     assert text.startswith("[03.1] no answer yet"), text
 
     # 3. Shift+Enter from the answer cell runs the answer, then the check right below it.
     _type_answer(browser, answer, "answer_03_1 = -9.0  # another wrong answer [J]")
+    browser.execute_script(_CLEAR, check)
     _editor(browser, answer).send_keys(Keys.SHIFT, Keys.ENTER)
     _wait_idle(browser, 60)
     browser.switch_to.active_element.send_keys(Keys.SHIFT, Keys.ENTER)
