@@ -13,7 +13,7 @@ LINK = re.compile(r"\[([^\]]*)\]\((?:GLOSSARY\.md)?#([^)\s]+)\)")
 #: Notebooks whose links still land on section anchors; their cells belong to other helpers, and the link
 #: fixes are listed in helper h29's report for the lead to apply at the merge (then drop the notebook here:
 #: the strict xfail fails as soon as its links are right).
-PENDING = {"04", "05", "06", "07"}
+PENDING = {"06"}
 
 
 def slug(heading):
