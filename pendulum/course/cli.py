@@ -1,11 +1,16 @@
-"""The course's command line: ``python -m pendulum.course {student,handout,instructor,site,lint,grading-metadata}``.
+"""The course's command line: ``python -m pendulum.course COMMAND`` (student, instructor, assignments, answer-key,
+slides, site, lint, grading-metadata).
 
 The book (the static site) is built by :mod:`pendulum.course.book`; this module's command line runs it too.
 
 Commands (``python -m pendulum.course --help``)::
 
-    python -m pendulum.course student      # notebooks/ -> build/student/: the student copy (``handout`` too)
+    python -m pendulum.course student      # notebooks/ -> build/student/: the student copy, outputs cleared
+                                           # (``handout`` too; ``--execute``: run it, keep the outputs)
     python -m pendulum.course instructor   # notebooks/ -> build/instructor/: each answer cell ends in its solution
+    python -m pendulum.course assignments  # notebooks/ -> build/nbgrader/source/session1 ...: nbgrader's assignments
+    python -m pendulum.course answer-key   # notebooks/ -> build/answer-key/index.html: the lecturer's answer key
+    python -m pendulum.course slides       # notebooks/ -> build/slides/session1.html ...: reveal.js decks, offline
     python -m pendulum.course site         # notebooks/ -> build/site/index.html: the book (Sphinx)
     python -m pendulum.course lint         # the exercise cells follow CONTRIBUTING.md's convention
     python -m pendulum.course grading-metadata notebooks   # nbgrader's metadata into the exercise cells
@@ -19,23 +24,27 @@ from __future__ import annotations
 import argparse
 import sys
 
+from pendulum.course.answer_key import DEFAULT_ANSWER_KEY, build_answer_key
+from pendulum.course.assignments import DEFAULT_ASSIGNMENTS, make_assignments
 from pendulum.course.book import DEFAULT_SITE, build_site
 from pendulum.course.copies import (DEFAULT_HANDOUT, DEFAULT_INSTRUCTOR, DEFAULT_STUDENT, make_instructor,
                                     make_student, write_grading_metadata)
 from pendulum.course.lint import lint
 from pendulum.course.series import DEFAULT_SOURCE, SERIES_GLOB, CourseError, series
+from pendulum.course.slides import DEFAULT_SLIDES, build_slides
 
 __all__ = ["main"]
 
 
 def main(argv=None):
-    """``python -m pendulum.course {student,handout,instructor,site,lint,grading-metadata}``; returns the exit
+    """``python -m pendulum.course {student,handout,instructor,assignments,site,lint,grading-metadata}``; returns the exit
     status."""
     parser = argparse.ArgumentParser(prog="python -m pendulum.course",
                                      description="Build the course from the notebook series.")
     sub = parser.add_subparsers(dest="command", required=True)
     for command, out, text in (
-            ("student", DEFAULT_STUDENT, "the student copy: the committed notebooks, no solutions"),
+            ("student", DEFAULT_STUDENT, "the student copy: the committed notebooks, no solutions, the code "
+                                         "cells' outputs cleared (with --execute: run, outputs kept, to read)"),
             ("handout", DEFAULT_HANDOUT, "the same as 'student' (its old name)"),
             ("instructor", DEFAULT_INSTRUCTOR, "the instructor copy: each answer cell ends in its solution "
                                                "(between nbgrader's markers)")):
@@ -43,8 +52,21 @@ def main(argv=None):
         p.add_argument("--source", default=str(DEFAULT_SOURCE), help="folder of the series (default: %(default)s)")
         p.add_argument("--out", default=str(out), help="output folder (default: %(default)s)")
         p.add_argument("--execute", action="store_true",
-                       help="run each notebook of the copy in a fresh kernel (default: keep the stored outputs)")
+                       help="run each notebook of the copy in a fresh kernel and keep its outputs (default: the "
+                            "student copy's outputs cleared, the instructor copy's stored ones kept)")
         p.add_argument("--timeout", type=float, default=600, help="seconds per cell (default: %(default)s)")
+    p = sub.add_parser("assignments", help="one nbgrader assignment per session of the guide (session1 ... "
+                                           "session4, project): the instructor copy of its notebooks")
+    p.add_argument("--source", default=str(DEFAULT_SOURCE), help="folder of the series (default: %(default)s)")
+    p.add_argument("--out", default=str(DEFAULT_ASSIGNMENTS), help="nbgrader's source folder (default: %(default)s)")
+    p.add_argument("--only", nargs="+", metavar="NAME", help="write only these assignments (e.g. session1)")
+    p = sub.add_parser("answer-key", help="the lecturer's answer key: every exercise's question, expected value "
+                                          "and worked solution, one HTML page that prints well")
+    p.add_argument("--source", default=str(DEFAULT_SOURCE), help="folder of the series (default: %(default)s)")
+    p.add_argument("--out", default=str(DEFAULT_ANSWER_KEY), help="output folder (default: %(default)s)")
+    p = sub.add_parser("slides", help="one reveal.js deck per session (offline: reveal.js and MathJax copied beside)")
+    p.add_argument("--source", default=str(DEFAULT_SOURCE), help="folder of the series (default: %(default)s)")
+    p.add_argument("--out", default=str(DEFAULT_SLIDES), help="output folder (default: %(default)s)")
     p = sub.add_parser("site", help="build the book (Sphinx, MyST-NB) from the executed series")
     p.add_argument("--source", default=str(DEFAULT_SOURCE), help="folder of the series (default: %(default)s)")
     p.add_argument("--out", default=str(DEFAULT_SITE), help="output folder (default: %(default)s)")
@@ -64,6 +86,13 @@ def main(argv=None):
         if args.command in ("student", "handout", "instructor"):
             make = make_instructor if args.command == "instructor" else make_student
             make(args.source, args.out, execute=args.execute, timeout=args.timeout)
+        elif args.command == "answer-key":
+            print(f"open {build_answer_key(args.source, args.out).resolve().as_uri()}")
+        elif args.command == "slides":
+            for deck in build_slides(args.source, args.out):
+                print(f"open {deck.resolve().as_uri()}")
+        elif args.command == "assignments":
+            make_assignments(args.source, args.out, only=args.only)
         elif args.command == "grading-metadata":
             write_grading_metadata(args.notebooks)
         elif args.command == "site":
@@ -79,7 +108,7 @@ def main(argv=None):
             print(f"{len(report.exercises)} exercise(s) in {len(paths)} notebook(s), "
                   f"{len(report.problems)} problem(s)")
             return 1 if report.problems else 0
-    except (ValueError, CourseError) as exc:
+    except (ValueError, ImportError, CourseError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 1
     return 0

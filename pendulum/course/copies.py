@@ -1,9 +1,12 @@
 """The student and instructor copies of the notebook series.
 
-*Student copy.* The committed notebooks, copied (``--execute`` runs them again
-in a fresh kernel): each exercise is a question, an ``answer`` cell
-(``answer_NN_K = None``) and, right after it, the check cell, whose stored
-output says "no answer yet". No solution is in them.
+*Student copy.* The committed notebooks with every code cell's outputs cleared
+(issue 28, *predict, then see*): each exercise is a question, an ``answer`` cell
+(``answer_NN_K = None``) and, right after it, the check cell; no printed number
+or figure below a question answers it before the student has run the cells, as
+students do in class. No solution is in them. ``--execute`` instead runs the copy in
+fresh kernels and keeps what they print: an executed series to read (the book's
+source, the README's run command), not one to hand out.
 
 *Instructor copy.* The same notebooks with each answer cell ending in the
 exercise's solution from :mod:`pendulum.course.bank`, inside nbgrader's
@@ -33,7 +36,7 @@ from pendulum.course.series import DEFAULT_SOURCE, SERIES_GLOB, CourseError, exe
 from pendulum.course.series import cell_tags as _tags
 from pendulum.course.series import read_notebook as _read
 
-__all__ = ["strip_solutions", "insert_solutions", "with_solution", "add_grading_metadata", "write_grading_metadata",
+__all__ = ["strip_solutions", "clear_outputs", "student_notebook", "insert_solutions", "with_solution", "add_grading_metadata", "write_grading_metadata",
            "make_student", "make_instructor", "make_handout", "DEFAULT_STUDENT", "DEFAULT_INSTRUCTOR",
            "BEGIN_SOLUTION", "END_SOLUTION"]
 
@@ -63,6 +66,40 @@ def strip_solutions(nb):
             removed += 1
         kept.append(cell)
     out.cells = kept
+    return out, removed
+
+
+def clear_outputs(nb):
+    """A copy of ``nb`` whose code cells have no outputs and no execution counts (what a
+    student opens before running anything).
+
+    Returns
+    -------
+    (NotebookNode, int)
+        The copy and how many code cells had outputs.
+    """
+    out = copy.deepcopy(nb)
+    cleared = 0
+    for cell in out.cells:
+        if cell.cell_type == "code":
+            cleared += bool(cell.get("outputs"))
+            cell.outputs = []
+            cell.execution_count = None
+    return out, cleared
+
+
+def student_notebook(nb, *, keep_outputs=False):
+    """The student copy of one notebook: solutions removed (:func:`strip_solutions`) and, unless
+    ``keep_outputs``, the code cells' outputs cleared (:func:`clear_outputs`).
+
+    Returns
+    -------
+    (NotebookNode, int)
+        The copy and how many solutions were removed.
+    """
+    out, removed = strip_solutions(nb)
+    if not keep_outputs:
+        out, _ = clear_outputs(out)
     return out, removed
 
 
@@ -113,8 +150,9 @@ def add_grading_metadata(nb, name):
     for found in report.exercises:
         for k, want in ((found.answer, answer_metadata(found.id)), (found.check, check_metadata(found.id))):
             have = nb.cells[k].metadata.get("nbgrader", {})
-            # A lecturer's points are kept; everything else is the course's.
-            merged = {**have, **want, **({"points": have["points"]} if "points" in have and want["grade"] else {})}
+            # The points too are the course's (grading.EFFORT); a lecturer weighs differently in the copy nbgrader
+            # reads (build/nbgrader/source/...), after writing it.
+            merged = {**have, **want}
             if merged != have:
                 nb.cells[k].metadata["nbgrader"] = merged
                 changed += 1
@@ -196,6 +234,8 @@ def insert_solutions(nb, name):
 def _copy_support_files(source, out):
     """Copy what the notebooks may read next to themselves (data, images,
     sanitize.cfg), leaving out notebooks and hidden or cache folders."""
+    if Path(source).resolve() == Path(out).resolve():
+        return  # written in place (Binder's postBuild): they are there already
     for item in Path(source).iterdir():
         if item.name.startswith(".") or item.name == "__pycache__" or item.suffix == ".ipynb":
             continue
@@ -207,15 +247,17 @@ def _copy_support_files(source, out):
             shutil.copy2(item, target)
 
 
-def _build_copy(source, out, transform, *, what, change, execute, timeout, kernel_name, log):
+def _build_copy(source, out, transform, *, what, change, execute, timeout, kernel_name, log, select=None):
     """Write ``transform(notebook, name) -> (notebook, count)`` of every notebook of the series
-    to ``out``, then (``execute``) run each there in a fresh kernel; ``count`` solutions
-    were ``change`` (for the log)."""
+    (or of those whose names ``select(name)`` accepts) to ``out``, then (``execute``) run each there in a
+    fresh kernel; ``count`` solutions were ``change`` (for the log)."""
     import nbformat
 
     paths = series(source)
     if not paths:
         raise ValueError(f"no {SERIES_GLOB} notebooks in {str(source)!r}")
+    if select is not None:
+        paths = [path for path in paths if select(path.name)]
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     _copy_support_files(source, out)
@@ -243,7 +285,10 @@ def _build_copy(source, out, transform, *, what, change, execute, timeout, kerne
 
 def make_student(source=DEFAULT_SOURCE, out=DEFAULT_STUDENT, *, execute=False, timeout=600, kernel_name=None,
                  log=print):
-    """Write the student copy of the series: the committed notebooks (any ``solution`` cell removed).
+    """Write the student copy of the series: the committed notebooks, any ``solution`` cell removed and
+    every code cell's outputs cleared (:func:`student_notebook`), so that nothing printed below a
+    question answers it before the student runs the cells. ``out`` may be ``source`` itself
+    (Binder's ``postBuild`` clears the notebooks in place).
 
     Parameters
     ----------
@@ -252,7 +297,8 @@ def make_student(source=DEFAULT_SOURCE, out=DEFAULT_STUDENT, *, execute=False, t
     out : path-like
         Folder to write; created if needed. Files of the same name are replaced.
     execute : bool
-        Execute each notebook (in ``out``) in a fresh kernel; otherwise the stored outputs are kept.
+        Execute each notebook (in ``out``) in a fresh kernel and keep its outputs: an executed
+        series for reading (the book), not for handing out.
     timeout : float
         Seconds one cell may take.
     kernel_name : str, optional
@@ -271,15 +317,17 @@ def make_student(source=DEFAULT_SOURCE, out=DEFAULT_STUDENT, *, execute=False, t
     CourseError
         If a notebook fails to execute.
     """
-    return _build_copy(source, out, lambda nb, name: strip_solutions(nb), what="student", change="removed",
+    return _build_copy(source, out, lambda nb, name: student_notebook(nb, keep_outputs=execute), what="student",
+                       change="removed",
                        execute=execute, timeout=timeout, kernel_name=kernel_name, log=log)
 
 
 def make_instructor(source=DEFAULT_SOURCE, out=DEFAULT_INSTRUCTOR, *, execute=False, timeout=600,
-                    kernel_name=None, log=print):
+                    kernel_name=None, log=print, select=None):
     """Write the instructor copy of the series (:func:`insert_solutions` on every notebook).
 
-    Parameters and returns as :func:`make_student`; without ``execute`` the copy keeps the
+    Parameters and returns as :func:`make_student`, and ``select(name) -> bool``, which notebooks of the series
+    to write (default: all); without ``execute`` the copy keeps the
     student notebooks' stored outputs, with the check cells' set to "correct". Its folder is
     what nbgrader's ``source/<assignment>/`` holds (README, *Grading with nbgrader*).
 
@@ -291,8 +339,7 @@ def make_instructor(source=DEFAULT_SOURCE, out=DEFAULT_INSTRUCTOR, *, execute=Fa
         If a notebook does not follow the convention or fails to execute.
     """
     return _build_copy(source, out, insert_solutions, what="instructor", change="inserted", execute=execute,
-                       timeout=timeout,
-                       kernel_name=kernel_name, log=log)
+                       timeout=timeout, kernel_name=kernel_name, log=log, select=select)
 
 
 def make_handout(source=DEFAULT_SOURCE, out=DEFAULT_HANDOUT, **options):

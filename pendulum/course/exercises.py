@@ -49,7 +49,7 @@ __all__ = ["Exercise", "REGISTRY", "Verdict", "exercise", "register", "check", "
            "expected", "hint", "ids", "KINDS", "STATUSES", "answer_variable", "verdict_text"]
 
 #: Answer kinds :func:`check` knows how to compare.
-KINDS = ("number", "integer", "array", "bool", "choice", "expression")
+KINDS = ("number", "integer", "array", "bool", "choice", "expression", "design")
 
 _ID = re.compile(r"^(\d\d)\.(\d+)$")
 
@@ -128,6 +128,8 @@ class Exercise:
             return "True or False"
         if self.kind == "choice":
             return "one of " + ", ".join(repr(c) for c in self.choices)
+        if self.kind == "design":  # unit= says what the design is (pendulum.course.design)
+            return f"a design, {self.unit}"
         return "a SymPy expression"
 
 
@@ -547,8 +549,19 @@ def _same_expression(a, e, points=5):
     return True
 
 
+def _check_design(answer, e, ex):
+    from pendulum.course import design  # the engine: any design that meets e, a Specification, is right
+
+    try:
+        missed = design.failures(e, answer)
+    except design.InvalidDesign as why:
+        raise _Wrong(f"this is not a design the check can run: {why}") from None
+    if missed:
+        raise _Wrong("the design is " + "; ".join(missed))
+
+
 _CHECKERS = {"number": _check_number, "integer": _check_integer, "array": _check_array,
-             "bool": _check_bool, "choice": _check_choice, "expression": _check_expression}
+             "bool": _check_bool, "choice": _check_choice, "expression": _check_expression, "design": _check_design}
 
 
 #: The verdicts :func:`verdict` gives, as their line says them after ``[NN.K]``.

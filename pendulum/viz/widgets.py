@@ -473,6 +473,9 @@ def lqr_figure(q_x=1.0, q_angles=1.0, q_rates=1.0, R=1.0, tilt_deg=10.0, *, t_en
     return _lqr_build(q_x, q_angles, q_rates, R, tilt_deg, t_end=t_end, params=params, samples=samples)[0]
 
 
+#: The LQR explorer's titles: the course style's axes size (12 pt), not "small", for a projector.
+_TITLE_SIZE = "medium"
+
 #: The angle axis of :func:`lqr_figure` is clipped here [deg]: a run that falls is
 #: drawn up to the moment a bar passes the horizontal (90 deg), and said to fall.
 ANGLE_CLIP_DEG = 120.0
@@ -521,7 +524,8 @@ def _lqr_data(q_x, q_angles, q_rates, R, tilt_deg, t_end, params, samples):
         verdict = "recovers"
     else:
         verdict = f"still upright, not settled at t = {t_end:g} s"
-    title = f"tilt {tilt_deg:.1f} deg: {verdict}; max |Fk| = {_fixed(force, 1)} N"
+    # Two short lines at the axes' title size: readable from the back of a lecture room.
+    title = f"tilt {tilt_deg:.1f} deg: {verdict}\nmax |Fk| = {_fixed(force, 1)} N"
     return poles, T, dev, title, fallen
 
 
@@ -541,13 +545,13 @@ def _lqr_build(q_x=1.0, q_angles=1.0, q_rates=1.0, R=1.0, tilt_deg=10.0, *, t_en
     ax_p.set_ylabel("Im [1/s]")
     ax_p.grid(True, alpha=0.3)
     ax_p.legend(loc="best", fontsize="small")
-    ax_p.set_title(f"slowest pole Re = {_fixed(poles.real.max(), 3)} 1/s", fontsize="small")
+    ax_p.set_title(f"slowest pole Re = {_fixed(poles.real.max(), 3)} 1/s", fontsize=_TITLE_SIZE)
     traces = [ax_t.plot(T, dev[0], label="x - 1 [m]")[0],
               ax_t.plot(T, np.degrees(dev[1]), label="gamma1 - pi [deg]")[0],
               ax_t.plot(T, np.degrees(dev[2]), label="gamma2 - pi [deg]")[0]]
     fell = ax_t.text(0.98, 0.05, "FELL", transform=ax_t.transAxes, ha="right", va="bottom", color="C3",
                      fontsize="x-large", fontweight="bold", visible=fallen)
-    ax_t.set_title(title, fontsize="small")
+    ax_t.set_title(title, fontsize=_TITLE_SIZE)
     ax_t.legend(loc="best", fontsize="small")
     ax_t.set_xlabel("$t$ [s]")
     ax_t.grid(True, alpha=0.3)
@@ -571,13 +575,13 @@ def _lqr_build(q_x=1.0, q_angles=1.0, q_rates=1.0, R=1.0, tilt_deg=10.0, *, t_en
         pole_marks.set_data(poles.real, poles.imag)
         ax_p.relim()
         ax_p.autoscale_view()
-        ax_p.set_title(f"slowest pole Re = {_fixed(poles.real.max(), 3)} 1/s", fontsize="small")
+        ax_p.set_title(f"slowest pole Re = {_fixed(poles.real.max(), 3)} 1/s", fontsize=_TITLE_SIZE)
         traces[0].set_data(T, dev[0])
         traces[1].set_data(T, np.degrees(dev[1]))
         traces[2].set_data(T, np.degrees(dev[2]))
         fell.set_visible(fallen)
         limits(T, dev)
-        ax_t.set_title(title, fontsize="small")
+        ax_t.set_title(title, fontsize=_TITLE_SIZE)
 
     return fig, update
 

@@ -8,7 +8,6 @@ extra); skipped, saying which is missing, where they are absent. Set ``PENDULUM_
 folder to keep one screenshot per page there (else they go to a temporary folder).
 """
 import os
-import shutil
 from pathlib import Path
 
 import pytest
@@ -16,19 +15,15 @@ import pytest
 from pendulum.course import book
 from pendulum.course.book import extension
 from pendulum.course.series import read_notebook, series
-from test_book import raw_markdown  # tests/course/ is on sys.path (pytest's rootdir-relative import)
+from offline_chromium import MISSING, offline_driver  # tests/course/ is on sys.path (rootdir-relative import)
+from test_book import raw_markdown
 
 pytestmark = pytest.mark.slow  # Chromium renders every page of the book: about 25 s
 
 ROOT = Path(__file__).resolve().parents[2]
-CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
-CHROMEDRIVER = shutil.which("chromedriver") or ("/usr/bin/chromedriver" if Path("/usr/bin/chromedriver").exists()
-                                                 else None)
-
 webdriver = pytest.importorskip("selenium.webdriver", reason="selenium is not installed (pip install -e '.[test]')")
-if not (CHROMIUM and CHROMEDRIVER):
-    pytest.skip("headless Chromium check needs Debian's chromium and chromium-driver "
-                "(apt-get install chromium chromium-driver); not found on PATH", allow_module_level=True)
+if MISSING:
+    pytest.skip(MISSING, allow_module_level=True)
 
 # MathJax 2 has finished once its queue runs this callback; "done" also when a page loads no MathJax.
 _WAIT_FOR_MATHJAX = """
@@ -70,20 +65,7 @@ def site(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def browser(tmp_path_factory):
-    from selenium.webdriver.chrome.service import Service
-
-    options = webdriver.ChromeOptions()
-    options.binary_location = CHROMIUM
-    for flag in ["--headless", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--no-first-run",
-                 "--disable-background-networking", "--disable-component-update", "--disable-sync",
-                 f"--user-data-dir={tmp_path_factory.mktemp('chromium-profile')}", "--window-size=1280,1600",
-                 # Offline: every request that is not a file goes to a closed port and fails, so a page
-                 # that needs the network logs an error below.
-                 "--proxy-server=http://127.0.0.1:9", "--proxy-bypass-list=<-loopback>"]:
-        options.add_argument(flag)
-    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-    driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
-    driver.set_script_timeout(120)
+    driver = offline_driver(tmp_path_factory.mktemp("chromium-profile"))
     yield driver
     driver.quit()
 

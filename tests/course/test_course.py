@@ -79,12 +79,17 @@ def test_grading_metadata_is_written_once_and_keeps_everything_else(tmp_path, ca
     for before, after in zip(nb.cells, fixed.cells):
         assert before.source == after.source and before.get("outputs") == after.get("outputs")
         assert {k: v for k, v in after.metadata.items() if k != "nbgrader"} == dict(before.metadata)
-    # A lecturer's points stay; a second run changes nothing.
-    fixed.cells[4].metadata.nbgrader["points"] = 3
-    nbformat.write(fixed, str(path))
+    # The check is worth the exercise's points by effort (grading.EFFORT), and a second run changes nothing.
+    assert fixed.cells[4].metadata.nbgrader["points"] == grading.points("00.1") == grading.EFFORT["00.1"]
     text = path.read_bytes()
     assert main(["grading-metadata", str(path)]) == 0 and path.read_bytes() == text
     assert "up to date" in capsys.readouterr().out
+    # Points set by hand in a notebook of the series are the course's again after the command (a lecturer
+    # weighs in nbgrader's source, build/nbgrader/source/, after `python -m pendulum.course assignments`).
+    fixed.cells[4].metadata.nbgrader["points"] = 7
+    nbformat.write(fixed, str(path))
+    assert main(["grading-metadata", str(path)]) == 0
+    assert nbformat.read(str(path), as_version=4).cells[4].metadata.nbgrader["points"] == grading.points("00.1")
 
 
 def test_the_lint_finds_wrong_grading_metadata():

@@ -39,6 +39,8 @@ def test_every_exercise_accepts_its_own_answer(id_, capsys):
         assert isinstance(value, sm.Expr)
     elif item.kind == "choice":
         assert value in item.choices
+    elif item.kind == "design":  # the expected value is a specification; its own answer, the design it names
+        value = value.example
     assert item.question, "every exercise says what it asks"
     ok, out = _check(capsys, id_, value)
     assert ok is True and out.startswith(f"[{id_}] correct")

@@ -6,7 +6,8 @@ cell gets the stored output "[NN.K] correct.". One strict nbval pass over the co
 proves that every solution runs in its notebook, prints nothing, and passes its
 check, and that no other output changes (a solution that overwrote a variable
 the notebook uses later would change it). The student copy itself, whose checks
-say "no answer yet", is checked by the suite's nbval run over notebooks/.
+say "no answer yet", is checked by the suite's nbval run over notebooks/ (its outputs cleared, the copy a
+student opens is tests/course/test_student_copy.py's).
 """
 import subprocess
 import sys
@@ -14,7 +15,7 @@ from pathlib import Path
 
 import pytest
 
-from pendulum.course.copies import make_instructor, make_student
+from pendulum.course.copies import make_instructor
 from pendulum.course.lint import lint
 from pendulum.course.series import series
 
@@ -37,11 +38,3 @@ def test_instructor_copy_of_the_series_passes_strict_nbval(tmp_path):
     assert result.returncode == 0, result.stdout[-3000:]
     assert " passed" in result.stdout and "failed" not in result.stdout
 
-
-def test_student_copy_of_the_series_is_the_committed_notebooks(tmp_path):
-    # `python -m pendulum.course student` without --execute: the committed notebooks, which the
-    # suite's nbval run over notebooks/ checks (their checks say "no answer yet").
-    written = make_student(ROOT / "notebooks", tmp_path / "student", log=None)
-    assert [p.read_bytes() for p in written] == [p.read_bytes() for p in series(ROOT / "notebooks")]
-    report = lint(written)
-    assert report.problems == [] and all(e.output.startswith(f"[{e.id}] no answer yet") for e in report.exercises)

@@ -9,6 +9,7 @@ import math
 import numpy as np
 
 from pendulum.course.bank._common import paper as _paper
+from pendulum.course.design import UNSTABLE, InvalidDesign, Requirement, Specification, settling_time
 from pendulum.course.exercises import exercise
 
 # 06 -- LQR (paper: Linear quadratic regulator, eq. 24)
@@ -108,3 +109,102 @@ def _cart_offset_under_push():
     # the analytic Fd / K_x and a nonlinear simulation.
     A, B = _upright_ab()
     return float(-np.linalg.solve(A - B @ _paper_k(), B[:, 0] * _FD06)[0])
+
+
+# 06.4 -- a design exercise (pendulum.course.design): Q and R for the paper's machine, judged on the nonlinear model.
+
+_PUSH06 = 0.1        # [rad], bar 1 knocked off upright (at rest), the start of exercise 06.4
+_SETTLE06 = 2.0      # [s], the settling time asked
+_BAND06 = (0.01, 0.05)  # settled: both angles within 0.01 rad (10 % of the push), the cart within 0.05 m of x = 1
+_RAIL06 = 0.25       # [m], the cart must stay within x = 1 +- 0.25 m
+_FMAX06 = 50.0       # [N], the force the machine can give (its weight, (ma + m1 + m2) g = 49.9 N, rounded)
+_HORIZON06 = 6.0     # [s], the run: three times the settling time asked
+_WEIGHTS06 = (0.0, 1e8)   # the range of each weight in Q; R in _R06
+_R06 = (1e-6, 1e6)
+
+
+def _design_weights(design):
+    """``(Q, R)`` from a student's ``(Q, R)``: Q six weights (its diagonal) or a 6 x 6 matrix, R a number."""
+    try:
+        Q, R = design
+    except (TypeError, ValueError):
+        raise InvalidDesign("answer_06_4 must be a pair (Q, R): Q six weights (x, gamma1, gamma2, xdot, "
+                            "gamma1dot, gamma2dot) or a 6 x 6 matrix, R a number > 0") from None
+    try:
+        Q = np.array(Q, dtype=float)
+        R = float(R)
+    except (TypeError, ValueError):
+        raise InvalidDesign("Q must be numbers (six weights or a 6 x 6 matrix) and R one number") from None
+    if Q.shape == (6,):
+        Q = np.diag(Q)
+    if Q.shape != (6, 6):
+        raise InvalidDesign(f"Q must be six weights or a 6 x 6 matrix, got shape {Q.shape}")
+    if not np.all(np.isfinite(Q)) or not np.allclose(Q, Q.T, rtol=0, atol=1e-12 * max(1.0, np.abs(Q).max())):
+        raise InvalidDesign("Q must be finite and symmetric")
+    low, high = _WEIGHTS06
+    if np.linalg.eigvalsh(Q).min() < -1e-12 * max(1.0, np.abs(Q).max()) or np.abs(Q).max() > high:
+        raise InvalidDesign(f"Q must be positive semi-definite with entries up to {high:g} (weights in [{low:g}, "
+                            f"{high:g}])")
+    if not (math.isfinite(R) and _R06[0] <= R <= _R06[1]):
+        raise InvalidDesign(f"R must be a number in [{_R06[0]:g}, {_R06[1]:g}], got {R!r}")
+    return Q, R
+
+
+def _run_06_4(design):
+    """Design ``(Q, R)``: its LQR gain on the paper's model, then the nonlinear loop from bar 1 knocked 0.1 rad."""
+    import pendulum as pd
+    from pendulum.analysis import lqr
+
+    Q, R = _design_weights(design)
+    Xd = lqr.PAPER_XD
+    try:
+        K = pd.lqr_gain(Xd, pd.PAPER, Q=Q, R=R).K
+    except ValueError:
+        # pendulum.analysis.lqr refuses a Q that leaves a mode unweighted which the plant does not damp.
+        return {UNSTABLE: "the Riccati equation has no stabilising solution for this Q and R: every mode that "
+                          "can drift must be weighted, the cart's position too (q_x > 0)"}
+    t = np.linspace(0.0, _HORIZON06, 1201)
+    start = Xd + np.array([0.0, _PUSH06, 0.0, 0.0, 0.0, 0.0])
+    try:
+        y = pd.simulate(start, (0.0, _HORIZON06), pd.PAPER, lqr.feedback_loads(K, Xd), t_eval=t, rtol=1e-8,
+                        atol=1e-10, time_limit=30.0).y
+    except pd.IntegrationError as exc:
+        return {UNSTABLE: f"the closed loop could not be simulated ({exc})"}
+    tilt = np.abs(y[1:3] - np.pi).max()
+    if tilt > np.pi / 2:
+        return {UNSTABLE: f"a bar falls past the horizontal ({np.degrees(tilt):.0f} degrees from upright)"}
+    deviation = np.vstack([np.abs(y[1:3] - np.pi).max(axis=0), y[0] - Xd[0]])
+    return {"settling": settling_time(t, deviation, _BAND06),
+            "force": float(np.abs(lqr.feedback_force(K, y, Xd)).max()),
+            "rail": float(np.abs(y[0] - Xd[0]).max())}
+
+
+def _example06():
+    # The solution's design (solution= below): the cart's position and speed weighed up, R = 1.
+    return (np.diag([1000.0, 1.0, 1.0, 100.0, 1.0, 1.0]), 1.0)
+
+
+@exercise("06.4", "design",
+          unit="(Q, R): Q six weights (x, gamma1, gamma2, xdot, gamma1dot, gamma2dot) or a 6 x 6 matrix, R > 0",
+          hint=("start from Q = I, R = 1 and read what fails. |K_x| = sqrt(q_x / R): a heavier q_x (or a smaller R) "
+                "pulls the cart back faster and costs force; a weight on the cart's speed damps its return."),
+          explanation=("Any Q, R that meets the specification is right. Q = I is far too slow (its slowest pair, "
+                       "-0.33 +- 0.30j, is the cart creeping back); raising q_x to about 1000 moves that pair to "
+                       "about -2 1/s, and weighting the cart's speed settles it in about 1 s, with a peak force of "
+                       "about 35 N, set mostly by the first instant, K_gamma1 times the push."),
+          solution="""
+# Q = I is too slow: weigh the cart's position and speed up, keep R = 1 (the force stays near K_gamma1 * 0.1 rad).
+answer_06_4 = (np.diag([1000.0, 1.0, 1.0, 100.0, 1.0, 1.0]), 1.0)
+""")
+def _lqr_design_spec():
+    """Design Q and R: from bar 1 knocked 0.1 rad off upright (at rest), settle in 2 s within 50 N, on the rail."""
+    # The specification itself is the expected value (pendulum.course.design): the check runs the design on the
+    # nonlinear model; tests/course/test_design.py holds each requirement against designs known to miss it.
+    return Specification(
+        task=("Q and R for the paper's machine: bar 1 knocked 0.1 rad off upright at rest, the cart at x = 1; "
+              "settled = both angles within 0.01 rad and the cart within 0.05 m of x = 1 from then on"),
+        answer="(Q, R)", run=_run_06_4,
+        requirements=(Requirement("settling time", "settling", _SETTLE06, "too slow", "s"),
+                      Requirement("peak |Fk|", "force", _FMAX06, "saturates", "N"),
+                      Requirement("cart's excursion |x - 1|", "rail", _RAIL06, "leaves the rail", "m")),
+        example=_example06())
