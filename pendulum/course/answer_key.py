@@ -31,6 +31,8 @@ section.exercise { border: 1px solid #bbb; border-radius: 4px; padding: 0.6em 1e
 .meta { color: #444; font-size: 0.9em; }
 .expected { background: #eef5ee; padding: 0.3em 0.6em; }
 pre { background: #f4f4f4; padding: 0.6em; overflow-x: auto; font-size: 0.85em; white-space: pre-wrap; }
+/* MathJax's hidden MathML copy asks for TeX web fonts the local copy lacks (see the book's pendulum.css). */
+.MJX_Assistive_MathML, .MJX_Assistive_MathML * { font-family: serif !important; }
 table { border-collapse: collapse; } td, th { border: 1px solid #bbb; padding: 0.2em 0.5em; }
 @media print {
   body { max-width: none; margin: 0; font-size: 10.5pt; }
@@ -42,7 +44,8 @@ table { border-collapse: collapse; } td, th { border: 1px solid #bbb; padding: 0
 
 _MATHJAX = ('<script type="text/x-mathjax-config">MathJax.Hub.Config({tex2jax: {inlineMath: [["\\\\(", "\\\\)"]], '
             'displayMath: [["\\\\[", "\\\\]"]], processEscapes: true}, "HTML-CSS": {availableFonts: [], '
-            'preferredFont: null, webFont: "STIX-Web", imageFont: null}, messageStyle: "none"});</script>\n'
+            'preferredFont: null, webFont: "STIX-Web", imageFont: null, styles: {"@font-face": {"font-family": '
+            '"MathJax_Blank", "src": "local(\'MathJax_Blank\')"}}}, messageStyle: "none"});</script>\n'
             '<script src="mathjax/MathJax.js?config=TeX-AMS-MML_HTMLorMML-full,Safe"></script>')
 
 

@@ -6,7 +6,8 @@ committed notebooks (their figures are stored in them). Which cells become slide
 
 * in a notebook with cells tagged ``slide`` (06), those cells;
 * in any other, by rule: each markdown cell with a heading of level 1 or 2, each exercise question
-  (``**Exercise NN.K.**``) and each code cell with a figure.
+  (``**Exercise NN.K.**``) and each code cell with a figure, except under a heading that says
+  ``(optional)``.
 
 Either way a heading cell shows its heading and the paragraph after it, a question is whole, and a code cell
 shows its figure alone.
@@ -56,9 +57,13 @@ MathJax.Hub.Config({
 </script>
 <script src="mathjax/MathJax.js?config=TeX-AMS-MML_HTMLorMML-full,Safe"></script>
 <style>
-.reveal h1 { font-size: 1.7em; } .reveal h2 { font-size: 1.35em; } .reveal p, .reveal li { font-size: 0.75em; }
+/* Projector sizes: JupyterLab's 14 px text is unreadable from the back of a room. */
+.reveal .jp-RenderedHTMLCommon { font-size: 30px; line-height: 1.35; }
+.reveal .jp-RenderedHTMLCommon p, .reveal .jp-RenderedHTMLCommon li { font-size: 1em; }
+.reveal .jp-RenderedHTMLCommon h1 { font-size: 1.5em; } .reveal .jp-RenderedHTMLCommon h2 { font-size: 1.3em; }
 .reveal .jp-OutputArea-output img { max-height: 620px; }
 .reveal .MJXc-display, .reveal .MathJax_Display { font-size: 0.9em; }
+.MJX_Assistive_MathML, .MJX_Assistive_MathML * { font-family: serif !important; }
 </style>
 {%- endblock html_head_js_mathjax -%}
 {% block footer_js %}
@@ -99,12 +104,19 @@ def _has_figure(cell):
 def slide_cells(nb):
     """The cells of ``nb`` that become slides (copies, each marked a slide), by tag or by rule (module doc)."""
     tagged = any(SLIDE_TAG in cell_tags(c) for c in nb.cells)
-    chosen = []
+    chosen, optional = [], False
     for cell in nb.cells:
+        if cell.cell_type == "markdown":  # the rule leaves out what sits under an "(optional)" heading
+            for line in cell.source.split("\n"):
+                level = len(line) - len(line.lstrip("#"))
+                if 1 <= level <= 3 and line[level:level + 1] == " ":
+                    optional = "(optional)" in line
         if tagged:
             if SLIDE_TAG not in cell_tags(cell):
                 continue
             cell = copy.deepcopy(cell)
+        elif optional:
+            continue
         elif cell.cell_type == "markdown" and _EXERCISE.match(cell.source):
             cell = copy.deepcopy(cell)
         elif cell.cell_type == "markdown" and any(_HEADING.match(line) for line in cell.source.split("\n")):
@@ -188,7 +200,8 @@ def build_slides(source=DEFAULT_SOURCE, out=DEFAULT_SLIDES, *, log=print):
     with tempfile.TemporaryDirectory() as folder:
         (Path(folder) / "pendulum_slides.html.j2").write_text(TEMPLATE)
         exporter = SlidesExporter(extra_template_paths=[folder], template_file="pendulum_slides.html.j2",
-                                  exclude_input=True, exclude_input_prompt=True, exclude_output_prompt=True)
+                                  reveal_url_prefix="reveal.js", reveal_theme="white", exclude_input=True,
+                                  exclude_input_prompt=True, exclude_output_prompt=True)
         for name, members in sessions.items():
             title = f"Session {name[len('session'):]}" if name.startswith("session") else name.capitalize()
             body, _ = exporter.from_notebook_node(deck_notebook(members, f"{title}: the double pendulum on a cart"))

@@ -74,8 +74,7 @@ $S_r = \tfrac12\vec\alpha\cdot I\vec\alpha + \vec\alpha\cdot(\vec\omega\times I\
 $\alpha_x = \dot\omega_b$ holds $\dot\omega_b$, so
 $\partial S_r/\partial\dot\omega_b = I_1\dot\omega_b + (\vec\omega\times I\vec\omega)_x = I_1\dot\omega_b - I_1\omega_a^2\sin\beta\cos\beta$.
 Together:
-$$\frac{\partial S}{\partial\dot\omega_b} = \frac{ml^2}{3}\dot\omega_b + \frac{mLl}{2}\cos\beta\,\dot\omega_a
-- \frac{ml^2}{3}\,\omega_a^2\sin\beta\cos\beta .$$
+$$\frac{\partial S}{\partial\dot\omega_b} = \frac{ml^2}{3}\dot\omega_b + \frac{mLl}{2}\cos\beta\,\dot\omega_a - \frac{ml^2}{3}\,\omega_a^2\sin\beta\cos\beta .$$
 
 *Generalized force.* Gravity $-mg\hat z$ at G: $Q_\beta = \vec v^{\,b}_G\cdot(-mg\hat z) = -\tfrac{mgl}{2}\sin\beta$;
 the arm's torque $\tau$ does nothing in $\beta$.

@@ -71,7 +71,7 @@ def test_one_deck_per_session_and_no_network_in_them(kit):
         text = deck.read_text()
         assert not re.findall(r'(?:src|href)="(?:https?:)?//', text), deck.name
         assert "require(" not in text and "unpkg.com" not in text and "cdnjs" not in text, deck.name
-        assert "jp-InputArea" not in text, deck.name  # figures, never code
+        assert not re.search(r'class="[^"]*(jp-CodeMirrorEditor|jp-InputPrompt)', text), deck.name  # no code
 
 
 def test_tagged_cells_make_06s_slides_and_a_rule_makes_the_others():
@@ -112,16 +112,21 @@ def browser(tmp_path_factory):
 
 
 def _open(browser, path):
-    """Open ``path``; the failed requests, the requests that are not files, and the console errors."""
+    """Open ``path``; its failed requests, its requests that are not files, and the console errors. A request
+    is the page's when the page's document sent it (Chromium's own background requests are not)."""
     browser.get_log("performance")
     browser.get_log("browser")
     browser.get(path.as_uri())
     assert browser.execute_async_script(_WAIT_FOR_MATHJAX) == "typeset", f"{path.name}: MathJax did not load"
     events = [json.loads(e["message"])["message"] for e in browser.get_log("performance")]
-    failed = [e["params"] for e in events if e["method"] == "Network.loadingFailed"]
-    urls = [e["params"]["request"]["url"] for e in events if e["method"] == "Network.requestWillBeSent"]
+    sent = {e["params"]["requestId"]: e["params"] for e in events if e["method"] == "Network.requestWillBeSent"
+            and e["params"].get("documentURL") == path.as_uri()}
+    urls = [r["request"]["url"] for r in sent.values()]
+    failed = [(sent[e["params"]["requestId"]]["request"]["url"], e["params"].get("errorText"))
+              for e in events if e["method"] == "Network.loadingFailed" and e["params"]["requestId"] in sent]
     remote = [u for u in urls if not u.startswith(("file:", "data:", "blob:", "about:"))]
     errors = [e["message"] for e in browser.get_log("browser") if e["level"] == "SEVERE"]
+    assert any(u == path.as_uri() for u in urls), "the page's own request is seen"
     return failed, remote, errors, urls
 
 
@@ -150,5 +155,5 @@ def test_the_answer_key_renders_offline(kit, browser):
     facts = browser.execute_script(
         "return {math: document.querySelectorAll('script[type^=\"math/tex\"]').length,"
         " errors: document.querySelectorAll('.MathJax_Error, merror').length,"
-        " raw: document.body.innerText.includes('\\\\(')};")
+        " raw: document.body.innerText.includes('\\\\(') || document.body.innerText.includes('$$')};")
     assert facts["math"] > 100 and facts["errors"] == 0 and not facts["raw"], facts
