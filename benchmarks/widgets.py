@@ -33,7 +33,9 @@ MOVES = {
     "free_motion (03)": [("b1", 0.0), ("b2", 2.0), ("gamma1", 1.0), ("b1", 0.7), ("gamma1", math.pi / 2)],
     "circle_speed (05)": [("omega", 2.0), ("omega", 4.0), ("gamma2", 3 * math.pi / 4), ("omega", 1.0),
                           ("gamma2", math.pi / 4)],
-    "lqr (06)": [("R", 0.01), ("q_angles", 100.0), ("tilt_deg", 40.0), ("tilt_deg", 10.0), ("R", 1.0)],
+    "lqr (06)": [("R", 0.01), ("q_angles", 100.0), ("tilt_deg", 40.0), ("tilt_deg", 10.0), ("R", 1.0),
+                 # the browser benchmark's large moves (End, Home): a fall each
+                 ("tilt_deg", 60.0), ("tilt_deg", -60.0), ("tilt_deg", 10.0)],
 }
 # Arrow-key steps from the start (one slider step each): what fine control costs.
 STEPS = {

@@ -500,7 +500,9 @@ def _lqr_data(q_x, q_angles, q_rates, R, tilt_deg, t_end, params, samples):
     # falls: a spinning bar under a large gain would otherwise cost the slider
     # seconds. rtol = 1e-6, the tolerance of notebook 06's maps: the closed loop is not chaotic, and
     # against 1e-8 the curves move by under 1e-4 of their range and no verdict changes.
-    edges = np.unique(np.clip(np.array([0.0, 1.0, 2.0, 3.0, 5.0, 10.0, t_end]), 0.0, t_end))
+    # A large tilt falls within a few tenths of a second, and the bar spinning under the gain after that is
+    # most of the cost of a fall: the first second in short pieces stops it soon after the horizontal.
+    edges = np.unique(np.clip(np.array([0.0, 0.15, 0.3, 0.5, 0.75, 1.0, 2.0, 3.0, 5.0, 10.0, t_end]), 0.0, t_end))
     t = np.union1d(t, edges)
 
     def fell(_t, y):  # a bar past the horizontal
