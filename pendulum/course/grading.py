@@ -16,7 +16,7 @@ then releases the student copy, and ``nbgrader autograde`` scores each check:
   (outside nbgrader it only prints its verdict, so Run All never stops).
 
 The series is graded as one nbgrader assignment per session of the instructor's guide
-(:data:`SESSIONS`: ``session1`` ... ``session4``, and notebook 09 as ``project``), written by
+(:data:`SESSIONS`: ``session1`` ... ``session4``, notebook 09 as ``project`` and 10 as ``lab``), written by
 ``python -m pendulum.course assignments`` (:mod:`pendulum.course.assignments`).
 """
 from __future__ import annotations
@@ -39,14 +39,15 @@ EFFORT_LEVELS = {
 EFFORT = {
     "00.1": 1, "00.2": 1,
     "01.1": 2, "01.2": 2,
-    "02.1": 3, "02.2": 3, "02.3": 5,
+    "02.1": 3, "02.2": 3, "02.3": 5, "02.4": 2,
     "03.1": 1, "03.2": 2, "03.3": 3,
     "04.1": 2, "04.2": 2, "04.3": 2,
     "05.1": 1, "05.2": 2, "05.3": 2, "05.4": 3,
     "06.1": 1, "06.2": 1, "06.3": 2, "06.4": 3,
     "07.1": 2, "07.2": 2, "07.3": 2, "07.4": 2,
     "08.1": 2, "08.2": 1, "08.3": 1,
-    "09.1": 3, "09.2": 2, "09.3": 2,
+    "09.1": 3, "09.2": 2, "09.3": 2, "09.4": 2,
+    "10.1": 1, "10.2": 1, "10.3": 1, "10.4": 3,
 }
 
 #: The nbgrader assignments: one per session of the instructor's guide (notebooks/INSTRUCTORS.md), its
@@ -58,6 +59,7 @@ SESSIONS = {
     "session3": ("04", "05", "07"),
     "session4": ("06", "08"),
     "project": ("09",),
+    "lab": ("10",),
 }
 
 

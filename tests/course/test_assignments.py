@@ -22,7 +22,8 @@ def test_every_notebook_of_the_series_is_in_one_assignment():
 
 
 def test_a_notebook_outside_the_plan_is_an_assignment_of_its_own():
-    assert grading.assignment_of("10-lab.ipynb") == "notebook10"
+    assert grading.assignment_of("11-furuta.ipynb") == "notebook11"
+    assert grading.assignment_of("10-lab-rig.ipynb") == "lab"
     assert grading.assignment_of("07") == "session3"
     with pytest.raises(ValueError, match="two-digit number"):
         grading.assignment_of("lab.ipynb")

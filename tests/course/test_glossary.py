@@ -10,10 +10,6 @@ NOTEBOOKS = Path(__file__).resolve().parents[2] / "notebooks"
 GLOSSARY = NOTEBOOKS / "GLOSSARY.md"
 LINK = re.compile(r"\[([^\]]*)\]\((?:GLOSSARY\.md)?#([^)\s]+)\)")
 
-#: Notebooks whose links still land on section anchors; their cells belong to other helpers, and the link
-#: fixes are listed in helper h29's report for the lead to apply at the merge (then drop the notebook here:
-#: the strict xfail fails as soon as its links are right).
-PENDING = {"06"}
 
 
 def slug(heading):
@@ -75,9 +71,7 @@ def test_links_inside_the_glossary_land_on_terms():
         assert anchor in TERMS, (text, anchor)
 
 
-@pytest.mark.parametrize("path", [
-    pytest.param(p, marks=pytest.mark.xfail(strict=True, reason="link fixes listed for the lead (h29's report)"))
-    if p.name[:2] in PENDING else p for p in sorted(NOTEBOOKS.glob("[0-9][0-9]-*.ipynb"))], ids=lambda p: p.name[:2])
+@pytest.mark.parametrize("path", sorted(NOTEBOOKS.glob("[0-9][0-9]-*.ipynb")), ids=lambda p: p.name[:2])
 def test_notebook_links_land_on_terms(path):
     wrong = [(i, text, anchor) for i, text, anchor in _links(path) if anchor not in TERMS]
     assert not wrong, f"{path.name}: (cell, link text, anchor) not on a term heading: {wrong}"
