@@ -393,7 +393,7 @@ class MultibodyModel:
 
     # -- simulation -----------------------------------------------------------------------
     def simulate(self, y0, t_span, *, r=None, method=DEFAULT_METHOD, rtol=DEFAULT_RTOL, atol=DEFAULT_ATOL,
-                 t_eval=None, dense_output=False, max_step=math.inf, time_limit=DEFAULT_TIME_LIMIT, inputs=None):
+                 t_eval=None, dense_output=False, max_step=math.inf, time_limit=DEFAULT_TIME_LIMIT):
         """Integrate from ``y0`` over ``t_span``, within a wall-clock budget.
 
         Parameters
@@ -407,9 +407,6 @@ class MultibodyModel:
             constant numbers, or ``r(t, y)`` returning them (a feedback law); default zero.
         method, rtol, atol, t_eval, dense_output, max_step, time_limit
             As :func:`pendulum.simulate` takes them (DOP853, ``1e-10``, a 60 s budget).
-        inputs : array_like or callable, optional
-            The former name of ``r``, still accepted (``inputs`` now names only the
-            model's input symbols); give one of the two.
 
         Returns
         -------
@@ -423,10 +420,6 @@ class MultibodyModel:
         pendulum.IntegrationError
             The integrator failed, the state stopped being finite, or the time limit passed.
         """
-        if inputs is not None:
-            if r is not None:
-                raise ArgumentTypeError("give the input vector as r (inputs is its former name), not both")
-            r = inputs
         y0 = self._state(y0, "y0")
         self._check_on_constraints(y0, "y0")
         if callable(r):

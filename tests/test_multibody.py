@@ -77,9 +77,6 @@ def test_sleigh_inputs_as_a_feedback_law(sleigh):
     np.testing.assert_allclose(sol.y[3, -1], 3.0 * 2.0 / 1.5, rtol=1e-9)
     np.testing.assert_allclose(model.simulate(y0, (0.0, 2.0), r=[3.0, 0.0], t_eval=[2.0]).y, sol.y,
                                rtol=1e-12, atol=1e-12)
-    # inputs= is r's former name, still accepted (notebook 09 was written with it): the same motion.
-    np.testing.assert_array_equal(model.simulate(y0, (0.0, 2.0), inputs=[3.0, 0.0], t_eval=[2.0]).y,
-                                  model.simulate(y0, (0.0, 2.0), r=[3.0, 0.0], t_eval=[2.0]).y)
 
 
 def test_rolling_disk_critical_speed(disk):

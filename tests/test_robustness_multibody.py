@@ -222,7 +222,6 @@ def test_a_zero_mass_is_named_at_construction_and_in_rhs():
     (lambda m: m.linearize(UP, r_eq=[1.0, 2.0]), ValueError, r"r_eq must be 1 finite numbers"),
     (lambda m: m.constraint_residual([np.nan, 0.0, 0.0, 0.0]), ValueError, r"y must be finite"),
     (lambda m: m.output("energy", UP), ValueError, r"name must be one of"),
-    (lambda m: m.simulate(UP, (0.0, 1.0), r=[1.0], inputs=[1.0]), TypeError, r"give the input vector as r"),
     (lambda m: m.lqr(UP, states=[0, 0]), ValueError, r"states must be distinct indices"),
 ])
 def test_evaluation_arguments_are_named(cartpole, call, error, match):

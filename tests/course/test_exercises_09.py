@@ -64,10 +64,10 @@ def test_09_hand_linearization_matches_the_package():
     # The hand model above is the package's linearization restricted to the six states (a check of the
     # hand model itself, so that 09.3's ranks are not a coincidence).
     from pendulum.multibody import MultibodyModel
-    from pendulum.symbolic.robot import equations, two_wheeled_robot
+    from pendulum.symbolic.robot import two_wheeled_robot
 
     rb = two_wheeled_robot()
-    model = MultibodyModel(equations(), rb.values(), inputs=rb.inputs)
+    model = MultibodyModel(rb.method, rb.values(), inputs=rb.inputs)
     keep = [1, 2, 3, 6, 7, 8]
     for v0 in (0.0, 0.5):
         A, B = model.linearize(np.r_[np.zeros(6), v0, 0.0, 0.0])

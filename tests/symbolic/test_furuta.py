@@ -74,7 +74,7 @@ def test_lqr_balances_it_from_a_tenth_of_a_radian(model):
     t = np.linspace(0.0, 5.0, 501)
     free = model.simulate(y0, (0.0, 2.0))
     assert np.abs(free.y[1]).max() > 1.0   # without the motor it falls
-    run = model.simulate(y0, (0.0, 5.0), inputs=lambda t, y: -K @ y, t_eval=t)
+    run = model.simulate(y0, (0.0, 5.0), r=lambda t, y: -K @ y, t_eval=t)
     assert np.abs(run.y[1]).max() < 0.2            # it never went far
     assert np.abs(run.y[:, -1]).max() < 1e-3       # and is upright and at rest after 5 s
 

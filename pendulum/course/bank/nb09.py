@@ -20,10 +20,10 @@ _V09_2 = 0.5    # [m/s], the forward speed of exercise 09.2
 def _model():
     """The robot's numerical model (``MultibodyModel`` of its Gibbs-Appell equations), built once."""
     from pendulum.multibody import MultibodyModel
-    from pendulum.symbolic.robot import equations, two_wheeled_robot
+    from pendulum.symbolic.robot import two_wheeled_robot
 
     rb = two_wheeled_robot()
-    return MultibodyModel(equations(), rb.values(), inputs=rb.inputs)
+    return MultibodyModel(rb.method, rb.values(), inputs=rb.inputs)
 
 
 def _values():
@@ -61,8 +61,7 @@ def _start_wrong(rhs_pitch=-2 * _TAU09_1, wheel_inertia=True):
                        "tips the body back. Solving the two gives v' > 0 and theta'' < 0."),
           solution="""
 # Upright at rest only the torques act: the robot's M u' = f with tau_L = tau_R = 0.5 N m.
-from pendulum.symbolic.robot import equations
-ga_09_1 = equations()
+ga_09_1 = rb.method
 rest_09_1 = {s: 0 for s in rb.q + rb.u} | {rb.inputs[0]: 0.5, rb.inputs[1]: 0.5}
 accelerations_09_1 = ga_09_1.mass_matrix.xreplace(values).xreplace(rest_09_1).LUsolve(
     ga_09_1.forcing.xreplace(values).xreplace(rest_09_1))
@@ -72,9 +71,10 @@ def _start_acceleration():
     """The forward acceleration v' [m/s^2] of the robot upright at rest the instant both motors apply 0.5 N m."""
     import sympy as sm
 
-    from pendulum.symbolic.robot import equations, two_wheeled_robot
+    from pendulum.symbolic.robot import two_wheeled_robot
 
-    rb, ga = two_wheeled_robot(), equations()
+    rb = two_wheeled_robot()
+    ga = rb.method
     rest = {s: 0 for s in rb.q + rb.u} | dict.fromkeys(rb.inputs, _TAU09_1)
     values = rb.values()
     acc = ga.mass_matrix.xreplace(values).xreplace(rest).LUsolve(ga.forcing.xreplace(values).xreplace(rest))
