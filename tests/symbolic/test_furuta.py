@@ -87,3 +87,23 @@ def test_values_are_given_by_name():
         MultibodyModel.of(furuta_pendulum(), **{k: v for k, v in RIG.items() if k != "g"})
     with pytest.raises(ValueError, match="m_p"):
         MultibodyModel.of(furuta_pendulum(), **RIG | {"m_p": -0.1})
+
+
+@pytest.mark.parametrize("kw, match", [
+    (dict(Q=np.diag([1.0, -1.0, 1.0, 1.0])), r"Q must be positive semi-definite"),
+    (dict(Q=np.full((4, 4), np.nan)), r"Q must be finite"),
+    (dict(R=[[0.0]]), r"R must be positive definite"),
+    (dict(R=-1.0), r"R must be > 0"),
+])
+def test_lqr_weights_are_checked_by_the_shared_design(model, kw, match):
+    # The same checks, and the same words, as the cart chain's pd.lqr_gain and the robot's MultibodyModel.lqr
+    # (tests/test_robustness_multibody.py): the Furuta pendulum lands on the one design, not a weaker path.
+    with pytest.raises(ValueError, match=match):
+        model.lqr(np.zeros(4), **kw)
+
+
+def test_an_unweighted_arm_angle_is_refused_as_undetectable(model):
+    # theta enters no equation (the motor axis is vertical) and Q = diag(0, 1, 1, 1) leaves it out of the cost:
+    # the Riccati solution keeps its eigenvalue at 0, which the design names instead of returning that gain.
+    with pytest.raises(ValueError, match=r"eigenvalue 0 \(mostly theta\) is not detectable"):
+        model.lqr(np.zeros(4), Q=np.diag([0.0, 1.0, 1.0, 1.0]))
