@@ -261,16 +261,36 @@ class Model:
     def _jacobians(self, y, p, L):
         s = y.tolist()
         a = self.scalar_code["accelerations"](*s, *L, *p)
-        out = np.array(self.scalar_code["jacobians"](*s, *a, *L, *p))
-        d = self.d
-        M = out[: d * d].reshape(d, d)
-        J = out[d * d: d * d + 2 * d * d].reshape(d, 2 * d)
-        Bf = out[d * d + 2 * d * d:].reshape(d, self.n_inputs)
-        A = np.zeros((2 * d, 2 * d))
-        A[:d, d:] = np.eye(d)
-        A[d:] = np.linalg.solve(M, J)
-        B = np.zeros((2 * d, self.n_inputs))
-        B[d:] = np.linalg.solve(M, Bf)
+        return self.state_space(np.array(self.scalar_code["jacobians"](*s, *a, *L, *p)))
+
+    def state_space(self, entries, inputs=None):
+        """``A``, ``B`` from the generated ``jacobians``' entries: ``A = [[0, I], M^-1 J]``, ``B = [0, M^-1 df/dL]``.
+
+        The one place that knows the generated function's layout (``M``, then ``J = df/d(q, qdot)``, then
+        ``df/dL``, each row by row), for one state or a batch.
+
+        Parameters
+        ----------
+        entries : ndarray, shape (E,) or (P, E)
+            What ``code.numpy["jacobians"]`` (or the scalar version) returns at a state, or at ``P`` states.
+        inputs : int, optional
+            Keep only the first ``inputs`` columns of ``B`` (the cart force alone: 1); default all.
+
+        Returns
+        -------
+        A : ndarray, shape (2d, 2d) or (P, 2d, 2d)
+        B : ndarray, shape (2d, k) or (P, 2d, k)
+        """
+        d, k = self.d, self.n_inputs if inputs is None else inputs
+        lead = entries.shape[:-1]
+        M = entries[..., : d * d].reshape(*lead, d, d)
+        J = entries[..., d * d: 3 * d * d].reshape(*lead, d, 2 * d)
+        Bf = entries[..., 3 * d * d:].reshape(*lead, d, self.n_inputs)[..., :k]
+        A = np.zeros(lead + (2 * d, 2 * d))
+        A[..., :d, d:] = np.eye(d)
+        A[..., d:, :] = np.linalg.solve(M, J)
+        B = np.zeros(lead + (2 * d, k))
+        B[..., d:, :] = np.linalg.solve(M, Bf)
         return A, B
 
     def _residual(self, y, p, L, A):

@@ -74,23 +74,16 @@ class CartInput:
         (``(2d, P)``, accelerations ``qdd``) with ``Fk = F`` held.
 
         :meth:`pendulum.Model.jacobians` for a batch: the same generated ``jacobians``
-        (the NumPy version, ``model.code.numpy``) and the same assembly,
-        ``A = [[0, I], M^-1 J]``, ``b = [0, M^-1 df/dFk]``.
+        (the NumPy version, ``model.code.numpy``) assembled by the same
+        :meth:`pendulum.Model.state_space`, ``A = [[0, I], M^-1 J]``, ``b = [0, M^-1 df/dFk]``.
         """
-        d, model = self.d, self.model
+        model = self.model
         P = y.shape[1]
         loads = [np.asarray(F, dtype=float)] + [0.0] * (model.n_inputs - 1)
         out = model.code.numpy["jacobians"](*y, *qdd, *loads, *self.params.as_tuple())
         out = np.stack(np.broadcast_arrays(*out, np.empty(P)))[:-1].T            # (P, entries)
-        M = out[:, : d * d].reshape(P, d, d)
-        J = out[:, d * d: 3 * d * d].reshape(P, d, 2 * d)
-        Bf = out[:, 3 * d * d:].reshape(P, d, model.n_inputs)[:, :, 0]
-        A = np.zeros((P, 2 * d, 2 * d))
-        A[:, :d, d:] = np.eye(d)
-        A[:, d:] = np.linalg.solve(M, J)
-        b = np.zeros((P, 2 * d))
-        b[:, d:] = np.linalg.solve(M, Bf[..., None])[..., 0]
-        return A, b
+        A, b = model.state_space(out, inputs=1)
+        return A, b[..., 0]
 
 
 def internal_accelerations(y, a, params=PAPER):
