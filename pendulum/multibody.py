@@ -6,7 +6,7 @@ subexpressions shared), and offers what :mod:`pendulum.model` offers for the
 cart chain: the right-hand side, simulation with the same no-hang guarantees,
 linearization about an equilibrium or a steady motion (numbers from the
 symbolic Jacobian, with :func:`pendulum.linearize`'s warning off an equilibrium),
-and an LQR gain by the design :func:`pendulum.lqr_gain` uses (:mod:`pendulum.design`).
+and an LQR gain by the design :func:`pendulum.lqr_gain` uses (:mod:`pendulum.lqr_design`).
 States are KanesMethod's: ``q``, then the independent speeds, then the dependent ones.
 ``inputs`` always names the input symbols; their values, the input vector, are ``r``.
 
@@ -36,7 +36,7 @@ from typing import Protocol, runtime_checkable
 import numpy as np
 
 from pendulum.checks import ArgumentTypeError, check_choice, check_number, check_state, real_array
-from pendulum.design import caller_stacklevel, lqr_design
+from pendulum.lqr_design import caller_stacklevel, lqr_design
 from pendulum.model import NotAnEquilibriumWarning
 from pendulum.simulation import DEFAULT_ATOL, DEFAULT_METHOD, DEFAULT_RTOL, DEFAULT_TIME_LIMIT, IntegrationError, integrate
 
@@ -576,7 +576,7 @@ class MultibodyModel:
 
         Returns
         -------
-        pendulum.design.LQRResult
+        pendulum.lqr_design.LQRResult
             ``(K, S, E)``: ``K`` of shape ``(n_inputs, len(states))`` with
             ``r = r_eq - K (x - x_eq)``, the Riccati solution ``S``, the closed-loop
             eigenvalues ``E``.

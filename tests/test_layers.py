@@ -11,7 +11,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1] / "pendulum"
 # The rank of each layer; a module may import only layers of lower or equal rank.
-RANKS = {"checks": 0, "design": 1, "parameters": 1, "symbolic": 2, "generated": 3, "regenerate": 3, "_generated": 3, "iosystem": 5, "multibody": 5,
+RANKS = {"checks": 0, "lqr_design": 1, "parameters": 1, "symbolic": 2, "generated": 3, "regenerate": 3, "_generated": 3, "iosystem": 5, "multibody": 5,
          "model": 4, "simulation": 5, "analysis": 6, "lab": 6, "viz": 7, "course": 8}
 
 

@@ -20,7 +20,7 @@ import sympy as sm
 import sympy.physics.mechanics as me
 
 import pendulum as pd
-from pendulum.design import LQRResult, check_weights, lqr_design, pbh_test
+from pendulum.lqr_design import LQRResult, check_weights, lqr_design, pbh_test
 from pendulum.model import NotAnEquilibriumWarning
 from pendulum.multibody import KanesAdapter, MultibodyModel, SymbolicMethod
 from pendulum.symbolic import GibbsAppellMethod

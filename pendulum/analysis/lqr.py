@@ -28,7 +28,7 @@ from __future__ import annotations
 import numpy as np
 
 from pendulum.checks import check_choice, check_gain, check_number, check_state
-from pendulum.design import LQRResult, check_Q, check_plant, check_R, check_weights, lqr_design
+from pendulum.lqr_design import LQRResult, check_Q, check_plant, check_R, check_weights, lqr_design
 from pendulum.model import linearize, state_names, upright
 from pendulum.parameters import PAPER, Loads
 
