@@ -84,6 +84,16 @@ $$f_\beta = \frac{ml^2}{3}\,\omega_a^2\sin\beta\cos\beta - \frac{mgl}{2}\sin\bet
 The first term is the arm's turning flinging the bar outwards; it is the one lost if $S$ is taken as
 $\tfrac12\dot u^\top M\dot u$, and $ml^2/4$ instead of $ml^2/3$ in it is the bar taken as a point mass.
 """,
+    "02.4": r"""
+Gibbs-Appell's equation for $\beta$ is $\partial S/\partial\dot\omega_b = Q_\beta$. Take 02.3's result and move
+every term free of accelerations to the right:
+$$\frac{m l^2}{3}\dot\omega_b + \frac{m L l}{2}\cos\beta\,\dot\omega_a
+= Q_\beta + \frac{m l^2}{3}\,\omega_a^2\sin\beta\cos\beta .$$
+Only the weight does work on $\beta$ (the motor's torque acts on the arm): $G$'s partial velocity in $\omega_b$ is
+$\tfrac{l}{2}$ along the bar's turning direction, so $Q_\beta = -\tfrac{m g l}{2}\sin\beta$ and
+$$f_\beta = \frac{m l^2}{3}\,\omega_a^2\sin\beta\cos\beta - \frac{m g l}{2}\sin\beta .$$
+The first term is the arm's turning flinging the bar out; `GibbsAppellMethod`'s `forcing[1]` is the same.
+""",
     "03.1": r"""
 At rest $T = 0$. With $V = 0$ at the rail's height, bar 1 horizontal puts CM1 at the rail's height and B on it;
 CM2 hangs $l_2/2$ below B:
@@ -239,5 +249,43 @@ At rest, $\dot y = v\sin\psi$ linearizes to $\dot y = 0$: no input reaches $y$, 
 $v_0$ the linearization has $\dot y = v_0\psi$ and the heading is steered by the torque difference, so $y$ is
 reached through $\psi$: rank **6**. The sideways position is reachable only by driving: the rolling constraint
 is non-holonomic (its Lie bracket points sideways, Chow's theorem), but the linearization at rest cannot see it.
+""",
+    "09.4": r"""
+Write the three rolling constraints: the left and right wheels' forward ones,
+$\dot x\cos\psi + \dot y\sin\psi \mp d\,\dot\psi = r\dot\varphi_{L,R}$, and the sideways one,
+$\dot x\sin\psi - \dot y\cos\psi = 0$. Their coefficients turn with $\psi$, except in one combination:
+right minus left,
+$$2d\,\dot\psi - r(\dot\varphi_R - \dot\varphi_L) = 0 ,$$
+has constant coefficients, so it is the rate of $h = 2d\,\psi - r(\varphi_R - \varphi_L)$ and integrates to
+$\psi = r(\varphi_R - \varphi_L)/(2d) + \text{const}$: the **difference**. The sum and the sideways constraint
+do not integrate: their directions and their Lie brackets reach five of the six directions (the Frobenius test).
+""",
+    "10.1": r"""
+The motor turns $K_g$ times faster than the pinion of radius $r$: $\omega_m = K_g\dot x/r$, so its back-EMF is
+$K_g K_m\dot x/r$ volts against the supply. The force per volt is $\eta_g K_g\eta_m K_t/(R_m r)$, hence
+$$F = \frac{\eta_g K_g \eta_m K_t}{R_m r}\left(V - \frac{K_g K_m}{r}\dot x\right),\qquad
+b = \frac{\eta_g\eta_m K_g^2 K_t K_m}{R_m r^2} = \frac{16\cdot 0.1\cdot 0.1}{1\cdot 0.025^2} = 256\ \mathrm{N\,s/m}$$
+for `RIG`: a viscous damper on the cart, folded into the plant's $A$ matrix.
+""",
+    "10.2": r"""
+One count is $q = 2\pi/4096$ rad. Two successive counts differ by a whole number of counts, so their difference
+over the sample time $T = 5$ ms is a multiple of
+$$\frac{q}{T} = \frac{2\pi}{4096 \cdot 0.005} = 0.307\ \mathrm{rad/s}.$$
+A bar at rest reads $0$ or $\pm 0.307$ rad/s, nothing between: multiplied by the speed gains, a single count's
+flicker is a voltage step larger than the amplifier's range.
+""",
+    "10.3": r"""
+Sampled at $T = 50$ ms with one sample of delay, each correction acts on a state 50 to 100 ms old and is held for
+$T$. The fastest unstable motion of the bars grows by a factor $e$ in about $1/\lambda \approx 0.14$ s, so the loop
+acts late by a large fraction of that time. The sampled loop's eigenvalues (ZOH discretization with the delay in
+the state, the continuous $K$) leave the unit circle at about 35 ms: at 50 ms it is **unstable**. A gain
+redesigned for the sample time (`dlqr` on the discretized plant) does better.
+""",
+    "10.4": r"""
+*Run each sample time in turn.* For each $T$ redesign: discretize the voltage-input plant with a zero-order hold,
+add the delay to the state, `dlqr`, and a Kalman filter on the counts; then run 8 s of the nonlinear loop from the
+tilt and judge it. It balances at 50 ms but not at 100 ms: there a sample and its delay leave the loop blind for
+about 200 ms, longer than the 0.14 s in which the fastest unstable motion grows by a factor $e$. The answer is
+$T = 0.05$ s.
 """,
 }
