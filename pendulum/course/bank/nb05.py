@@ -9,6 +9,7 @@ import math
 import numpy as np
 
 from pendulum.course.bank._common import paper as _paper
+from pendulum.course.design import InvalidDesign, Requirement, Specification
 from pendulum.course.exercises import exercise
 
 # 05 -- inverse dynamics (paper: Inverse dynamics, eq. 23)
@@ -190,3 +191,95 @@ def _why_simulation_2_leaves_first():
     if len(more) != 1:
         raise RuntimeError(f"expected one distinguishing feature, found {more}")
     return more[0]
+
+
+_SAME05 = ("bar 2 only translates", "gravity is the same", "t = 0 is symmetric", "the motors cancel out")
+
+
+@exercise("05.5", "choice", choices=_SAME05,
+          hint="Fk is the only horizontal external force: Fk = sum of m_i times each centre's horizontal "
+               "acceleration. Which of those accelerations could depend on gamma2?",
+          mistakes=((lambda: "gravity is the same",
+                     "gravity is vertical: it has no part in the horizontal balance Fk = sum m_i a_x(CM_i)"),
+                    (lambda: "t = 0 is symmetric",
+                     "Fk is the same in both simulations at every instant (the plot below), not only at t = 0"),
+                    (lambda: "the motors cancel out",
+                     "M1 and M2 act between the bodies in equal and opposite pairs: they never enter the "
+                     "horizontal balance, and they differ between the simulations (the plot below)")),
+          explanation=("Fk = sum m_i a_x(CM_i). Eq. (23) gives x(t) and gamma1(t) without gamma2, so the cart and "
+                       "bar 1 move alike in both simulations; bar 2 keeps its angle, so it only translates with B "
+                       "and its centre's acceleration is B's. gamma2 moves where bar 2's centre is, not how it "
+                       "accelerates."),
+          solution="""
+# Fk = sum m_i a_x(CM_i); x(t), gamma1(t) do not contain gamma2, and bar 2 keeps its angle: it translates with B.
+answer_05_5 = "bar 2 only translates"
+# Check by running: Fk along a revolution is the same in both simulations, M1 is not.
+u_05_5 = [tr.FeedForward(CircleTrajectory(g2, omega=1.0, radius=0.5, c1=1.0, params=P), P).batch(t_rev)
+          for g2 in (SIMULATION_1, SIMULATION_2)]
+assert np.allclose(u_05_5[0][0], u_05_5[1][0], atol=1e-9) and not np.allclose(u_05_5[0][1], u_05_5[1][1])
+""")
+def _why_fk_is_the_same():
+    """Why the feed-forward cart force is the same in both simulations (exercise 05.2's why)."""
+    from pendulum.analysis.tracking import SIMULATION_1, SIMULATION_2, CircleTrajectory, FeedForward
+
+    p = _paper()
+    circles = [CircleTrajectory(g2, omega=_OMEGA05, radius=_R05, params=p) for g2 in (SIMULATION_1, SIMULATION_2)]
+    t = np.linspace(0.0, circles[0].period, 181)
+    loads = [FeedForward(c, p).batch(t) for c in circles]
+    # The premises, from the package: Fk agrees at every instant (not only t = 0), the motor torques do not,
+    # and bar 2's angle is constant (its centre moves like B: it only translates).
+    if not (np.allclose(loads[0][0], loads[1][0], rtol=0, atol=1e-9)
+            and np.abs(loads[0][1] - loads[1][1]).max() > 0.1
+            and all(np.ptp(c(t)[0][2]) == 0 for c in circles)):
+        raise RuntimeError("the premises of exercise 05.5 no longer hold")
+    return "bar 2 only translates"
+
+
+# 05.6 -- a design exercise (pendulum.course.design): the circle's speed within the machine's limits.
+
+_REV05 = 3.0     # [s], one revolution at most this long ("as fast as required")
+_FK05 = 30.0     # [N], the cart drive's limit
+_M105 = 50.0     # [N m], motor 1's limit
+_OMEGA05_RANGE = (0.05, 20.0)  # [rad/s], the speeds the check runs
+
+
+def _run_05_6(design):
+    """Design omega [rad/s]: the feed-forward of simulation 1's circle by inverse dynamics, over one revolution."""
+    from pendulum.analysis.tracking import SIMULATION_1, CircleTrajectory, FeedForward
+
+    if isinstance(design, bool) or not isinstance(design, (int, float, np.integer, np.floating)):
+        raise InvalidDesign(f"answer_05_6 must be one number, the angular speed omega in rad/s, got {design!r}")
+    omega = float(design)
+    low, high = _OMEGA05_RANGE
+    if not (math.isfinite(omega) and low <= omega <= high):
+        raise InvalidDesign(f"omega must be a number in [{low:g}, {high:g}] rad/s, got {design!r}")
+    circle = CircleTrajectory(SIMULATION_1, omega=omega, radius=_R05, params=_paper())
+    u = FeedForward(circle, _paper()).batch(np.linspace(0.0, circle.period, 721))
+    return {"revolution": circle.period, "force": float(np.abs(u[0]).max()), "motor1": float(np.abs(u[1]).max())}
+
+
+@exercise("05.6", "design", unit="omega in rad/s, one number",
+          hint=("the revolution takes 2 pi / omega. Every acceleration of eq. (23) grows like omega^2, and Fk has no "
+                "gravity part: Fk's peak is omega^2 times its peak at 1 rad/s (section 4). M1 holds the bars "
+                "against gravity too: read its growth off the explorer of section 2."),
+          explanation=("The revolution needs omega >= 2 pi / 3 s = 2.09 rad/s. Fk's peak is 3.00 N (rad/s)^-2 "
+                       "omega^2 (section 4 at 1 rad/s, scaled by omega^2): at most 30 N for omega <= 3.16 rad/s. "
+                       "Motor 1 binds first: its peak passes 50 N m near 2.9 rad/s. Any omega between about 2.1 "
+                       "and 2.9 rad/s is right."),
+          solution="""
+# One revolution in 3 s: omega >= 2 pi / 3 = 2.09 rad/s. Fk's peak grows like omega^2 (3.0 N at 1 rad/s):
+# omega <= sqrt(30 / 3) = 3.16 rad/s. Motor 1 binds first (the explorer: about 2.9 rad/s). In between:
+answer_05_6 = 2.5
+""")
+def _circle_speed_spec():
+    """Design omega for simulation 1's circle: a revolution within 3 s, |Fk| <= 30 N, |M1| <= 50 N m."""
+    # The specification itself is the expected value (pendulum.course.design); tests/course/test_exercises_05.py
+    # holds each requirement against designs known to miss it (Fk ~ omega^2 exactly, the period 2 pi / omega).
+    return Specification(
+        task=("omega for simulation 1's circle (R = 0.5 m, C1 = 1 m, gamma2 = pi/4), feed-forward by inverse "
+              "dynamics over one revolution"),
+        answer="omega", run=_run_05_6,
+        requirements=(Requirement("one revolution", "revolution", _REV05, "too slow", "s"),
+                      Requirement("peak |Fk|", "force", _FK05, "saturates", "N"),
+                      Requirement("peak |M1|", "motor1", _M105, "saturates", "N m")),
+        example=2.5)

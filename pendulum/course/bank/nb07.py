@@ -9,6 +9,7 @@ import math
 import numpy as np
 
 from pendulum.course.bank._common import paper as _paper
+from pendulum.course.design import UNSTABLE, InvalidDesign, Requirement, Specification, settling_time
 from pendulum.course.exercises import exercise
 
 # 07 -- beyond the paper: n bars on a cart (notebook 07-n-bars)
@@ -156,3 +157,130 @@ def _one_bar_fall_rate():
     # tests/course/test_exercises_07.py holds it against the hand formula and against 07.2's omega.
     A, _ = linearize(upright(1), _chain_bars(1))
     return float(np.linalg.eigvals(A).real.max())
+
+
+_BONE07 = ("only bar 1 turns", "the chain is at rest", "gravity is not in M", "the cart is free")
+
+
+@exercise("07.5", "choice", choices=_BONE07,
+          hint="M depends on the state only through cos(gamma_j - gamma_k) between two bars that both turn; "
+               "when gamma1 alone changes, which bars turn?",
+          mistakes=((lambda: "the chain is at rest",
+                     "M never depends on the speeds, only on the angles; the question is why this entry does not "
+                     "depend on the angles either"),
+                    (lambda: "gravity is not in M",
+                     "true of every entry, yet M_{gamma1 gamma2} changes with the state: gravity is not the reason"),
+                    (lambda: "the cart is free",
+                     "the cart's freedom shapes the row and column of x, and they change with the angles; "
+                     "M_{gamma1 gamma1} is the kinetic energy of turning gamma1 alone")),
+          explanation=("With absolute angles, changing gamma1 alone turns bar 1 about A and carries the bars beyond "
+                       "along without turning them: each moves like bar 1's tip, at speed l1 gamma1' whatever the "
+                       "angles. The angles enter M only through cos(gamma_j - gamma_k), between two bars that both "
+                       "turn, off the diagonal."),
+          solution="""
+# gamma1 alone turns bar 1 only: the others translate with its tip, at speed l1 gamma1' at every state.
+answer_07_5 = "only bar 1 turns"
+# Check by running: at random states M[1, 1] stays, M[1, 2] does not.
+M_07_5 = [pd.mass_matrix(q, bars5) for q in np.random.default_rng(5).uniform(-3, 3, (5, 6))]
+assert np.ptp([M[1, 1] for M in M_07_5]) < 1e-12 and np.ptp([M[1, 2] for M in M_07_5]) > 0.1
+""")
+def _why_the_entry_is_constant():
+    """Why M_{gamma1 gamma1} of the five-bar chain is the same at every state (exercise 07.1's why)."""
+    from pendulum.model import mass_matrix
+
+    # The premise, from the package: the entry stays at random states, its neighbour M_{gamma1 gamma2} does not.
+    states = np.random.default_rng(5).uniform(-3.0, 3.0, (5, 6))
+    M = [mass_matrix(q, _chain_bars(5)) for q in states]
+    if not (np.ptp([m[1, 1] for m in M]) < 1e-9 and np.ptp([m[1, 2] for m in M]) > 0.1):
+        raise RuntimeError("the premise of exercise 07.5 no longer holds")
+    return "only bar 1 turns"
+
+
+# 07.6 -- a design exercise (pendulum.course.design): Q and R for the triple inverted pendulum.
+
+_LEAN07 = 0.05           # [rad], the whole chain leaning as one (section 5.3's start)
+_SETTLE07 = 4.5          # [s], the settling time asked
+_BAND07 = (0.005, 0.05)  # settled: every angle within 0.005 rad (10 % of the lean), the cart within 0.05 m of x = 1
+_FMAX07 = 30.0           # [N], the force limit
+_HORIZON07 = 10.0        # [s], the run
+_Q07_MAX = 1e8
+_R07 = (1e-6, 1e6)
+
+
+def _triple_weights(design):
+    """``(Q, R)`` from a student's answer: Q eight weights or an 8 x 8 matrix, R a number."""
+    try:
+        Q, R = design
+    except (TypeError, ValueError):
+        raise InvalidDesign("answer_07_6 must be a pair (Q, R): Q eight weights (x, gamma1, gamma2, gamma3, then "
+                            "their speeds) or an 8 x 8 matrix, R a number > 0") from None
+    try:
+        Q = np.array(Q, dtype=float)
+        R = float(R)
+    except (TypeError, ValueError):
+        raise InvalidDesign("Q must be numbers (eight weights or an 8 x 8 matrix) and R one number") from None
+    if Q.shape == (8,):
+        Q = np.diag(Q)
+    if Q.shape != (8, 8):
+        raise InvalidDesign(f"Q must be eight weights or an 8 x 8 matrix, got shape {Q.shape}")
+    scale = max(1.0, np.abs(Q).max()) if np.all(np.isfinite(Q)) else 1.0
+    if not np.all(np.isfinite(Q)) or not np.allclose(Q, Q.T, rtol=0, atol=1e-12 * scale):
+        raise InvalidDesign("Q must be finite and symmetric")
+    if np.linalg.eigvalsh(Q).min() < -1e-12 * scale or np.abs(Q).max() > _Q07_MAX:
+        raise InvalidDesign(f"Q must be positive semi-definite with entries up to {_Q07_MAX:g}")
+    if not (math.isfinite(R) and _R07[0] <= R <= _R07[1]):
+        raise InvalidDesign(f"R must be a number in [{_R07[0]:g}, {_R07[1]:g}], got {R!r}")
+    return Q, R
+
+
+def _run_07_6(design):
+    """Design ``(Q, R)``: its LQR gain for three paper bars, then the nonlinear loop from the chain leaning 0.05 rad."""
+    import pendulum as pd
+    from pendulum.analysis import lqr
+
+    Q, R = _triple_weights(design)
+    bars = _chain_bars(3)
+    Xd = pd.upright(3, x=1.0)
+    try:
+        K = pd.lqr_gain(Xd, bars, Q=Q, R=R).K
+    except ValueError:
+        return {UNSTABLE: "the Riccati equation has no stabilising solution for this Q and R: every mode that "
+                          "can drift must be weighted, the cart's position too (q_x > 0)"}
+    t = np.linspace(0.0, _HORIZON07, 2001)
+    start = Xd + np.concatenate([[0.0], np.full(3, _LEAN07), np.zeros(4)])
+    try:
+        y = pd.simulate(start, (0.0, _HORIZON07), bars, lqr.feedback_loads(K, Xd), t_eval=t, rtol=1e-8,
+                        atol=1e-10, time_limit=30.0).y
+    except pd.IntegrationError as exc:
+        return {UNSTABLE: f"the closed loop could not be simulated ({exc})"}
+    tilt = np.abs(y[1:4] - np.pi).max()
+    if tilt > np.pi / 2:
+        return {UNSTABLE: f"a bar falls past the horizontal ({np.degrees(tilt):.0f} degrees from upright)"}
+    deviation = np.vstack([np.abs(y[1:4] - np.pi).max(axis=0), y[0] - Xd[0]])
+    return {"settling": settling_time(t, deviation, _BAND07),
+            "force": float(np.abs(lqr.feedback_force(K, y, Xd)).max())}
+
+
+@exercise("07.6", "design",
+          unit="(Q, R): Q eight weights (x, gamma1, gamma2, gamma3, then their speeds) or an 8 x 8 matrix, R > 0",
+          hint=("start from section 5.2's Q and R and read what fails. |K_x| = sqrt(q_x / R): q_x sets how hard the "
+                "cart is pulled back (faster, and more force at the first instant); a weight on the cart's speed "
+                "damps its return."),
+          explanation=("Any Q, R that meets the specification is right. Section 5.2's design settles in about 3.7 s "
+                       "but starts with 32.1 N; Q = I is far too slow (its slowest pole is -0.28 1/s). Halving q_x "
+                       "to 500 lowers the first force to about 27 N and settles in about 4.1 s."),
+          solution="""
+# Section 5.2's design pushes 32 N at the first instant: a softer pull on the cart (q_x = 500), its speed weighed.
+answer_07_6 = ([500.0, 1.0, 1.0, 1.0, 50.0, 1.0, 1.0, 1.0], 1.0)
+""")
+def _triple_design_spec():
+    """Design Q and R: from the three bars leaning 0.05 rad as one (at rest), settle in 4.5 s within 30 N."""
+    # The specification itself is the expected value (pendulum.course.design); tests/course/test_exercises_07.py
+    # holds each requirement against designs known to miss it (the first force -K dy0, the slowest pole).
+    return Specification(
+        task=("Q and R for three paper bars on the cart: all three leaning 0.05 rad as one, at rest, the cart at "
+              "x = 1; settled = every angle within 0.005 rad and the cart within 0.05 m of x = 1 from then on"),
+        answer="(Q, R)", run=_run_07_6,
+        requirements=(Requirement("settling time", "settling", _SETTLE07, "too slow", "s"),
+                      Requirement("peak |Fk|", "force", _FMAX07, "saturates", "N")),
+        example=([500.0, 1.0, 1.0, 1.0, 50.0, 1.0, 1.0, 1.0], 1.0))
