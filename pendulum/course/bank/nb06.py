@@ -8,8 +8,10 @@ import math
 
 import numpy as np
 
+from pendulum.course.bank._common import lqr_recovery as _lqr_recovery
+from pendulum.course.bank._common import lqr_weights as _lqr_weights
 from pendulum.course.bank._common import paper as _paper
-from pendulum.course.design import UNSTABLE, InvalidDesign, Requirement, Specification, settling_time
+from pendulum.course.design import Requirement, Specification, settling_time
 from pendulum.course.exercises import exercise
 
 # 06 -- LQR (paper: Linear quadratic regulator, eq. 24)
@@ -125,29 +127,7 @@ _R06 = (1e-6, 1e6)
 
 def _design_weights(design):
     """``(Q, R)`` from a student's ``(Q, R)``: Q six weights (its diagonal) or a 6 x 6 matrix, R a number."""
-    try:
-        Q, R = design
-    except (TypeError, ValueError):
-        raise InvalidDesign("answer_06_4 must be a pair (Q, R): Q six weights (x, gamma1, gamma2, xdot, "
-                            "gamma1dot, gamma2dot) or a 6 x 6 matrix, R a number > 0") from None
-    try:
-        Q = np.array(Q, dtype=float)
-        R = float(R)
-    except (TypeError, ValueError):
-        raise InvalidDesign("Q must be numbers (six weights or a 6 x 6 matrix) and R one number") from None
-    if Q.shape == (6,):
-        Q = np.diag(Q)
-    if Q.shape != (6, 6):
-        raise InvalidDesign(f"Q must be six weights or a 6 x 6 matrix, got shape {Q.shape}")
-    if not np.all(np.isfinite(Q)) or not np.allclose(Q, Q.T, rtol=0, atol=1e-12 * max(1.0, np.abs(Q).max())):
-        raise InvalidDesign("Q must be finite and symmetric")
-    low, high = _WEIGHTS06
-    if np.linalg.eigvalsh(Q).min() < -1e-12 * max(1.0, np.abs(Q).max()) or np.abs(Q).max() > high:
-        raise InvalidDesign(f"Q must be positive semi-definite with entries up to {high:g} (weights in [{low:g}, "
-                            f"{high:g}])")
-    if not (math.isfinite(R) and _R06[0] <= R <= _R06[1]):
-        raise InvalidDesign(f"R must be a number in [{_R06[0]:g}, {_R06[1]:g}], got {R!r}")
-    return Q, R
+    return _lqr_weights(design, "answer_06_4", 6, "x, gamma1, gamma2, xdot, gamma1dot, gamma2dot", _WEIGHTS06[1], _R06)
 
 
 def _run_06_4(design):
@@ -157,22 +137,10 @@ def _run_06_4(design):
 
     Q, R = _design_weights(design)
     Xd = lqr.PAPER_XD
-    try:
-        K = pd.lqr_gain(Xd, pd.PAPER, Q=Q, R=R).K
-    except ValueError:
-        # pendulum.analysis.lqr refuses a Q that leaves a mode unweighted which the plant does not damp.
-        return {UNSTABLE: "the Riccati equation has no stabilising solution for this Q and R: every mode that "
-                          "can drift must be weighted, the cart's position too (q_x > 0)"}
-    t = np.linspace(0.0, _HORIZON06, 1201)
-    start = Xd + np.array([0.0, _PUSH06, 0.0, 0.0, 0.0, 0.0])
-    try:
-        y = pd.simulate(start, (0.0, _HORIZON06), pd.PAPER, lqr.feedback_loads(K, Xd), t_eval=t, rtol=1e-8,
-                        atol=1e-10, time_limit=30.0).y
-    except pd.IntegrationError as exc:
-        return {UNSTABLE: f"the closed loop could not be simulated ({exc})"}
-    tilt = np.abs(y[1:3] - np.pi).max()
-    if tilt > np.pi / 2:
-        return {UNSTABLE: f"a bar falls past the horizontal ({np.degrees(tilt):.0f} degrees from upright)"}
+    run = _lqr_recovery(Q, R, Xd, pd.PAPER, Xd + np.array([0.0, _PUSH06, 0.0, 0.0, 0.0, 0.0]), _HORIZON06, 1201)
+    if isinstance(run, dict):
+        return run
+    t, y, K = run
     deviation = np.vstack([np.abs(y[1:3] - np.pi).max(axis=0), y[0] - Xd[0]])
     return {"settling": settling_time(t, deviation, _BAND06),
             "force": float(np.abs(lqr.feedback_force(K, y, Xd)).max()),

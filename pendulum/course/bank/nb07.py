@@ -8,8 +8,10 @@ import math
 
 import numpy as np
 
+from pendulum.course.bank._common import lqr_recovery as _lqr_recovery
+from pendulum.course.bank._common import lqr_weights as _lqr_weights
 from pendulum.course.bank._common import paper as _paper
-from pendulum.course.design import UNSTABLE, InvalidDesign, Requirement, Specification, settling_time
+from pendulum.course.design import Requirement, Specification, settling_time
 from pendulum.course.exercises import exercise
 
 # 07 -- beyond the paper: n bars on a cart (notebook 07-n-bars)
@@ -209,28 +211,7 @@ _R07 = (1e-6, 1e6)
 
 def _triple_weights(design):
     """``(Q, R)`` from a student's answer: Q eight weights or an 8 x 8 matrix, R a number."""
-    try:
-        Q, R = design
-    except (TypeError, ValueError):
-        raise InvalidDesign("answer_07_6 must be a pair (Q, R): Q eight weights (x, gamma1, gamma2, gamma3, then "
-                            "their speeds) or an 8 x 8 matrix, R a number > 0") from None
-    try:
-        Q = np.array(Q, dtype=float)
-        R = float(R)
-    except (TypeError, ValueError):
-        raise InvalidDesign("Q must be numbers (eight weights or an 8 x 8 matrix) and R one number") from None
-    if Q.shape == (8,):
-        Q = np.diag(Q)
-    if Q.shape != (8, 8):
-        raise InvalidDesign(f"Q must be eight weights or an 8 x 8 matrix, got shape {Q.shape}")
-    scale = max(1.0, np.abs(Q).max()) if np.all(np.isfinite(Q)) else 1.0
-    if not np.all(np.isfinite(Q)) or not np.allclose(Q, Q.T, rtol=0, atol=1e-12 * scale):
-        raise InvalidDesign("Q must be finite and symmetric")
-    if np.linalg.eigvalsh(Q).min() < -1e-12 * scale or np.abs(Q).max() > _Q07_MAX:
-        raise InvalidDesign(f"Q must be positive semi-definite with entries up to {_Q07_MAX:g}")
-    if not (math.isfinite(R) and _R07[0] <= R <= _R07[1]):
-        raise InvalidDesign(f"R must be a number in [{_R07[0]:g}, {_R07[1]:g}], got {R!r}")
-    return Q, R
+    return _lqr_weights(design, "answer_07_6", 8, "x, gamma1, gamma2, gamma3, then their speeds", _Q07_MAX, _R07)
 
 
 def _run_07_6(design):
@@ -239,23 +220,12 @@ def _run_07_6(design):
     from pendulum.analysis import lqr
 
     Q, R = _triple_weights(design)
-    bars = _chain_bars(3)
     Xd = pd.upright(3, x=1.0)
-    try:
-        K = pd.lqr_gain(Xd, bars, Q=Q, R=R).K
-    except ValueError:
-        return {UNSTABLE: "the Riccati equation has no stabilising solution for this Q and R: every mode that "
-                          "can drift must be weighted, the cart's position too (q_x > 0)"}
-    t = np.linspace(0.0, _HORIZON07, 2001)
     start = Xd + np.concatenate([[0.0], np.full(3, _LEAN07), np.zeros(4)])
-    try:
-        y = pd.simulate(start, (0.0, _HORIZON07), bars, lqr.feedback_loads(K, Xd), t_eval=t, rtol=1e-8,
-                        atol=1e-10, time_limit=30.0).y
-    except pd.IntegrationError as exc:
-        return {UNSTABLE: f"the closed loop could not be simulated ({exc})"}
-    tilt = np.abs(y[1:4] - np.pi).max()
-    if tilt > np.pi / 2:
-        return {UNSTABLE: f"a bar falls past the horizontal ({np.degrees(tilt):.0f} degrees from upright)"}
+    run = _lqr_recovery(Q, R, Xd, _chain_bars(3), start, _HORIZON07, 2001)
+    if isinstance(run, dict):
+        return run
+    t, y, K = run
     deviation = np.vstack([np.abs(y[1:4] - np.pi).max(axis=0), y[0] - Xd[0]])
     return {"settling": settling_time(t, deviation, _BAND07),
             "force": float(np.abs(lqr.feedback_force(K, y, Xd)).max())}
