@@ -288,4 +288,33 @@ tilt and judge it. It balances at 50 ms but not at 100 ms: there a sample and it
 about 200 ms, longer than the 0.14 s in which the fastest unstable motion grows by a factor $e$. The answer is
 $T = 0.05$ s.
 """,
+    "05.5": r"""
+The cart force is the horizontal momentum's rate: $F_k = \sum_i m_i\,\ddot x_{G_i}$ (no other horizontal load acts
+in inverse dynamics' $F_k$ row once the motors' torques are internal). Eq. (23) gives $x(t)$ and $\gamma_1(t)$
+without $\gamma_2$, so the cart and bar 1 move alike in both simulations. Bar 2 keeps its angle
+($\dot\gamma_2 = \ddot\gamma_2 = 0$), so it **only translates** with B: its centre's acceleration is B's, whatever
+$\gamma_2$ is. $\gamma_2$ moves where bar 2's centre is, not how it accelerates, so $F_k$ is the same.
+""",
+    "05.6": r"""
+*A design, not a value: any $\omega$ that meets the specification is right.* One revolution takes
+$2\pi/\omega \le 3$ s, so $\omega \ge 2\pi/3 = 2.09$ rad/s. Every acceleration of eq. (23) grows like $\omega^2$ and
+$F_k$ has no gravity part, so its peak is $\omega^2$ times its peak at 1 rad/s (3.0 N):
+$$3.0\,\omega^2 \le 30\ \mathrm{N} \;\Rightarrow\; \omega \le \sqrt{10} = 3.16\ \mathrm{rad/s}.$$
+Motor 1 also holds the bars against gravity, and its peak passes 50 N m first, near 2.9 rad/s. Any $\omega$ from
+about 2.1 to 2.9 rad/s is right, e.g. 2.5 rad/s.
+""",
+    "07.5": r"""
+With absolute angles, changing $\gamma_1$ alone turns bar 1 about A and carries every bar beyond it along
+**without turning them**: each moves like bar 1's tip, at speed $l_1\dot\gamma_1$, whatever the angles. So the
+kinetic energy of that motion, $\tfrac12 M_{\gamma_1\gamma_1}\dot\gamma_1^2$, is the same at every state:
+$$M_{\gamma_1\gamma_1} = \frac{m_1 l_1^2}{3} + \Big(\sum_{i>1} m_i\Big) l_1^2 .$$
+The angles enter $M$ only through $\cos(\gamma_j - \gamma_k)$, between two bars that both turn: off the diagonal.
+""",
+    "07.6": r"""
+*A design, not a value: any $Q$, $R$ that meets the specification is right.* Start from section 5.2's design: it
+settles in about 3.7 s but its first force is 32.1 N, above the 30 N limit, because the first instant's force is
+$-K\,\delta y_0$, set mostly by the bar gains. $Q = I$ is far too slow (its slowest pole is $-0.28$ 1/s). A softer
+pull on the cart ($q_x = 500$) with its speed weighed ($q_{\dot x} = 50$) lowers the first force to about 27 N and
+settles in about 4.1 s, within 4.5 s. The check runs the design on the nonlinear model from the 0.05 rad lean.
+""",
 }
