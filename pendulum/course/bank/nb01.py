@@ -81,3 +81,31 @@ def _end_effector_speed():
     ahead = pd.positions(q + h * qd, pd.PAPER)["P2"]
     behind = pd.positions(q - h * qd, pd.PAPER)["P2"]
     return float(np.hypot(*((np.asarray(ahead) - np.asarray(behind)) / (2 * h))))
+
+
+_TURN01 = ("clockwise: its turn must carry B towards -x, against the cart",
+           "counter-clockwise: B must keep up with the cart",
+           "either way: only the size of the rate matters")
+
+
+@exercise("01.3", "choice", choices=_TURN01,
+          hint="below the rail (gamma1 = pi/3) the turn moves B at l1 gamma1dot (cos gamma1, sin gamma1): which sign "
+               "of gamma1dot gives an x0 part opposite to the cart's xdot = 0.5 m/s?",
+          mistakes=((lambda: _TURN01[1],
+                     "with bar 1 below the rail a counter-clockwise turn carries B towards +x, the way the cart "
+                     "already goes: B would move along x0 faster, not stop"),
+                    (lambda: _TURN01[2],
+                     "the turn's part along x0, l1 cos(gamma1) gamma1dot, changes sign with gamma1dot: only one "
+                     "sign can cancel the cart's speed")),
+          explanation=("The turn adds l1 cos(gamma1) gamma1dot to B's velocity along x0; with cos(pi/3) > 0 it "
+                       "cancels xdot > 0 only for gamma1dot < 0: bar 1 turns clockwise, B swinging back against "
+                       "the cart's motion (exercise 01.1's rate is negative)."),
+          solution="""
+# B's x0 velocity is xdot + l1 cos(gamma1) gamma1dot: with xdot > 0 and cos(pi/3) > 0, gamma1dot < 0 (clockwise).
+answer_01_3 = "clockwise: its turn must carry B towards -x, against the cart"
+""")
+def _bar_turns_which_way():
+    """Which way bar 1 turns (exercise 01.1's rate) so that B has no velocity along x0, and why."""
+    # The sign of exercise 01.1's rate (the package's positions, differentiated); the hand value
+    # -xdot / (l1 cos gamma1) = -1 rad/s is negative: clockwise.
+    return _TURN01[0] if _rate_for_joint_b_straight_down() < 0 else _TURN01[1]

@@ -9,6 +9,7 @@ import math
 import numpy as np
 
 from pendulum.course.bank._common import paper as _paper
+from pendulum.course.design import InvalidDesign, Requirement, Specification
 from pendulum.course.exercises import exercise
 
 # 03 -- free and damped motion (paper: Damped free fall, Figure 4a)
@@ -99,3 +100,92 @@ def _cart_final_position():
     # rest, every mass centre is under the cart, so the cart ends at x_G(0).
     # tests/course/test_exercises_03_04.py holds it against the hand formula and a simulation.
     return _mass_centre_x(_Y03_2, _paper())
+
+
+# 03.4 -- a design exercise (pendulum.course.design): an integrator setting for the free motion of section 2.
+
+_HORIZON03 = 5.0       # [s], notebook 03's T_WORK: before the motion amplifies rounding into the result
+_DRIFT03 = 1e-6        # the energy-drift target, max |E - E(0)| / (E(0) - E_rest)
+_BUDGET03 = 5000       # right-hand-side evaluations allowed
+_CAP03 = 4 * _BUDGET03  # the run stops here: a setting this costly fails the budget whatever its drift
+_RTOL03 = (1e-13, 1e-2)
+_METHODS03 = ("RK45", "RK23", "DOP853", "Radau", "BDF", "LSODA")
+
+
+class _Costly(Exception):
+    pass
+
+
+def _design_setting(design):
+    """``(method, rtol, atol)`` from a student's design, checked."""
+    try:
+        method, rtol, atol = design
+    except (TypeError, ValueError):
+        raise InvalidDesign("answer_03_4 must be a triple (method, rtol, atol): method one of "
+                            f"{', '.join(_METHODS03)}, rtol and atol numbers") from None
+    if method not in _METHODS03:
+        raise InvalidDesign(f"the method must be one of {', '.join(_METHODS03)}, got {method!r}")
+    try:
+        rtol, atol = float(rtol), float(atol)
+    except (TypeError, ValueError):
+        raise InvalidDesign("rtol and atol must be numbers") from None
+    low, high = _RTOL03
+    for name, value in (("rtol", rtol), ("atol", atol)):
+        if not (math.isfinite(value) and low <= value <= high):
+            raise InvalidDesign(f"{name} must be a number in [{low:g}, {high:g}], got {value!r}")
+    return method, rtol, atol
+
+
+def _run_03_4(design):
+    """The free motion from FREE_STATE over 5 s with the design's setting: its energy drift and its cost."""
+    from scipy.integrate import solve_ivp
+
+    import pendulum as pd
+    from pendulum.analysis.energy import FREE_STATE
+    from pendulum.model import model_of
+
+    method, rtol, atol = _design_setting(design)
+    p = pd.PAPER
+    y0 = np.array(FREE_STATE)
+    rhs = model_of(p).rhs_function(p)
+    count = [0]
+
+    def counted(t, y):
+        count[0] += 1
+        if count[0] > _CAP03:
+            raise _Costly
+        return rhs(t, y)
+
+    try:
+        sol = solve_ivp(counted, (0.0, _HORIZON03), y0, method=method, rtol=rtol, atol=atol)
+    except _Costly:
+        # Stopped unfinished: the drift is not measured, the cost already fails the budget four times over.
+        return {"nfev": count[0], "drift": math.nan}
+    E0, rest = float(pd.energy(y0, p)), float(pd.energy(pd.hanging(), p))
+    drift = float(np.abs(pd.energy(sol.y, p) - E0).max() / (E0 - rest)) if sol.status == 0 else math.inf
+    return {"drift": drift, "nfev": count[0]}
+
+
+@exercise("03.4", "design",
+          unit="(method, rtol, atol): a solve_ivp method and its tolerances",
+          hint=("read section 2's table: which settings drift by less than 1e-6 in 5 s, and which of them cost "
+                "fewer than 5000 evaluations? A higher-order method buys digits cheaper."),
+          explanation=("Any setting that meets both bounds is right. SciPy's defaults (RK45, 1e-3) are cheap but "
+                       "lose 2 % of the energy; DOP853 at rtol = 1e-12 keeps it to 1e-11 but costs about 9000 "
+                       "evaluations. DOP853 at rtol = 1e-8, atol = 1e-10 drifts by about 1e-8 for about 3500; RK45 "
+                       "at 1e-7 meets the target too, just."),
+          solution="""
+# Section 2's table: DOP853 at rtol = 1e-8 drifts ~1e-8 in 5 s for ~3500 evaluations, inside both bounds.
+answer_03_4 = ("DOP853", 1e-8, 1e-10)
+""")
+def _tolerance_design_spec():
+    """Pick an integrator and tolerances: the free motion's energy drift over 5 s <= 1e-6, in <= 5000 evaluations."""
+    # The specification is the expected value (pendulum.course.design): the check integrates the design;
+    # tests/course/test_design_03_04.py holds each requirement against settings known to miss it.
+    return Specification(
+        task=("an integrator setting (method, rtol, atol) for notebook 03's free motion from FREE_STATE over 5 s, "
+              "drift = max |E - E(0)| / (E(0) - E_rest)"),
+        answer="(method, rtol, atol)", run=_run_03_4,
+        requirements=(Requirement("energy drift", "drift", _DRIFT03, "not accurate enough"),
+                      Requirement("right-hand-side evaluations", "nfev", _BUDGET03, "too costly")),
+        example=("DOP853", 1e-8, 1e-10))

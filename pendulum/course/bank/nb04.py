@@ -9,6 +9,7 @@ import math
 import numpy as np
 
 from pendulum.course.bank._common import paper as _paper
+from pendulum.course.design import UNSTABLE, InvalidDesign, Requirement, Specification, settling_time
 from pendulum.course.exercises import exercise
 
 # 04 -- all parameters (paper: All parameters, Figure 4b)
@@ -112,3 +113,74 @@ def _tip_side_settled():
     p = _params04()
     pts = pd.positions(settled(p, pd.Loads(**_LOADS04_3)).state()[:3], p)
     return "ahead" if pts["P2"][0] > pts["A"][0] else "behind"
+
+
+# 04.4 -- a design exercise (pendulum.course.design): the joints' dampers for Figure 4b's run.
+
+_LOADS04_4 = {"M1": -15.0, "M2": 15.0, "Me": 15.0, "Fex": _FEX_PAPER, "Fey": -30.0}  # Figure 4b's loads
+_SETTLE04 = 3.0      # [s], the settling time asked
+_BAND04 = 0.01       # [rad], settled: both angles within it of the statics' equilibrium from then on
+_OVERSHOOT04 = 1.0   # [rad], how far either bar may swing past its settled angle
+_HORIZON04 = 12.0    # [s], the run: four times the settling time asked
+_B04 = (0.0, 100.0)  # [N m s/rad], the dampers one can fit
+
+
+def _design_dampers(design):
+    """``(b1, b2)`` from a student's design, checked."""
+    try:
+        b1, b2 = (float(b) for b in design)
+    except (TypeError, ValueError):
+        raise InvalidDesign("answer_04_4 must be a pair of numbers (b1, b2) [N m s/rad]") from None
+    low, high = _B04
+    for name, value in (("b1", b1), ("b2", b2)):
+        if not (math.isfinite(value) and low <= value <= high):
+            raise InvalidDesign(f"{name} must be a number in [{low:g}, {high:g}] N m s/rad, got {value!r}")
+    return b1, b2
+
+
+def _run_04_4(design):
+    """Figure 4b's run from eq. (22) with the design's dampers: when the bars settle, how far they swing past."""
+    import pendulum as pd
+    from pendulum.analysis.statics import settled
+
+    b1, b2 = _design_dampers(design)
+    p = _params04().replace(b1=b1, b2=b2)
+    loads = pd.Loads(**_LOADS04_4)
+    # The equilibrium the bars settle to: the statics in the cart's frame (it does not depend on the dampers).
+    gamma = np.asarray(settled(p, loads).gamma, dtype=float)
+    t = np.linspace(0.0, _HORIZON04, 1201)
+    try:
+        y = pd.simulate(np.array([1.0, math.pi, math.pi, 0.0, 0.0, 0.0]), (0.0, _HORIZON04), p, loads, t_eval=t,
+                        rtol=1e-8, atol=1e-10, time_limit=30.0).y
+    except pd.IntegrationError as exc:
+        return {UNSTABLE: f"the run could not be simulated ({exc})"}
+    deviation = np.abs(y[1:3] - gamma[:, None]).max(axis=0)
+    # The bars fall from upright (gamma = pi) towards gamma: swinging past means going below it.
+    return {"settling": settling_time(t, deviation[None, :], [_BAND04]),
+            "overshoot": float(max(0.0, (gamma[:, None] - y[1:3]).max()))}
+
+
+@exercise("04.4", "design",
+          unit="(b1, b2): the two joints' dampers [N m s/rad], each in [0, 100]",
+          hint=("start from the notebook's b1 = b2 = 5 and read what fails. Too little damping lets the bars swing "
+                "far past their settled angles and ring for long; too much makes them creep: in between lies the "
+                "fastest settling."),
+          explanation=("Any pair that meets both bounds is right. With b1 = b2 = 5 the bars swing 1.8 rad past "
+                       "their settled angles and take about 6.5 s to settle; b1 = b2 = 80 hardly overshoots but "
+                       "creeps (about 7.7 s). b1 = 30, b2 = 10 settles in about 1.8 s with bar 2 swinging 0.37 rad "
+                       "past."),
+          solution="""
+# b = 5 rings, b = 80 creeps: heavy damping at the first joint, which carries both bars, and less at the second.
+answer_04_4 = (30.0, 10.0)
+""")
+def _damper_design_spec():
+    """Pick b1, b2 for Figure 4b's run: the bars settle within 0.01 rad of the statics in 3 s, overshoot <= 1 rad."""
+    # The specification is the expected value (pendulum.course.design): the check simulates the design;
+    # tests/course/test_design_03_04.py holds each requirement against dampers known to miss it.
+    return Specification(
+        task=("the joints' dampers (b1, b2) for Figure 4b's run from eq. (22) (springs k1 = 40, k2 = 20, its "
+              "loads); settled = both angles within 0.01 rad of the statics' equilibrium from then on"),
+        answer="(b1, b2)", run=_run_04_4,
+        requirements=(Requirement("settling time", "settling", _SETTLE04, "too slow", "s"),
+                      Requirement("swing past the settled angle", "overshoot", _OVERSHOOT04, "overshoots", "rad")),
+        example=(30.0, 10.0))
