@@ -36,6 +36,12 @@ $\vec v_E = \vec v_B + l_2\dot\gamma_2(\cos\gamma_2, \sin\gamma_2)$. At $\gamma_
 point along $y_0$:
 $$|\vec v_E| = l_1\dot\gamma_1 + l_2\dot\gamma_2 = 1 + 1 = 2\ \mathrm{m/s}.$$
 """,
+    "01.3": r"""
+The turn moves B at $l_1\dot\gamma_1(\cos\gamma_1, \sin\gamma_1)$, so B's velocity along $x_0$ is
+$$v_{B,x} = \dot x + l_1\cos\gamma_1\,\dot\gamma_1 .$$
+With $\dot x = 0.5 > 0$ and $\cos(\pi/3) = 0.5 > 0$ it vanishes only for $\dot\gamma_1 < 0$ ($-1$ rad/s, exercise
+01.1): **bar 1 turns clockwise**, its turn carrying B towards $-x$, against the cart.
+""",
     "02.1": r"""
 $M_{jk} = \sum_i \left(m_i\,\vec v^{\,j}_{G_i}\cdot\vec v^{\,k}_{G_i} + J_i\,\vec w^{\,j}_i\cdot\vec w^{\,k}_i\right)$.
 Only bar 2 moves with both $\dot\gamma_1$ (through B) and $\dot\gamma_2$, and its angular velocity
@@ -101,6 +107,13 @@ Horizontal momentum is conserved and zero, so the mass centre stays at
 $$x_G = \frac{m_a\cdot 0 + m_1\, l_1/2 + m_2\,(l_1 + l_2/2)}{m_a + m_1 + m_2} = \frac{1 + 3}{5} = 0.8\ \mathrm{m}.$$
 Hanging at rest every centre is under the cart, so the cart ends at $x = x_G = 0.8$ m.
 """,
+    "03.4": r"""
+*A design, not a value: any setting that meets both bounds is right.* Read section 2's table over the same 5 s:
+SciPy's defaults (RK45, $10^{-3}$) cost about 660 evaluations but lose 2 % of the energy; DOP853 at $10^{-12}$ keeps
+the drift near $10^{-12}$ for about 9000. A higher-order method buys digits cheaper: DOP853 with
+$\mathrm{rtol} = 10^{-8}$, $\mathrm{atol} = 10^{-10}$ drifts by about $10^{-8}$ for about 3500 evaluations, inside
+$10^{-6}$ and 5000. The check integrates the setting and says which bound it misses.
+""",
     "04.1": r"""
 Once the bars are still relative to the cart, all three bodies accelerate together. The only horizontal external
 force is $F_{ex}$ (torques, springs and dampers act in pairs inside the system):
@@ -117,6 +130,13 @@ joint A, for the chain hanging, the horizontal forces turn it by
 $$F_{ex}(l_1 + l_2) - a\left(m_1\frac{l_1}{2} + m_2\left(l_1 + \frac{l_2}{2}\right)\right) = 20 - 8 = 12\ \mathrm{N\,m}$$
 towards $+x$: the tip force pulls harder than the inertial forces hold back, and the chain settles with E
 **ahead** of the cart (the springs, gravity and $F_{ey}$ decide how far, not which side).
+""",
+    "04.4": r"""
+*A design, not a value: any dampers that meet both bounds are right.* The bars fall about 2.8 rad from upright to
+the statics' equilibrium. With $b_1 = b_2 = 5$ the lightest mode of the linearisation about it has a damping
+ratio of 0.12: the bars swing far past (about 1.8 rad) and ring for about 6.5 s. With $b_1 = b_2 = 80$ they
+hardly overshoot but creep (slowest mode $-0.54$ 1/s, about 7.7 s). In between, $b_1 = 30$, $b_2 = 10$ (the first
+joint carries both bars) settles in about 1.8 s, bar 2 swinging 0.37 rad past. The check simulates the design.
 """,
     "05.1": r"""
 Measure each candidate on one revolution of both reference motions: both come within 15° of full extension
