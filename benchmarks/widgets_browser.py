@@ -13,6 +13,9 @@ time and the rest (message, transfer, browser).
 
     python benchmarks/widgets_browser.py                 # screenshots to /tmp/browser-shots/
     python benchmarks/widgets_browser.py --steps 20 --shots DIR
+    python benchmarks/widgets_browser.py --width 1366 --height 768   # a laptop screen: do the cells fit?
+    python benchmarks/widgets_browser.py --old path/to/old_widgets.py
+        # also 06's explorer from an older widgets module, in the same notebook: before/after in one run
 
 Needs JupyterLab, selenium, Debian's chromium and chromium-driver (see tests/lab_browser.py).
 """
@@ -91,12 +94,25 @@ return true;"""
 _RESULT = "return window._rec;"
 
 
-def _notebook(path):
+OLD = "lqr (06) before, tilt"
+OLD_CELL = """\
+import importlib.util
+_spec = importlib.util.spec_from_file_location("pendulum._old_widgets", {path!r})
+_old_widgets = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(_old_widgets)"""
+
+
+def _var(k):
+    return f"_box_{k}"
+
+
+def _notebook(path, old=None):
     cells = [nbformat.v4.new_code_cell("import pendulum.viz.widgets"), nbformat.v4.new_code_cell(BASELINE_CELL)]
-    for name, (expr, _) in EXPLORERS.items():
+    for k, (name, (expr, _)) in enumerate(EXPLORERS.items()):
         if expr:
-            var = "_box_" + name.split()[0]
-            cells.append(nbformat.v4.new_code_cell(f"{var} = {expr}\n{var}"))
+            if name == OLD:
+                cells[0].source += "\n" + OLD_CELL.format(path=str(old))
+            cells.append(nbformat.v4.new_code_cell(f"{_var(k)} = {expr}\n{_var(k)}"))
     nb = nbformat.v4.new_notebook(cells=cells)
     nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
     nbformat.write(nb, path)
@@ -124,11 +140,11 @@ def _press(driver, cell, slider, key):
 
 def _kernel_cell(steps):
     """Code that times, in the kernel, the explorers' redraws for the same moves (value set by the kernel)."""
+    boxes = ", ".join(f"({name!r}, {_var(k)}, {i})" for k, (name, (expr, i)) in enumerate(EXPLORERS.items()) if expr)
     return f"""\
 import json, time
 _kt = {{}}
-for _name, _box, _i in [("free_motion (03), b1", _box_free_motion, 0), ("circle_speed (05), omega", _box_circle_speed, 0),
-                        ("lqr (06), tilt", _box_lqr, 4)]:
+for _name, _box, _i in [{boxes}]:
     _s = _box.children[0].children[_i]
     _start = _s.value
     _vals = [_start + k * _s.step for k in range(1, {steps // 2} + 1)]
@@ -154,7 +170,10 @@ def main(argv=None):
     ap.add_argument("--shots", default="/tmp/browser-shots", help="folder for the screenshots")
     ap.add_argument("--width", type=int, default=1400)
     ap.add_argument("--height", type=int, default=1000)
+    ap.add_argument("--old", help="path of an older pendulum/viz/widgets.py: its LQR explorer is timed too")
     args = ap.parse_args(argv)
+    if args.old:
+        EXPLORERS[OLD] = ("_old_widgets.lqr_explorer()", 4)
     shots = Path(args.shots)
     shots.mkdir(parents=True, exist_ok=True)
 
@@ -162,7 +181,7 @@ def main(argv=None):
         tmp = Path(tmp)
         root = tmp / "root"
         root.mkdir()
-        _notebook(root / NOTEBOOK)
+        _notebook(root / NOTEBOOK, args.old)
         with _lab.lab(root, tmp) as (base, token), _lab.chromium(tmp / "chromium", args.width, args.height) as driver:
             driver.get(f"{base}/lab/tree/{NOTEBOOK}?token={token}")
             _wait(driver, lambda d: d.execute_script(
@@ -194,9 +213,12 @@ def main(argv=None):
                 size = driver.execute_script(
                     _PANEL + """const img = panel.content.widgets[arguments[0]].outputArea.node.querySelector('img.widget-image');
                     const s = panel.content.widgets[arguments[0]].outputArea.node.querySelector('.widget-slider');
+                    const cellTop = panel.content.widgets[arguments[0]].node.getBoundingClientRect().top;
+                    const view = panel.content.node.getBoundingClientRect();
                     return img ? [img.naturalWidth, img.naturalHeight, img.clientWidth, img.clientHeight,
                                   s ? s.clientWidth : null, img.getBoundingClientRect().bottom, window.innerHeight,
-                                  window.devicePixelRatio] : null;""", cell)
+                                  window.devicePixelRatio, img.getBoundingClientRect().bottom - cellTop,
+                                  view.bottom - view.top] : null;""", cell)
                 rows["image"] = size
             # the kernel's share, for the same moves, in the same kernel
             driver.execute_script(
@@ -224,9 +246,11 @@ def main(argv=None):
         print(f"{name:26s} {s_med:13.0f} {s_max:6.0f} {n:3d} | {l_med:13.0f} {l_max:6.0f} | {p_max:21.0f} | {ktxt:>26s}")
     for name, rows in results.items():
         if rows.get("image"):
-            nw, nh, cw, ch, sw, bottom, wh, dpr = rows["image"]
+            nw, nh, cw, ch, sw, bottom, wh, dpr, cell_h, view_h = rows["image"]
+            # "Fits": the cell, code to the image's bottom, within the notebook's visible area.
             print(f"{name}: image {nw}x{nh} shown {cw}x{ch} (dpr {dpr}), slider {sw} px, image bottom {bottom:.0f} "
-                  f"of window {wh}")
+                  f"of window {wh}; cell from its code to the image's bottom {cell_h:.0f} px in a notebook view "
+                  f"{view_h:.0f} px high: {'fits' if cell_h <= view_h else 'does NOT fit'}")
     print("raw:", json.dumps(results))
 
 

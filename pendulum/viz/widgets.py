@@ -28,6 +28,7 @@ ipywidgets is imported only by the explorers, so the figures need only matplotli
 """
 from __future__ import annotations
 
+import functools
 import inspect
 import math
 
@@ -59,6 +60,10 @@ IMAGE_WIDTH_PX, IMAGE_HEIGHT_PX = 900, 560
 
 #: The slider's width [CSS px], track and readout included: long enough for fine steps by mouse.
 SLIDER_WIDTH_PX = 440
+
+#: The explorers' titles [pt], whatever a static figure uses: at the explorer's 90 dpi, 14 pt is 17.5 px,
+#: the size of the course style's axis labels on a projector, not the 12 px of "small".
+EXPLORER_TITLE_PT = 14.0
 
 _KEYS_NOTE = ("Drag a slider, or click it and press the arrow keys for one step at a time; "
               "the figure redraws when the slider is released.")
@@ -127,7 +132,8 @@ class _Redrawer:
         for ax, old in zip(self.fig.axes, self.limits):
             for get, put, (low, high) in ((ax.get_xlim, ax.set_xlim, old[0]), (ax.get_ylim, ax.set_ylim, old[1])):
                 lo, hi = get()
-                if low <= lo and hi <= high and hi - lo >= 0.5 * (high - low):
+                slack = 1e-9 * (high - low)  # the same data autoscale to limits that differ in the last bits
+                if low - slack <= lo and hi <= high + slack and hi - lo >= 0.5 * (high - low):
                     put(low, high)
                 elif (ax.get_autoscalex_on() if get == ax.get_xlim else ax.get_autoscaley_on()):
                     # New limits: out to the next round tick, so that the next step of the slider likely fits.
@@ -207,6 +213,7 @@ def _explorer(build, sliders, fixed, title="explorer"):
     current = {name: s.value for name, s in sliders.items()}
     fig, update = build(**current, **fixed)
     plt.close(fig)  # off pyplot's list (the inline backend would show it again); it still renders
+    _readable_titles(fig)
     layout, _ = _fit(fig)
     image = widgets.Image(value=_png(fig), format="png", layout=layout)
     redrawer = _Redrawer(fig)
@@ -226,6 +233,17 @@ def _explorer(build, sliders, fixed, title="explorer"):
     box.redrawer = redrawer
     box.figure = fig
     return box
+
+
+def _readable_titles(fig):
+    """Set every title of ``fig`` (axes titles and the suptitle) to :data:`EXPLORER_TITLE_PT` and lay the
+    figure out again. The updates change a title's text only (``Text.set_text``), so the size stays."""
+    titles = [ax.title for ax in fig.axes if ax.get_title()]
+    if fig._suptitle is not None:
+        titles.append(fig._suptitle)
+    for t in titles:
+        t.set_fontsize(EXPLORER_TITLE_PT)
+    fig.tight_layout()
 
 
 def _float_slider(value, low, high, step, description, readout_format=".2f"):
@@ -253,12 +271,20 @@ def _free_motion_data(b1, b2, gamma1, gamma2, t_end, params, samples, rtol):
     return sol.t, sol.y, title
 
 
+#: The free-motion explorer's figure [in]: wider and lower than :func:`free_motion_figure`'s (9 x 6.3),
+#: so that its code cell, sliders and figure fit a 768 px laptop screen (900 x 378 px at 90 dpi).
+FREE_MOTION_EXPLORER_SIZE = (10.0, 4.2)
+
+
 def _free_motion_build(b1=0.7, b2=0.7, gamma1=math.pi / 2, gamma2=math.pi / 2, *, t_end=10.0, params=PAPER,
-                       samples=401, rtol=1e-10):
+                       samples=401, rtol=1e-10, figsize=None):
+    import matplotlib.pyplot as plt
+
     from pendulum.viz.plotting import plot_states
 
     t, y, title = _free_motion_data(b1, b2, gamma1, gamma2, t_end, params, samples, rtol)
-    fig = plot_states(t, y, title=title)
+    axes = None if figsize is None else plt.subplots(3, 2, figsize=figsize, sharex=True, squeeze=False)[1]
+    fig = plot_states(t, y, title=title, axes=axes)
     lines = [ax.lines[0] for ax in np.array(fig.axes).reshape(-1, 2).T.ravel()]  # x, g1, g2, xd, g1d, g2d
 
     def update(b1, b2, gamma1, gamma2):
@@ -325,7 +351,8 @@ def free_motion_explorer(params=PAPER, t_end=10.0):
         "gamma1": _float_slider(d["gamma1"], -math.pi, math.pi, math.pi / 60, "gamma1(0) [rad]"),
         "gamma2": _float_slider(d["gamma2"], -math.pi, math.pi, math.pi / 60, "gamma2(0) [rad]"),
     }
-    return _explorer(_free_motion_build, sliders, {"t_end": t_end, "params": params, "rtol": 1e-8},
+    return _explorer(_free_motion_build, sliders, {"t_end": t_end, "params": params, "rtol": 1e-8,
+                                                   "figsize": FREE_MOTION_EXPLORER_SIZE},
                      title="free and damped motion explorer")
 
 
@@ -405,7 +432,7 @@ def _circle_speed_build(omega=1.0, gamma2=math.pi / 4, *, params=PAPER, samples=
             line.set_data(phase, row)
         ax_loads.relim()
         ax_loads.autoscale_view(scalex=False)
-        ax_loads.set_title(title, fontsize="small")
+        ax_loads.title.set_text(title)  # its size kept (the explorer's, see _readable_titles)
 
     return fig, update
 
@@ -481,17 +508,29 @@ _TITLE_SIZE = "medium"
 ANGLE_CLIP_DEG = 120.0
 
 
-def _lqr_data(q_x, q_angles, q_rates, R, tilt_deg, t_end, params, samples):
-    from pendulum.analysis.lqr import PAPER_XD, closed_loop_poles, feedback_force, feedback_loads, lqr_gain
+@functools.lru_cache(maxsize=64)
+def _lqr_design(q_x, q_angles, q_rates, R, params):
+    """``K`` and the closed-loop poles for the weights, kept per weights: a move of the tilt slider
+    reuses them (the Riccati solve was a tenth of a move), and moving a weight back finds them again."""
+    from pendulum.analysis.lqr import PAPER_XD, closed_loop_poles, lqr_gain
 
-    for name, value in (("q_x", q_x), ("q_angles", q_angles), ("q_rates", q_rates)):
-        check_number(name, value, low=0)
+    Q = np.diag([q_x, q_angles, q_angles, q_rates, q_rates, q_rates])
+    K = lqr_gain(PAPER_XD, params, Q=Q, R=R).K
+    poles = closed_loop_poles(K, params)
+    K.flags.writeable = poles.flags.writeable = False  # shared by every call with these weights
+    return K, poles
+
+
+def _lqr_data(q_x, q_angles, q_rates, R, tilt_deg, t_end, params, samples):
+    from pendulum.analysis.lqr import PAPER_XD, feedback_force, feedback_loads
+
+    q_x, q_angles, q_rates = (check_number(name, value, low=0)
+                              for name, value in (("q_x", q_x), ("q_angles", q_angles), ("q_rates", q_rates)))
+    R = check_number("R", R, low=0, strict=True)
     t_end = check_number("t_end", t_end, low=0, strict=True)
     tilt = math.radians(check_number("tilt_deg", tilt_deg))
-    Q = np.diag([q_x, q_angles, q_angles, q_rates, q_rates, q_rates])
     Xd = PAPER_XD
-    K = lqr_gain(Xd, params, Q=Q, R=R).K
-    poles = closed_loop_poles(K, params)
+    K, poles = _lqr_design(q_x, q_angles, q_rates, R, params)
 
     y0 = Xd + np.array([0.0, tilt, 0.0, 0.0, 0.0, 0.0])
     # Denser in the first seconds, where a fall happens (a fall drawn from eight samples is a zigzag).
@@ -521,7 +560,7 @@ def _lqr_data(q_x, q_angles, q_rates, R, tilt_deg, t_end, params, samples):
     if failed:
         verdict = f"the simulation failed at t = {T[-1]:.1f} s"
     elif fallen:
-        verdict = f"falls (a bar passes the horizontal at t = {T[-1]:.2f} s)"
+        verdict = f"falls: past the horizontal at t = {T[-1]:.2f} s"  # one line at the explorer's 14 pt
     elif np.max(np.abs(dev[:, -1])) < 1e-2:
         verdict = "recovers"
     else:
@@ -577,13 +616,13 @@ def _lqr_build(q_x=1.0, q_angles=1.0, q_rates=1.0, R=1.0, tilt_deg=10.0, *, t_en
         pole_marks.set_data(poles.real, poles.imag)
         ax_p.relim()
         ax_p.autoscale_view()
-        ax_p.set_title(f"slowest pole Re = {_fixed(poles.real.max(), 3)} 1/s", fontsize=_TITLE_SIZE)
+        ax_p.title.set_text(f"slowest pole Re = {_fixed(poles.real.max(), 3)} 1/s")
         traces[0].set_data(T, dev[0])
         traces[1].set_data(T, np.degrees(dev[1]))
         traces[2].set_data(T, np.degrees(dev[2]))
         fell.set_visible(fallen)
         limits(T, dev)
-        ax_t.set_title(title, fontsize=_TITLE_SIZE)
+        ax_t.title.set_text(title)
 
     return fig, update
 

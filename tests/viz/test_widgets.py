@@ -236,3 +236,68 @@ def test_a_move_draws_what_a_full_draw_draws(explorer, figure):
     assert fast.shape == full.shape
     assert np.mean(np.abs(fast - full) > 8) < 1e-3   # the same picture, up to antialiasing at a few edges
     plt.close(box.figure)
+
+
+def test_free_motion_explorer_fits_a_laptop_screen():
+    # A 768 px screen leaves about 620 px to the page (browser bars and the taskbar), and JupyterLab's
+    # menu, tabs and toolbar about 100 more; the cell's two lines of code take about 60 px and the two
+    # rows of sliders with the note about 90: the image may be at most about 380 px high.
+    box = widgets.free_motion_explorer()
+    width, height = box.figure.canvas.get_width_height()
+    assert height <= 380 and width <= widgets.IMAGE_WIDTH_PX
+    plt.close(box.figure)
+    # Only the explorer's figure is shorter: the static one (stored in notebook 03) keeps plot_states's size.
+    fig = widgets.free_motion_figure(t_end=1.0, samples=11)
+    assert tuple(fig.get_size_inches()) == pytest.approx((9.0, 6.3))
+    plt.close(fig)
+
+
+def _titles(fig):
+    out = [ax.title for ax in fig.axes if ax.get_title()]
+    return out + ([fig._suptitle] if fig._suptitle is not None else [])
+
+
+@pytest.mark.parametrize("explorer, moves", [
+    (widgets.free_motion_explorer, {"b1": 5.0}),
+    (widgets.circle_speed_explorer, {"omega": 5.0}),
+    (widgets.lqr_explorer, {"tilt_deg": -60.0}),   # the longest title: a fall, with a four-digit force
+])
+def test_explorer_titles_are_readable_and_not_clipped(explorer, moves):
+    box = explorer()
+    fig = box.figure
+    by_name = {name: c for name, c in zip(_slider_names(explorer), box.children[0].children)}
+    for name, value in moves.items():
+        by_name[name].value = value
+    renderer = fig.canvas.get_renderer()
+    for t in _titles(fig):
+        # A title's letters at least 16 px on the image shown pixel for pixel (font size in pt x dpi / 72),
+        # kept after the move (the updates change the text only).
+        assert t.get_fontsize() * fig.dpi / 72 >= 16
+        box_ = t.get_window_extent(renderer)
+        assert box_.x0 >= 0 and box_.x1 <= fig.bbox.x1 and box_.y1 <= fig.bbox.y1, t.get_text()
+    plt.close(fig)
+
+
+def _slider_names(explorer):
+    figure = {widgets.free_motion_explorer: widgets.free_motion_figure,
+              widgets.circle_speed_explorer: widgets.circle_speed_figure,
+              widgets.lqr_explorer: widgets.lqr_figure}[explorer]
+    return [k for k, v in inspect.signature(figure).parameters.items() if v.kind is inspect.Parameter.POSITIONAL_OR_KEYWORD]
+
+
+@pytest.mark.parametrize("values", [{"tilt_deg": 60.0}, {"tilt_deg": 25.0}, {"R": 0.1, "tilt_deg": 25.0}])
+def test_lqr_explorer_after_a_large_move_answers_what_the_static_figure_does(values):
+    # The explorer's shortcuts (the design kept per weights, the frames kept) must not change its answer:
+    # after a large move its titles and curves are those of lqr_figure at the same setting.
+    box = widgets.lqr_explorer()
+    by_name = dict(zip(_slider_names(widgets.lqr_explorer), box.children[0].children))
+    by_name["tilt_deg"].value = -60.0   # somewhere else first (a fall), then the large move
+    for name, value in values.items():
+        by_name[name].value = value
+    fresh = widgets.lqr_figure(**values)
+    assert _title(box.figure) == _title(fresh)
+    for ax_a, ax_b in zip(box.figure.axes, fresh.axes):
+        for la, lb in zip(ax_a.lines, ax_b.lines):
+            assert np.allclose(la.get_xdata(), lb.get_xdata()) and np.allclose(la.get_ydata(), lb.get_ydata())
+    plt.close(fresh)
+    plt.close(box.figure)
