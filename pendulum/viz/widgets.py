@@ -272,8 +272,8 @@ def _free_motion_data(b1, b2, gamma1, gamma2, t_end, params, samples, rtol):
 
 
 #: The free-motion explorer's figure [in]: wider and lower than :func:`free_motion_figure`'s (9 x 6.3),
-#: so that its code cell, sliders and figure fit a 768 px laptop screen (900 x 378 px at 90 dpi).
-FREE_MOTION_EXPLORER_SIZE = (10.0, 4.2)
+#: so that its code cell, sliders and figure fit a 768 px laptop screen (900 x 333 px at 90 dpi).
+FREE_MOTION_EXPLORER_SIZE = (10.0, 3.7)
 
 
 def _free_motion_build(b1=0.7, b2=0.7, gamma1=math.pi / 2, gamma2=math.pi / 2, *, t_end=10.0, params=PAPER,

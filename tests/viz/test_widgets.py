@@ -239,12 +239,13 @@ def test_a_move_draws_what_a_full_draw_draws(explorer, figure):
 
 
 def test_free_motion_explorer_fits_a_laptop_screen():
-    # A 768 px screen leaves about 620 px to the page (browser bars and the taskbar), and JupyterLab's
-    # menu, tabs and toolbar about 100 more; the cell's two lines of code take about 60 px and the two
-    # rows of sliders with the note about 90: the image may be at most about 380 px high.
+    # A 768 px screen leaves about 625 px to the page (browser bars and the taskbar; headless Chromium
+    # at 1366 x 768 gives the same), and JupyterLab's menu, tabs and toolbar take about 120 of it: a
+    # notebook view about 504 px high. The cell's code, its two rows of sliders and the note took 155 px
+    # in benchmarks/widgets_browser.py: the image may be at most about 349 px high.
     box = widgets.free_motion_explorer()
     width, height = box.figure.canvas.get_width_height()
-    assert height <= 380 and width <= widgets.IMAGE_WIDTH_PX
+    assert height <= 345 and width <= widgets.IMAGE_WIDTH_PX
     plt.close(box.figure)
     # Only the explorer's figure is shorter: the static one (stored in notebook 03) keeps plot_states's size.
     fig = widgets.free_motion_figure(t_end=1.0, samples=11)
