@@ -48,6 +48,7 @@ EFFORT = {
     "08.1": 2, "08.2": 1, "08.3": 1,
     "09.1": 3, "09.2": 2, "09.3": 2, "09.4": 2,
     "10.1": 1, "10.2": 1, "10.3": 1, "10.4": 3,
+    "08.4": 3, "09.5": 3,
 }
 
 #: The nbgrader assignments: one per session of the instructor's guide (notebooks/INSTRUCTORS.md), its

@@ -3,6 +3,7 @@ independent sources, and wrong answers rejected."""
 import math
 
 import numpy as np
+import pytest
 from scipy.linalg import expm
 
 import pendulum as pd
@@ -45,3 +46,35 @@ def test_08_3_work_is_the_energy_gained():
     assert ex.verdict("08.3", gained).correct
     # the mistake of raising bar 2 by l2 only is recognised as wrong
     assert not ex.verdict("08.3", P.g * (P.m1 * P.l1 + P.m2 * P.l2)).correct
+
+
+# 08.4 -- a design exercise: the cart-pole's swing-up duration within |x| <= 1.2 m and |Fk| <= 50 N. Each verdict's
+# reason: the plan's own peak |x| and |Fk| (pd.swing_up without limits), far from the bounds.
+
+def test_08_4_the_solution_and_another_duration_pass():
+    namespace = {"np": np, "pd": pd}
+    exec(ex.REGISTRY["08.4"].solution, namespace)
+    assert ex.verdict("08.4", namespace["answer_08_4"]).correct
+    # A much longer swing (3.6 s, the cart's runs narrow again after 3.2 s) is as right.
+    assert ex.verdict("08.4", 3.6).correct
+
+
+def test_08_4_too_short_saturates():
+    # 1 s: the gentlest plan needs about 84 N (pd.swing_up's own refusal names it), well over 50 N.
+    with pytest.raises(ValueError, match="too low"):
+        pd.swing_up(pd.paper_bars(1), duration=1.0, rail=1.2, force_limit=50.0 / 0.9)
+    text = ex.verdict("08.4", 1.0).text
+    assert "saturates (plan's peak |Fk|" in text and "leaves the rail" not in text
+
+
+def test_08_4_too_long_leaves_the_rail():
+    # 6 s: the slow pumping runs the cart about 2 m out.
+    text = ex.verdict("08.4", 6.0).text
+    assert "leaves the rail (plan's peak |x|" in text
+
+
+def test_08_4_no_plan_and_bad_designs_are_named():
+    assert "unstable (no swing-up plan of duration 0.8 s" in ex.verdict("08.4", 0.8).text
+    for design, words in (("1.5 s", "must be one number"), (-1.0, "in [0.5, 10]"), (float("nan"), "in [0.5, 10]")):
+        text = ex.verdict("08.4", design).text
+        assert "not a design the check can run" in text and words in text, text

@@ -113,3 +113,40 @@ def test_09_4_is_asked_before_the_notebook_answers_it():
     (found,) = [e for e in exercise_cells(nb, name).exercises if e.id == "09.4"]
     answers = [i for i, c in enumerate(nb.cells) if "2d\\,\\dot\\psi" in c.source or "constraint_count(" in c.source]
     assert answers and found.check < min(answers)
+
+
+# 09.5 -- a design exercise: the ramp time D of a 0-to-1 m/s speed command, tracked by notebook 09's LQR.
+
+def _smooth_step(s):
+    return s**3 * (10 - 15 * s + 6 * s**2)
+
+
+def test_09_5_the_solution_and_another_ramp_pass():
+    namespace = {"np": np}
+    exec(ex.REGISTRY["09.5"].solution, namespace)
+    assert ex.verdict("09.5", namespace["answer_09_5"]).correct
+    assert ex.verdict("09.5", 2.0).correct
+
+
+def test_09_5_a_step_tips_the_robot_and_saturates():
+    # D = 0.1 s is almost a step: in the first 0.1 s the state has hardly moved, so each motor gives about
+    # -K_v * (0 - 1 m/s) = K_v * 1 m/s, over the 0.5 N m limit; and it must lean hard to follow.
+    from pendulum.course.bank import nb09
+    K_v = abs(nb09._gain09()[0, 2])
+    assert K_v * 1.0 > 0.5
+    text = ex.verdict("09.5", 0.1).text
+    assert "tips the robot (largest pitch" in text and "saturates (largest |tau|" in text
+    assert "too slow" not in text
+
+
+def test_09_5_a_slow_ramp_is_too_slow():
+    # D = 6 s: at 4.5 s the command itself is still 0.1 m/s short of 1 m/s (smooth step at s = 0.75: 0.896).
+    assert 1.0 - _smooth_step(4.5 / 6.0) > 0.05
+    text = ex.verdict("09.5", 6.0).text
+    assert "too slow (time to reach 1 m/s" in text and "tips" not in text and "saturates" not in text
+
+
+def test_09_5_a_design_the_check_cannot_run_is_named():
+    for design, words in (("fast", "must be one number"), (0.0, "in [0.05, 8]"), (float("inf"), "in [0.05, 8]")):
+        text = ex.verdict("09.5", design).text
+        assert "not a design the check can run" in text and words in text, text

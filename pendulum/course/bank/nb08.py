@@ -9,6 +9,7 @@ import math
 import numpy as np
 
 from pendulum.course.bank._common import paper as _paper
+from pendulum.course.design import UNSTABLE, InvalidDesign, Requirement, Specification
 from pendulum.course.exercises import exercise
 
 # 08 -- swing-up (beyond the paper)
@@ -87,3 +88,52 @@ def _swing_up_work():
     # tests/course/test_exercises_08.py holds it against pd.energy at both ends.
     p = _paper()
     return p.m1 * p.g * p.l1 + p.m2 * p.g * (2 * p.l1 + p.l2)
+
+
+# 08.4 -- a design exercise (pendulum.course.design): the cart-pole's swing-up duration for a rail and a motor.
+
+_RAIL08 = 1.2        # [m], the plan's cart must stay within |x| <= 1.2 m (the rail of pd.swing_up)
+_FMAX08 = 50.0       # [N], the plan's peak |Fk| (the feed-forward; the motor's limit)
+_DURATIONS08 = (0.5, 10.0)   # [s], the durations the check plans (a plan takes well under 10 s in this range)
+
+
+def _run_08_4(design):
+    """Design ``T``: the cart-pole's swing-up plan of that duration, planned without limits, then measured."""
+    import pendulum as pd
+
+    try:
+        T = float(design)
+    except (TypeError, ValueError):
+        raise InvalidDesign("answer_08_4 must be one number, the duration T [s]") from None
+    low, high = _DURATIONS08
+    if not (math.isfinite(T) and low <= T <= high):
+        raise InvalidDesign(f"the duration T must be a number of seconds in [{low:g}, {high:g}], got {design!r}")
+    try:
+        # Limits far beyond the specification: the plan of duration T itself, whatever it needs, is measured.
+        plan = pd.swing_up(pd.paper_bars(1), duration=T, rail=1e3, force_limit=1e6)
+    except ValueError as exc:  # pd.IntegrationError included: the collocation or the BVP did not converge
+        return {UNSTABLE: f"no swing-up plan of duration {T:g} s was found ({exc}): too short for the bar to be "
+                          "carried over the top"}
+    return {"rail": float(np.abs(plan.y[0]).max()), "force": float(np.abs(plan.force).max())}
+
+
+@exercise("08.4", "design", unit="T [s], the plan's duration",
+          hint=("try a few durations with pd.swing_up(bar, duration=T, rail=1.2, force_limit=50) and read what "
+                "fails. A short swing needs a hard push; a long one pumps with wide runs of the cart."),
+          explanation=("Any T that meets the specification is right. Below about 1.2 s the plan needs more than "
+                       "50 N (84 N at 1 s); from about 1.25 s to 4.5 s its peak force stays near 40-44 N and the "
+                       "cart within about 1.1 m; at 5 s and beyond the cart runs more than 1.2 m out (2.0 m at 6 s)."),
+          solution="""
+# 1.11 s (the search's choice for 100 N) needs about 60 N: a little longer, and the push falls to about 40 N.
+answer_08_4 = 1.5
+""")
+def _swing_up_duration_spec():
+    """Design the cart-pole's swing-up duration T: the plan within |x| <= 1.2 m and |Fk| <= 50 N."""
+    # The specification itself is the expected value (pendulum.course.design): the check plans the design;
+    # tests/course/test_exercises_08.py holds each requirement against durations known to miss it.
+    return Specification(
+        task="T for the cart-pole's swing-up plan (pd.paper_bars(1)), from hanging at rest to upright at rest at x = 0",
+        answer="T [s]", run=_run_08_4,
+        requirements=(Requirement("plan's peak |x|", "rail", _RAIL08, "leaves the rail", "m"),
+                      Requirement("plan's peak |Fk|", "force", _FMAX08, "saturates", "N")),
+        example=1.5)

@@ -8,6 +8,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from pendulum.course.design import UNSTABLE, InvalidDesign, Requirement, Specification, settling_time
 from pendulum.course.exercises import exercise
 
 # 09 -- beyond the paper: the two-wheeled robot (notebook 09-two-wheeled-robot)
@@ -198,3 +199,73 @@ def _which_combination_integrates():
     """Which combination of the three rolling constraints (left forward, right forward, sideways) integrates to a
     relation h(q) = const: the 'sum' of the forward ones, their 'difference', the 'sideways' one, or 'none'."""
     return _integrable_combination()
+
+
+# 09.5 -- a design exercise (pendulum.course.design): a speed command that does not tip the robot.
+
+_V09_5 = 1.0                  # [m/s], the speed the command ends at
+_PITCH09_5 = 10.0             # [deg], the largest lean allowed
+_TAU09_5 = 0.5                # [N m], each motor's limit
+_REACH09_5 = 4.5              # [s], the robot must be within 0.02 m/s of 1 m/s from then on
+_RAMPS09_5 = (0.05, 8.0)      # [s], the ramp times the check runs
+_HORIZON09_5 = 8.0            # [s], the run
+_STATES09 = [2, 3, 6, 7, 8]   # psi, theta, v, omega_psi, omega_theta: notebook 09's controlled state
+
+
+def _gain09():
+    """Notebook 09's LQR gain: Bryson's rule with 0.1 rad, 0.05 rad, 0.1 m/s, 1 rad/s, 1 rad/s and 1 N m."""
+    Q = np.diag(1 / np.array([0.1, 0.05, 0.1, 1.0, 1.0]) ** 2)
+    return _model().lqr(np.zeros(9), states=_STATES09, Q=Q, R=np.eye(2))[0]
+
+
+def _run_09_5(design):
+    """Design ``D``: a smooth step of the speed reference from 0 to 1 m/s over D s, tracked by notebook 09's LQR."""
+    try:
+        D = float(design)
+    except (TypeError, ValueError):
+        raise InvalidDesign("answer_09_5 must be one number, the ramp time D [s]") from None
+    low, high = _RAMPS09_5
+    if not (np.isfinite(D) and low <= D <= high):
+        raise InvalidDesign(f"the ramp time D must be a number of seconds in [{low:g}, {high:g}], got {design!r}")
+    K = _gain09()
+
+    def torques(t, state):
+        s = min(max(t / D, 0.0), 1.0)
+        reference = np.array([0.0, 0.0, _V09_5 * s**3 * (10 - 15 * s + 6 * s**2), 0.0, 0.0])
+        return -K @ (state[_STATES09] - reference)
+
+    t = np.linspace(0.0, _HORIZON09_5, 801)
+    try:
+        Y = _model().simulate(np.zeros(9), (0.0, _HORIZON09_5), r=torques, t_eval=t).y
+    except ValueError as exc:  # the package's IntegrationError: the run did not finish
+        return {UNSTABLE: f"the closed loop could not be simulated ({exc})"}
+    if np.abs(Y[3]).max() > np.pi / 3:
+        return {UNSTABLE: f"the robot falls ({np.degrees(np.abs(Y[3]).max()):.0f} degrees of pitch)"}
+    tau = np.array([torques(ti, yi) for ti, yi in zip(t, Y.T)])
+    return {"pitch": float(np.degrees(np.abs(Y[3]).max())), "torque": float(np.abs(tau).max()),
+            "reach": settling_time(t, [Y[6] - _V09_5], [0.02])}
+
+
+@exercise("09.5", "design", unit="D [s], the ramp time of the speed command",
+          hint=("a command that changes fast asks the robot to accelerate hard, and it can only accelerate by "
+                "leaning forward first (section 7): halve or double D and read what fails."),
+          explanation=("Any D that meets the specification is right. The lean and the torque grow as D shrinks "
+                       "(about 15 degrees and 1 N m for a step-like 0.1 s, 7 degrees and 0.2 N m at 2 s), and the "
+                       "robot reaches the speed about 1 s after the command ends, so D from about 1.2 s to 3.5 s "
+                       "passes."),
+          solution="""
+# A gentle ramp: the lean (and the torque) it asks shrinks as D grows, the arrival comes about 1 s after D.
+answer_09_5 = 2.5
+""")
+def _speed_command_spec():
+    """Design the ramp time D of a 0-to-1 m/s speed command: pitch <= 10 deg, |tau| <= 0.5 N m, there in 4.5 s."""
+    # The specification itself is the expected value (pendulum.course.design): the check runs the design on the
+    # nonlinear robot; tests/course/test_exercises_09.py holds each requirement against designs known to miss it.
+    return Specification(
+        task=("D for a speed command from rest to 1 m/s (a smooth step over D s) tracked by notebook 09's LQR on "
+              "the nonlinear robot; reached = within 0.02 m/s of 1 m/s from then on"),
+        answer="D [s]", run=_run_09_5,
+        requirements=(Requirement("largest pitch", "pitch", _PITCH09_5, "tips the robot", "deg"),
+                      Requirement("largest |tau|", "torque", _TAU09_5, "saturates", "N m"),
+                      Requirement("time to reach 1 m/s", "reach", _REACH09_5, "too slow", "s")),
+        example=2.5)
