@@ -251,10 +251,10 @@ def _run_09_5(design):
                 "leaning forward first (section 7): halve or double D and read what fails."),
           explanation=("Any D that meets the specification is right. The lean and the torque grow as D shrinks "
                        "(about 15 degrees and 1 N m for a step-like 0.1 s, 7 degrees and 0.2 N m at 2 s), and the "
-                       "robot reaches the speed about 1 s after the command ends, so D from about 1.2 s to 3.5 s "
-                       "passes."),
+                       "robot is within 0.02 m/s of the speed at most about 1 s after the command ends, so D from "
+                       "about 1.2 s to 4 s passes."),
           solution="""
-# A gentle ramp: the lean (and the torque) it asks shrinks as D grows, the arrival comes about 1 s after D.
+# A gentle ramp: the lean (and the torque) it asks shrinks as D grows; the robot arrives at most ~1 s after D.
 answer_09_5 = 2.5
 """)
 def _speed_command_spec():
