@@ -49,6 +49,7 @@ EFFORT = {
     "09.1": 3, "09.2": 2, "09.3": 2, "09.4": 2,
     "10.1": 1, "10.2": 1, "10.3": 1, "10.4": 3,
     "05.5": 1, "05.6": 3, "07.5": 1, "07.6": 3,
+    "08.4": 3, "09.5": 3,
 }
 
 #: The nbgrader assignments: one per session of the instructor's guide (notebooks/INSTRUCTORS.md), its

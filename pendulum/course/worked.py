@@ -337,4 +337,18 @@ $-K\,\delta y_0$, set mostly by the bar gains. $Q = I$ is far too slow (its slow
 pull on the cart ($q_x = 500$) with its speed weighed ($q_{\dot x} = 50$) lowers the first force to about 27 N and
 settles in about 4.1 s, within 4.5 s. The check runs the design on the nonlinear model from the 0.05 rad lean.
 """,
+    "08.4": r"""
+*A design, not a value: any $T$ that meets the specification is right.* The cart-pole's swing-up must keep the
+cart within $|x| \le 1.2$ m of its start and the force within $|F_k| \le 50$ N. A short swing needs a hard push:
+the force of a plan grows roughly like $1/T^2$, and below about 1.2 s it passes 50 N (84 N at 1 s). A long swing
+pumps with wide runs of the cart: from about 5 s the cart runs more than 1.2 m out (2.0 m at 6 s). In between,
+from about 1.25 s to 4.5 s, the peak force stays near 40-44 N and the cart within about 1.1 m: $T = 1.5$ s.
+""",
+    "09.5": r"""
+*A design, not a value: any ramp time $D$ that meets the specification is right.* To speed up the robot must
+lean forward first (its non-minimum-phase response): the faster the command changes, the deeper the lean and
+the larger the torque. A step-like $D = 0.1$ s leans about 15 degrees and asks about 1 N m; $D = 2$ s leans 7 degrees
+with 0.2 N m. The LQR reaches the speed at most about 1 s after the command ends, so with 4.5 s allowed, $D$ from
+about 1.2 s to 4 s passes: $D = 2.5$ s.
+""",
 }
