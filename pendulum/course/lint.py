@@ -224,6 +224,12 @@ def exercise_cells(nb, name, *, require_outputs=True, instructor=False, complete
         if i not in exercise_cells_at and meta and (meta.get("grade") or meta.get("solution")):
             problems.append(f"{where(i)}: nbgrader grades only the answer and check cells of an exercise; "
                             "this cell is marked as nbgrader's " + ("test" if meta.get("grade") else "solution"))
+    # A student meets the exercises in cell order, and the guide, the key and the hints name them by number:
+    # "07.3" must come after "07.2" in the notebook, or "the swing of 07.3" points backwards in the wrong place.
+    numbers = [int(found.id[3:]) for found in report.exercises if found.id[:2] == prefix]
+    if numbers != sorted(numbers) or numbers != list(range(1, len(numbers) + 1)):
+        problems.append(f"{name}: the exercises must be numbered {prefix}.1, {prefix}.2, ... in reading order, "
+                        f"with no gap; in cell order they are {', '.join(f.id for f in report.exercises)}")
     if complete:
         for id_ in ex_mod.ids():
             if id_[:2] == prefix and id_ not in checked:

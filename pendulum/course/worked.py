@@ -3,7 +3,7 @@ r"""Worked solutions in words and equations, for the answer key (:mod:`pendulum.
 One Markdown text per exercise (``$...$`` and ``$$...$$`` for equations): the reasoning a lecturer writes on
 the board, with Table 1's numbers ($m_a = 1$ kg, $m_1 = m_2 = 2$ kg, $l_1 = l_2 = 1$ m, $g = 9.98$ m/s²) where
 the exercise uses them. The bank's code solution and its expected value are printed beside it by the answer
-key; these texts are the part a student could write on paper. The derivation exercises (02.3, 09.1) are
+key; these texts are the part a student could write on paper. The derivation exercises (02.3, 09.2) are
 derived in full. An exercise missing here is shown with its bank ``explanation`` only
 (``tests/course/test_answer_key.py`` asks for every one).
 """
@@ -30,13 +30,13 @@ component vanishes when
 $$\dot\gamma_1 = -\frac{\dot x}{l_1\cos\gamma_1} = -\frac{0.5}{1\cdot\cos(\pi/3)} = -1\ \mathrm{rad/s}:$$
 bar 1 turns clockwise and B moves straight along $y_0$.
 """,
-    "01.2": r"""
+    "01.3": r"""
 With the cart at rest, $\vec v_B = l_1\dot\gamma_1(\cos\gamma_1, \sin\gamma_1)$ and
 $\vec v_E = \vec v_B + l_2\dot\gamma_2(\cos\gamma_2, \sin\gamma_2)$. At $\gamma_1 = \gamma_2 = \pi/2$ both terms
 point along $y_0$:
 $$|\vec v_E| = l_1\dot\gamma_1 + l_2\dot\gamma_2 = 1 + 1 = 2\ \mathrm{m/s}.$$
 """,
-    "01.3": r"""
+    "01.2": r"""
 The turn moves B at $l_1\dot\gamma_1(\cos\gamma_1, \sin\gamma_1)$, so B's velocity along $x_0$ is
 $$v_{B,x} = \dot x + l_1\cos\gamma_1\,\dot\gamma_1 .$$
 With $\dot x = 0.5 > 0$ and $\cos(\pi/3) = 0.5 > 0$ it vanishes only for $\dot\gamma_1 < 0$ ($-1$ rad/s, exercise
@@ -161,13 +161,13 @@ translates with B. At $t = 0$: $a_B = -R\omega^2 = -0.5$, $\ddot s = -R^2\omega^
 $a_{cart} = a_B - \ddot s = -0.25$ and $a_{1} = a_{cart} + \ddot s/2 = -0.375$ m/s²:
 $$F_k = m_a a_{cart} + m_1 a_1 + m_2 a_B = -0.25 - 0.75 - 1 = -2\ \mathrm{N}.$$
 """,
-    "05.3": r"""
+    "05.4": r"""
 Statics: $M_2$ holds bar 2 about B against its weight's moment, $M_1$ holds both bars about A; bar $i$ receives
 $-M_i$ (eqs. 20-21):
 $$M_2 = -m_2 g\frac{l_2}{2} = -9.98\ \mathrm{N\,m},\qquad
 M_1 = -\left(m_1 g\frac{l_1}{2} + m_2 g\left(l_1 + \frac{l_2}{2}\right)\right) = -39.92\ \mathrm{N\,m}.$$
 """,
-    "05.4": r"""
+    "05.5": r"""
 Bar 2 translates with B (its angle is fixed), so about B:
 $M_2 = -m_2 g\frac{l_2}{2}\sin\gamma_2 + m_2\frac{l_2}{2}R\omega^2\cos(\omega t - \gamma_2)$. The ripple's peak
 reaches the gravity term when
@@ -202,22 +202,22 @@ With absolute angles, turning $\gamma_1$ alone turns bar 1 about A and carries t
 without turning them, each like a point mass at distance $l_1$:
 $$M_{\gamma_1\gamma_1} = \frac{m_1 l_1^2}{3} + (m_2 + m_3 + m_4 + m_5)\,l_1^2 = \frac23 + 8 = 8.67\ \mathrm{kg\,m^2}.$$
 """,
-    "07.2": r"""
+    "07.3": r"""
 Momentum (free cart): $(m_a + m_1)\ddot x + m_1\frac{l_1}{2}\ddot\gamma = 0$. Moments about A, the foot
 accelerating: $\frac{m_1 l_1^2}{3}\ddot\gamma + m_1\frac{l_1}{2}\ddot x = -m_1 g\frac{l_1}{2}\gamma$. Eliminating
 $\ddot x$:
 $$\omega^2 = \frac{m_1 g l_1/2}{m_1 l_1^2/3 - (m_1 l_1/2)^2/(m_a + m_1)} = \frac{9.98}{2/3 - 1/3} = 29.94,
 \qquad \omega = 5.47\ \mathrm{rad/s}.$$
 """,
-    "07.3": r"""
+    "07.4": r"""
 Upright and at rest, gravity has no moment about A and nothing is centripetal. With $H$ the cart's push on the
 bar's foot: $m_1 a_G = H$, $\frac{m_1 l_1^2}{12}\ddot\gamma = H\frac{l_1}{2}$ about the centre, and
 $a_G = \ddot x + \frac{l_1}{2}\ddot\gamma$ (the foot moves with the cart), so $a_G = \ddot x/4$ and
 $$F_k = \left(m_a + \frac{m_1}{4}\right)\ddot x \quad\Rightarrow\quad \ddot x = \frac{1}{1.5} = 0.667\ \mathrm{m/s^2}.$$
 """,
-    "07.4": r"""
+    "07.5": r"""
 Upright the mass matrix is the hanging one with the sign of its coupling entry $m_1 l_1/2$ flipped, which enters
-the effective inertia squared, and gravity's stiffness $m_1 g l_1/2$ changes sign. So 07.2's swing $\pm i\omega$
+the effective inertia squared, and gravity's stiffness $m_1 g l_1/2$ changes sign. So 07.3's swing $\pm i\omega$
 becomes the real pair $\pm\lambda$ with
 $$\lambda = \omega = 5.47\ \mathrm{1/s}:$$
 the bar falls away at the rate it swings hanging.
@@ -228,17 +228,17 @@ pivot. About the pivot, near upright, $\frac{ml^2}{3}\ddot\theta = mg\frac{l}{2}
 $e^{\lambda t}$ with
 $$\lambda = \sqrt{\frac{3g}{2l}} = \sqrt{\frac{3 \cdot 9.98}{2}} = 3.87\ \mathrm{1/s}.$$
 """,
-    "08.2": r"""
+    "08.3": r"""
 Near upright without feedback the fastest mode grows like $e^{\lambda t}$, $\lambda = 8.75$ 1/s (the largest
 eigenvalue of 06's upright $A$). From $10^{-9}$ to $0.1$ rad is a factor $10^8$:
 $$t = \frac{\ln 10^8}{\lambda} = \frac{18.42}{8.75} = 2.1\ \mathrm{s}.$$
 """,
-    "08.3": r"""
+    "08.4": r"""
 Without dampers $E$ changes only by the work of the loads, and at rest at both ends $E$ is potential only. Bar
 1's centre rises from $-l_1/2$ to $+l_1/2$, bar 2's from $-(l_1 + l_2/2)$ to $+(l_1 + l_2/2)$:
 $$W = m_1 g l_1 + m_2 g(2l_1 + l_2) = 19.96 + 59.88 = 79.84\ \mathrm{J}.$$
 """,
-    "09.1": r"""
+    "09.2": r"""
 **By hand, with the Gibbs function, for the motion in the robot's plane** (forward speed $v$, pitch $\theta$ from
 the vertical, positive forwards; the wheels' angles measured from the heading frame, so each wheel spins at
 $v/r$). Upright ($\theta = 0$) and at rest, nothing is centripetal and every velocity-dependent term of $S$
@@ -257,20 +257,20 @@ $$\dot v = \frac{b\,(2\tau/r) + c\,(2\tau)}{ab - c^2} = \frac{2.2 + 0.8}{0.57} =
 the wheels drive forward and the reaction tips the body back. (The cart estimate $2\tau/(r\,a)$ is the bracket
 to start from; the coupling $c$ raises it.)
 """,
-    "09.2": r"""
+    "09.3": r"""
 Linearized upright at rest with no torque, the forward equation has no stiffness: $a\dot v = -c\,\ddot\theta$.
 Into the pitch equation $c\,\dot v + b\,\ddot\theta = m_b g l\,\theta$:
 $$\left(b - \frac{c^2}{a}\right)\ddot\theta = m_b g l\,\theta,\qquad
 \lambda = \sqrt{\frac{m_b g l}{b - c^2/a}} = \sqrt{\frac{7.848}{0.1036}} = 8.70\ \mathrm{1/s}$$
-(with 09.1's $a$, $b$, $c$): faster than on a fixed axle, because the wheels roll back as the body falls.
+(with 09.2's $a$, $b$, $c$): faster than on a fixed axle, because the wheels roll back as the body falls.
 """,
-    "09.3": r"""
+    "09.4": r"""
 At rest, $\dot y = v\sin\psi$ linearizes to $\dot y = 0$: no input reaches $y$, so the rank is **5**. At speed
 $v_0$ the linearization has $\dot y = v_0\psi$ and the heading is steered by the torque difference, so $y$ is
 reached through $\psi$: rank **6**. The sideways position is reachable only by driving: the rolling constraint
 is non-holonomic (its Lie bracket points sideways, Chow's theorem), but the linearization at rest cannot see it.
 """,
-    "09.4": r"""
+    "09.1": r"""
 Write the three rolling constraints: the left and right wheels' forward ones,
 $\dot x\cos\psi + \dot y\sin\psi \mp d\,\dot\psi = r\dot\varphi_{L,R}$, and the sideways one,
 $\dot x\sin\psi - \dot y\cos\psi = 0$. Their coefficients turn with $\psi$, except in one combination:
@@ -287,14 +287,14 @@ $$F = \frac{\eta_g K_g \eta_m K_t}{R_m r}\left(V - \frac{K_g K_m}{r}\dot x\right
 b = \frac{\eta_g\eta_m K_g^2 K_t K_m}{R_m r^2} = \frac{16\cdot 0.1\cdot 0.1}{1\cdot 0.025^2} = 256\ \mathrm{N\,s/m}$$
 for `RIG`: a viscous damper on the cart, folded into the plant's $A$ matrix.
 """,
-    "10.2": r"""
+    "10.3": r"""
 One count is $q = 2\pi/4096$ rad. Two successive counts differ by a whole number of counts, so their difference
 over the sample time $T = 5$ ms is a multiple of
 $$\frac{q}{T} = \frac{2\pi}{4096 \cdot 0.005} = 0.307\ \mathrm{rad/s}.$$
 A bar at rest reads $0$ or $\pm 0.307$ rad/s, nothing between: multiplied by the speed gains, a single count's
 flicker is a voltage step larger than the amplifier's range.
 """,
-    "10.3": r"""
+    "10.2": r"""
 Sampled at $T = 50$ ms with one sample of delay, each correction acts on a state 50 to 100 ms old and is held for
 $T$. The fastest unstable motion of the bars grows by a factor $e$ in about $1/\lambda \approx 0.14$ s, so the loop
 acts late by a large fraction of that time. The sampled loop's eigenvalues (ZOH discretization with the delay in
@@ -308,7 +308,7 @@ tilt and judge it. It balances at 50 ms but not at 100 ms: there a sample and it
 about 200 ms, longer than the 0.14 s in which the fastest unstable motion grows by a factor $e$. The answer is
 $T = 0.05$ s.
 """,
-    "05.5": r"""
+    "05.3": r"""
 The cart force is the horizontal momentum's rate: $F_k = \sum_i m_i\,\ddot x_{G_i}$ (no other horizontal load acts
 in inverse dynamics' $F_k$ row once the motors' torques are internal). Eq. (23) gives $x(t)$ and $\gamma_1(t)$
 without $\gamma_2$, so the cart and bar 1 move alike in both simulations. Bar 2 keeps its angle
@@ -323,7 +323,7 @@ $$3.0\,\omega^2 \le 30\ \mathrm{N} \;\Rightarrow\; \omega \le \sqrt{10} = 3.16\ 
 Motor 1 also holds the bars against gravity, and its peak passes 50 N m first, near 2.9 rad/s. Any $\omega$ from
 about 2.1 to 2.9 rad/s is right, e.g. 2.5 rad/s.
 """,
-    "07.5": r"""
+    "07.2": r"""
 With absolute angles, changing $\gamma_1$ alone turns bar 1 about A and carries every bar beyond it along
 **without turning them**: each moves like bar 1's tip, at speed $l_1\dot\gamma_1$, whatever the angles. So the
 kinetic energy of that motion, $\tfrac12 M_{\gamma_1\gamma_1}\dot\gamma_1^2$, is the same at every state:
@@ -337,7 +337,7 @@ $-K\,\delta y_0$, set mostly by the bar gains. $Q = I$ is far too slow (its slow
 pull on the cart ($q_x = 500$) with its speed weighed ($q_{\dot x} = 50$) lowers the first force to about 27 N and
 settles in about 4.1 s, within 4.5 s. The check runs the design on the nonlinear model from the 0.05 rad lean.
 """,
-    "08.4": r"""
+    "08.2": r"""
 *A design, not a value: any $T$ that meets the specification is right.* The cart-pole's swing-up must keep the
 cart within $|x| \le 1.2$ m of its start and the force within $|F_k| \le 50$ N. A short swing needs a hard push:
 the force of a plan grows roughly like $1/T^2$, and below about 1.2 s it passes 50 N (84 N at 1 s). A long swing

@@ -230,6 +230,19 @@ def test_lint_finds_broken_exercises():
     assert "needs the solution of 00.1" in _problems(instructor, instructor=True, require_outputs=False)
 
 
+def test_lint_wants_the_exercises_numbered_in_reading_order():
+    # Two real exercises of notebook 00, in the order 00.2, 00.1: a student meets "00.2" first.
+    cells = [v4.new_markdown_cell("# The system")]
+    cells += new_exercise("00.2", "**Exercise 00.2.** The moment of inertia about the joint?")
+    cells += new_exercise("00.1", "**Exercise 00.1.** Which way does the cart start to move?")
+    swapped = _notebook(list(cells))
+    assert "numbered 00.1, 00.2, ... in reading order" in _problems(swapped, require_outputs=False, grading=False)
+    swapped.cells[1:4], swapped.cells[4:7] = swapped.cells[4:7], swapped.cells[1:4]
+    assert "reading order" not in _problems(swapped, require_outputs=False, grading=False)
+    gap = _notebook(cells[:1] + cells[1:4])  # 00.2 alone: 00.1 is missing before it
+    assert "with no gap" in _problems(gap, require_outputs=False, grading=False)
+
+
 def test_lint_finds_an_id_checked_in_two_notebooks(tmp_path):
     for name in ("00-a.ipynb", "00-b.ipynb"):
         nbformat.write(_exercise_notebook(NO_ANSWER), str(tmp_path / name))

@@ -1,4 +1,4 @@
-"""Design exercise 03.4 (issue 28, item 2), tested three ways, and the choice 01.3.
+"""Design exercise 03.4 (issue 28, item 2), tested three ways, and the choice 01.2.
 
 03.4 asks for an integrator setting (method, rtol, atol) whose energy drift on notebook 03's free motion over
 5 s is at most 1e-6, in at most 5000 right-hand-side evaluations. The expected verdicts have a reason outside
@@ -66,12 +66,12 @@ def test_03_4_a_design_the_check_cannot_run_is_named():
         assert "not a design the check can run" in text and words in text, text
 
 
-def test_01_3_choice():
-    assert _verdict("01.3", exercises.REGISTRY["01.3"].choices[0]).correct
+def test_01_2_choice():
+    assert _verdict("01.2", exercises.REGISTRY["01.2"].choices[0]).correct
     # -xdot / (l1 cos gamma1) = -1 rad/s by hand: negative, clockwise.
     assert exercises.expected("01.1") < 0
     for wrong, words in ((1, "counter-clockwise turn carries B towards +x"), (2, "changes sign")):
-        text = _verdict("01.3", exercises.REGISTRY["01.3"].choices[wrong]).text
+        text = _verdict("01.2", exercises.REGISTRY["01.2"].choices[wrong]).text
         assert "not yet" in text and words in text, text
 
 

@@ -99,8 +99,8 @@ def test_registered_values_against_independent_sources():
     # g1dot = -xdot / (l1 cos g1) = -0.5 / (1 * 1/2) = -1 rad/s.
     assert ex.expected("01.1") == pytest.approx(-nb01._XD01 / (p.l1 * math.cos(nb01._G01)), rel=1e-8)
     assert ex.expected("01.1") == pytest.approx(-1.0, rel=1e-8)
-    # 01.2: both bars horizontal, turning at 1 rad/s: v_E = (0, l1 + l2) (eq. 4 carried to the tip).
-    assert ex.expected("01.2") == pytest.approx(p.l1 + p.l2, rel=1e-8)
+    # 01.3: both bars horizontal, turning at 1 rad/s: v_E = (0, l1 + l2) (eq. 4 carried to the tip).
+    assert ex.expected("01.3") == pytest.approx(p.l1 + p.l2, rel=1e-8)
     # 02.2: bar 1 horizontal, bar 2 hanging, at rest. By hand, M there is [[ma+m1+m2, 0, m2 l2/2],
     # [0, (m1/3+m2) l1^2, 0], [m2 l2/2, 0, m2 l2^2/3]] (cos g1 = cos(g1-g2) = 0) and f = (0, -(m1/2+m2) g l1, 0):
     # the x and gamma2 rows give xdd = g2dd = 0, the gamma1 row a rod about A with bar 2's mass at B.
@@ -125,10 +125,10 @@ def test_registered_values_against_independent_sources():
            + p.m2 * (xdd + p.l1 * math.cos(y[1]) * g1dd + p.l2 / 2 * math.cos(y[2]) * g2dd)) / (p.ma + p.m1 + p.m2)
     assert abs(g1dd) > 1 and abs(g2dd) > 1  # the bars do move: the check is not trivial
     assert ex.expected("04.1") == pytest.approx(a_G, rel=1e-10)
-    # 05.3: statics by hand: bar 2 about B, both bars about A (bar i receives -M_i).
+    # 05.4: statics by hand: bar 2 about B, both bars about A (bar i receives -M_i).
     M2 = -p.m2 * p.g * p.l2 / 2
     M1 = -(p.m1 * p.g * p.l1 / 2 + p.m2 * p.g * (p.l1 + p.l2 / 2))
-    assert ex.expected("05.3") == pytest.approx([M1, M2], rel=1e-9)
+    assert ex.expected("05.4") == pytest.approx([M1, M2], rel=1e-9)
     # 06.1: upright, gravity's stiffness is negative in both bar coordinates:
     # two real pairs +-lambda, one unstable per bar; the free cart adds a double zero.
     assert ex.expected("06.1") == 2

@@ -1,4 +1,4 @@
-"""Notebook 05's exercises 05.1, 05.2 and 05.4 (05.3 is in test_exercises.py): the registered answers agree with independent
+"""Notebook 05's exercises 05.1, 05.2 and 05.5 (05.4 is in test_exercises.py): the registered answers agree with independent
 sources, and wrong answers are rejected (with the known slips named)."""
 import math
 
@@ -60,7 +60,7 @@ def test_cart_force_slips_are_named(capsys):
     assert ok is False and out.startswith("[05.2] not yet")
 
 
-# --------------------------------------------------------------------------- 05.4: motor 2 unloads
+# --------------------------------------------------------------------------- 05.5: motor 2 unloads
 
 def _max_M2(g2, omega):
     circle = _circle(g2, omega)
@@ -70,7 +70,7 @@ def _max_M2(g2, omega):
 
 @pytest.mark.parametrize("g2", [SIMULATION_1, SIMULATION_2])
 def test_motor2_unloads_where_inverse_dynamics_says(g2):
-    expected = ex.expected("05.4")
+    expected = ex.expected("05.5")
     # Root of "max of M2 over a revolution" in omega, by the package's inverse dynamics:
     # the same for both simulations (sin pi/4 = sin 3pi/4).
     assert brentq(lambda w: _max_M2(g2, w), 1.0, 5.0, xtol=1e-12) == pytest.approx(expected, rel=1e-8)
@@ -79,17 +79,17 @@ def test_motor2_unloads_where_inverse_dynamics_says(g2):
 
 
 def test_motor2_wrong_answers_are_rejected(capsys):
-    ok, out = _check(capsys, "05.4", math.sqrt(P.g / 0.5))
+    ok, out = _check(capsys, "05.5", math.sqrt(P.g / 0.5))
     assert ok is False and "keep the sin(gamma2)" in out
-    ok, out = _check(capsys, "05.4", math.sqrt(P.g * math.sin(math.pi / 4) / P.l2))
+    ok, out = _check(capsys, "05.5", math.sqrt(P.g * math.sin(math.pi / 4) / P.l2))
     assert ok is False and "not l2" in out
     # omega* = sqrt(g sin(pi/4) / R) = sqrt(9.98 * 0.70711 / 0.5) = 3.7569 rad/s (Table 1's g,
     # the paper's R = 0.5 m). Read off the explorer's 0.1 rad/s steps, 3.8 is 1.1 % off,
     # outside the exercise's rtol = 1e-3; 3.757 is within 1e-4 of it.
     assert math.sqrt(9.98 * math.sin(math.pi / 4) / 0.5) == pytest.approx(3.7569, abs=1e-4)
-    ok, out = _check(capsys, "05.4", 3.8)
+    ok, out = _check(capsys, "05.5", 3.8)
     assert ok is False and "too large" in out
-    ok, out = _check(capsys, "05.4", 3.757)
+    ok, out = _check(capsys, "05.5", 3.757)
     assert ok is True
 
 

@@ -1,4 +1,4 @@
-"""Issue 28 items 2-3 for notebooks 05 and 07: the "why" parts of 05.2 and 07.1 as choices (05.5, 07.5), and the
+"""Issue 28 items 2-3 for notebooks 05 and 07: the "why" parts of 05.2 and 07.1 as choices (05.3, 07.2), and the
 design exercises 05.6 (a circle speed within a force limit) and 07.6 (a triple's weights), each tested three ways:
 its solution passes, a design that misses each requirement gets the matching diagnosis, a second valid design passes.
 
@@ -33,23 +33,23 @@ def _solution(id_, **namespace):
     return namespace[f"answer_{id_.replace('.', '_')}"]
 
 
-# --------------------------------------------------------------------------- 05.5: why Fk is the same
+# --------------------------------------------------------------------------- 05.3: why Fk is the same
 
 
-def test_05_5_the_answer_and_its_premise():
-    assert ex.expected("05.5") == "bar 2 only translates"
+def test_05_3_the_answer_and_its_premise():
+    assert ex.expected("05.3") == "bar 2 only translates"
     # Independent: Fk at t = 0 by the momentum balance (bank nb05._fk_at) has no gamma2 in it; along the whole
     # revolution the two simulations' Fk agree, their M1 does not.
     u1, u2 = _loads(1.0, SIMULATION_1, 181), _loads(1.0, SIMULATION_2, 181)
     assert np.allclose(u1[0], u2[0], rtol=0, atol=1e-9) and np.abs(u1[1] - u2[1]).max() > 0.1
-    assert ex.verdict("05.5", "Bar 2 only translates").correct
+    assert ex.verdict("05.3", "Bar 2 only translates").correct
 
 
 @pytest.mark.parametrize("choice, words", [("gravity is the same", "gravity is vertical"),
                                            ("t = 0 is symmetric", "at every instant"),
                                            ("the motors cancel out", "equal and opposite pairs")])
-def test_05_5_each_wrong_choice_is_diagnosed(choice, words):
-    v = ex.verdict("05.5", choice)
+def test_05_3_each_wrong_choice_is_diagnosed(choice, words):
+    v = ex.verdict("05.3", choice)
     assert not v.correct and words in v.text, v.text
 
 
@@ -103,11 +103,11 @@ def test_05_6_a_design_the_check_cannot_run_is_named(design, words):
     assert "not a design the check can run" in text and words in text, text
 
 
-# --------------------------------------------------------------------------- 07.5: why M_g1g1 is constant
+# --------------------------------------------------------------------------- 07.2: why M_g1g1 is constant
 
 
-def test_07_5_the_answer_and_its_premise():
-    assert ex.expected("07.5") == "only bar 1 turns"
+def test_07_2_the_answer_and_its_premise():
+    assert ex.expected("07.2") == "only bar 1 turns"
     bars = pd.paper_bars(5)
     by_hand = bars.m[0] * bars.l[0] ** 2 / 3 + sum(bars.m[1:]) * bars.l[0] ** 2   # bar 1 turns, the rest ride its tip
     for q in np.random.default_rng(11).uniform(-3, 3, (4, 6)):
@@ -117,8 +117,8 @@ def test_07_5_the_answer_and_its_premise():
 @pytest.mark.parametrize("choice, words", [("the chain is at rest", "never depends on the speeds"),
                                            ("gravity is not in M", "gravity is not the reason"),
                                            ("the cart is free", "row and column of x")])
-def test_07_5_each_wrong_choice_is_diagnosed(choice, words):
-    v = ex.verdict("07.5", choice)
+def test_07_2_each_wrong_choice_is_diagnosed(choice, words):
+    v = ex.verdict("07.2", choice)
     assert not v.correct and words in v.text, v.text
 
 

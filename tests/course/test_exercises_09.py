@@ -1,4 +1,4 @@
-"""Exercises 09.1-09.3 (notebook 09, the two-wheeled robot): the registered expected values against
+"""Exercises 09.1-09.4 (notebook 09, the two-wheeled robot): the registered expected values against
 hand formulas, and the named slips recognised."""
 import numpy as np
 import pytest
@@ -12,26 +12,26 @@ B_PITCH = P["I_y"] + P["m_b"] * P["l"] ** 2                          # body abou
 C = P["m_b"] * P["l"]                                                # their coupling, upright
 
 
-def test_09_1_start_acceleration_by_hand():
+def test_09_2_start_acceleration_by_hand():
     # By hand: [[a, c], [c, b]] [v', theta''] = [2 tau / r, -2 tau] (the motors' reaction on the body).
     tau = 0.5
     v_dot = 2 * tau * (B_PITCH / P["r"] + C) / (A_FWD * B_PITCH - C**2)
-    assert ex.expected("09.1") == pytest.approx(v_dot, rel=1e-12)
-    assert ex.verdict("09.1", v_dot).correct
-    slip = ex.verdict("09.1", 2 * tau / P["r"] / (P["m_b"] + 2 * P["m_w"]))
+    assert ex.expected("09.2") == pytest.approx(v_dot, rel=1e-12)
+    assert ex.verdict("09.2", v_dot).correct
+    slip = ex.verdict("09.2", 2 * tau / P["r"] / (P["m_b"] + 2 * P["m_w"]))
     assert not slip.correct and "cart" in slip.text
     no_reaction = np.linalg.solve([[A_FWD, C], [C, B_PITCH]], [2 * tau / P["r"], 0.0])[0]
-    slip = ex.verdict("09.1", no_reaction)
+    slip = ex.verdict("09.2", no_reaction)
     assert not slip.correct and "-tau on the body" in slip.text
 
 
-def test_09_2_pitch_growth_rate_by_hand():
+def test_09_3_pitch_growth_rate_by_hand():
     # v' = -c theta'' / a (no forward stiffness) into the pitch equation: lambda^2 = m_b g l / (b - c^2/a).
     lam = np.sqrt(P["m_b"] * P["g"] * P["l"] / (B_PITCH - C**2 / A_FWD))
-    assert ex.expected("09.2") == pytest.approx(lam, rel=1e-12)
+    assert ex.expected("09.3") == pytest.approx(lam, rel=1e-12)
     fixed_axle = np.sqrt(P["m_b"] * P["g"] * P["l"] / B_PITCH)
     assert fixed_axle < lam                                  # rolling wheels make it fall faster
-    slip = ex.verdict("09.2", fixed_axle)
+    slip = ex.verdict("09.3", fixed_axle)
     assert not slip.correct and "fixed axle" in slip.text
 
 
@@ -49,20 +49,20 @@ def _hand_linearization(v0):
     return A, B
 
 
-def test_09_3_sideways_controllability_by_hand():
+def test_09_4_sideways_controllability_by_hand():
     ranks = []
     for v0 in (0.0, 0.5):
         A, B = _hand_linearization(v0)
         ranks.append(np.linalg.matrix_rank(np.hstack([np.linalg.matrix_power(A, k) @ B for k in range(6)])))
     assert ranks == [5, 6]
-    assert np.array_equal(ex.expected("09.3"), ranks)
-    slip = ex.verdict("09.3", np.array([6, 6]))
+    assert np.array_equal(ex.expected("09.4"), ranks)
+    slip = ex.verdict("09.4", np.array([6, 6]))
     assert not slip.correct and "at rest" in slip.text
 
 
 def test_09_hand_linearization_matches_the_package():
     # The hand model above is the package's linearization restricted to the six states (a check of the
-    # hand model itself, so that 09.3's ranks are not a coincidence).
+    # hand model itself, so that 09.4's ranks are not a coincidence).
     from pendulum.multibody import MultibodyModel
     from pendulum.symbolic.robot import two_wheeled_robot
 
@@ -76,7 +76,7 @@ def test_09_hand_linearization_matches_the_package():
         assert np.allclose(B[keep], B_hand, atol=1e-12)
 
 
-def test_09_4_the_difference_integrates_by_hand():
+def test_09_1_the_difference_integrates_by_hand():
     import sympy as sm
     import sympy.physics.mechanics as me
 
@@ -95,14 +95,14 @@ def test_09_4_the_difference_integrates_by_hand():
     rates = [qi.diff(t) for qi in (x, y, psi, phi_L, phi_R)]
     w = sm.Matrix([sm.expand(left + right).coeff(rate) for rate in rates])
     assert w[0] == 2 * sm.cos(psi) and w[1] == 2 * sm.sin(psi) and w[2] == 0
-    assert ex.expected("09.4") == "difference"
+    assert ex.expected("09.1") == "difference"
     for slip, words in (("sideways", "parallel parking"), ("sum", "turns with psi"), ("none", "subtract")):
-        v = ex.verdict("09.4", slip)
+        v = ex.verdict("09.1", slip)
         assert not v.correct and words in v.text
-    assert ex.verdict("09.4", " Difference ").correct
+    assert ex.verdict("09.1", " Difference ").correct
 
 
-def test_09_4_is_asked_before_the_notebook_answers_it():
+def test_09_1_is_asked_before_the_notebook_answers_it():
     import nbformat
     from pathlib import Path
 
@@ -110,7 +110,7 @@ def test_09_4_is_asked_before_the_notebook_answers_it():
 
     name = "09-two-wheeled-robot.ipynb"
     nb = nbformat.read(str(Path(__file__).resolve().parents[2] / "notebooks" / name), as_version=4)
-    (found,) = [e for e in exercise_cells(nb, name).exercises if e.id == "09.4"]
+    (found,) = [e for e in exercise_cells(nb, name).exercises if e.id == "09.1"]
     answers = [i for i, c in enumerate(nb.cells) if "2d\\,\\dot\\psi" in c.source or "constraint_count(" in c.source]
     assert answers and found.check < min(answers)
 

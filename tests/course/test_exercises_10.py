@@ -23,16 +23,16 @@ def test_10_1_back_emf_damping_is_the_formula():
     assert not v.correct and "K_g enters twice" in v.text
 
 
-def test_10_2_velocity_quantum():
+def test_10_3_velocity_quantum():
     # One count of 4096 a turn over 5 ms: 2 pi / 4096 / 0.005 rad/s; the difference of the counts of a
     # slowly turning bar takes only whole multiples of it (checked on a sampled ramp).
     q = 2 * math.pi / 4096 / 0.005
-    assert ex.expected("10.2") == pytest.approx(q, rel=1e-12)
+    assert ex.expected("10.3") == pytest.approx(q, rel=1e-12)
     t = np.arange(200) * 0.005
     counts = np.rint((math.pi + 0.05 * t) * 4096 / (2 * math.pi))
     speeds = np.diff(counts) * (2 * math.pi / 4096) / 0.005
     assert set(np.round(speeds / q, 9)) <= {0.0, 1.0}
-    assert not ex.verdict("10.2", 1 / (4096 * 0.005)).correct
+    assert not ex.verdict("10.3", 1 / (4096 * 0.005)).correct
 
 
 def _sampled_linear_loop_grows(T, delay, steps=400):
@@ -54,11 +54,11 @@ def _sampled_linear_loop_grows(T, delay, steps=400):
     return np.abs(x).max() > 1.0
 
 
-def test_10_3_continuous_k_at_50_ms_with_delay():
-    assert ex.expected("10.3") == "unstable"
+def test_10_2_continuous_k_at_50_ms_with_delay():
+    assert ex.expected("10.2") == "unstable"
     assert _sampled_linear_loop_grows(0.05, 1)
     assert not _sampled_linear_loop_grows(0.005, 1)  # the same loop at the rig's 5 ms settles
-    assert not ex.verdict("10.3", "stable").correct
+    assert not ex.verdict("10.2", "stable").correct
 
 
 @pytest.mark.slow

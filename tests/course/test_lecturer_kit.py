@@ -38,7 +38,7 @@ def test_every_exercise_has_a_worked_solution_in_words_and_equations():
     for id_, text in WORKED.items():
         assert "$" in text and len(text.split()) >= 30, id_
     # The derivations by hand: the Gibbs function, its derivative and the generalized force, written out.
-    for id_ in ("02.3", "09.1"):
+    for id_ in ("02.3", "09.2"):
         assert "By hand" in WORKED[id_] and r"\partial S" in WORKED[id_] and "Q_" in WORKED[id_], id_
 
 
@@ -53,7 +53,7 @@ def test_the_answer_key_holds_every_question_value_and_solution(kit):
         assert html.escape(item.solution) in section, id_
         assert "could not be computed" not in section, id_
     # A few expected values against the hand values of the worked solutions (Table 1).
-    for id_, shown in (("00.2", "0.6667 kg m^2"), ("03.3", "0.8 m"), ("08.3", "79.84 J"), ("09.2", "8.702 1/s")):
+    for id_, shown in (("00.2", "0.6667 kg m^2"), ("03.3", "0.8 m"), ("08.4", "79.84 J"), ("09.3", "8.702 1/s")):
         assert shown in page.split(f'id="ex-{id_}"')[1].split("</section>")[0], id_
     assert "@media print" in page and "page-break-inside: avoid" in page
     assert (kit / "answer-key" / "mathjax" / "MathJax.js").exists()

@@ -5,7 +5,7 @@ every code cell's outputs cleared: the question, the answer cell and the check c
 The test looks for every numeric exercise's expected value, at 3 and at 4 significant digits, in every output of
 the student copy, and, to show that the search finds a leak where there is one, in the committed notebooks,
 whose stored outputs (kept for nbval and the book) print several of them below their questions (issue 28 lists
-09.2's 8.702 and 08.3's 79.84 J among others).
+09.3's 8.702 and 08.4's 79.84 J among others).
 """
 import math
 import re
@@ -96,7 +96,7 @@ def patterns():
 def test_the_search_finds_the_answers_the_committed_outputs_show(patterns):
     # The committed notebooks keep their outputs (nbval, the book): below a question they print its answer.
     leaked = {id_ for _, _, id_ in _leaks(series(ROOT / "notebooks"), patterns)}
-    assert {"09.2"} <= leaked, leaked  # issue 28: 09 cell 28 prints 8.702
+    assert {"09.3"} <= leaked, leaked  # issue 28: 09 cell 28 prints 8.702
 
 
 def test_the_student_copy_shows_no_expected_value(tmp_path, patterns):

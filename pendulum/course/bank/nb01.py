@@ -60,15 +60,15 @@ def _rate_for_joint_b_straight_down():
 _Y01 = (0.0, math.pi / 2, math.pi / 2, 0.0, 1.0, 1.0)
 
 
-@exercise("01.2", "number", unit="m/s", rtol=1e-5,
+@exercise("01.3", "number", unit="m/s", rtol=1e-5,
           hint="add the velocities of eqs. 2-4 up to the tip: v_E = v_B + gamma2dot k x r_BE.",
           explanation=("With the cart at rest and both bars horizontal and turning at 1 rad/s, B "
                        "moves straight down at l1 and E adds l2 in the same direction."),
           solution="""
 # The mechanism's velocity of E, evaluated at the given state.
 v_E = point["E"].vel(N)
-at_01_2 = {mech.qd[0]: 0, mech.qd[1]: 1, mech.qd[2]: 1, g1: sm.pi / 2, g2: sm.pi / 2, l1: 1, l2: 1}
-answer_01_2 = float(sm.sqrt(v_E.dot(v_E)).subs(at_01_2))
+at_01_3 = {mech.qd[0]: 0, mech.qd[1]: 1, mech.qd[2]: 1, g1: sm.pi / 2, g2: sm.pi / 2, l1: 1, l2: 1}
+answer_01_3 = float(sm.sqrt(v_E.dot(v_E)).subs(at_01_3))
 """)
 def _end_effector_speed():
     """Speed |v_E| of the end effector with both bars horizontal (gamma = pi/2) turning at 1 rad/s, cart at rest."""
@@ -88,7 +88,7 @@ _TURN01 = ("clockwise: its turn must carry B towards -x, against the cart",
            "either way: only the size of the rate matters")
 
 
-@exercise("01.3", "choice", choices=_TURN01,
+@exercise("01.2", "choice", choices=_TURN01,
           hint="below the rail (gamma1 = pi/3) the turn moves B at l1 gamma1dot (cos gamma1, sin gamma1): which sign "
                "of gamma1dot gives an x0 part opposite to the cart's xdot = 0.5 m/s?",
           mistakes=((lambda: _TURN01[1],
@@ -102,7 +102,7 @@ _TURN01 = ("clockwise: its turn must carry B towards -x, against the cart",
                        "the cart's motion (exercise 01.1's rate is negative)."),
           solution="""
 # B's x0 velocity is xdot + l1 cos(gamma1) gamma1dot: with xdot > 0 and cos(pi/3) > 0, gamma1dot < 0 (clockwise).
-answer_01_3 = "clockwise: its turn must carry B towards -x, against the cart"
+answer_01_2 = "clockwise: its turn must carry B towards -x, against the cart"
 """)
 def _bar_turns_which_way():
     """Which way bar 1 turns (exercise 01.1's rate) so that B has no velocity along x0, and why."""

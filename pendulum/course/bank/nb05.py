@@ -14,14 +14,14 @@ from pendulum.course.exercises import exercise
 
 # 05 -- inverse dynamics (paper: Inverse dynamics, eq. 23)
 
-@exercise("05.3", "array", shape=(2,), unit="N m", rtol=1e-6, atol=1e-9,
+@exercise("05.4", "array", shape=(2,), unit="N m", rtol=1e-6, atol=1e-9,
           hint="statics: M2 holds bar 2 about B, M1 holds both bars about A; bar i receives -M_i (eqs. 20-21).",
           explanation=("Statics: M2 holds bar 2 about B against m2 g l2/2; M1 holds both bars about A"
                        " against m1 g l1/2 + m2 g (l1 + l2/2); bar i receives -M_i."),
           solution="""
 # Inverse dynamics at rest: the torques that hold both bars horizontal.
 q_flat = np.array([0.0, np.pi / 2, np.pi / 2])
-answer_05_3 = pd.inverse_dynamics(q_flat, np.zeros(3), np.zeros(3), P)[1:]
+answer_05_4 = pd.inverse_dynamics(q_flat, np.zeros(3), np.zeros(3), P)[1:]
 """)
 def _holding_torques():
     """Motor torques [M1, M2] that hold both bars horizontal (gamma1 = gamma2 = pi/2) at rest."""
@@ -33,7 +33,7 @@ def _holding_torques():
     return np.asarray(pd.inverse_dynamics(q, np.zeros(3), np.zeros(3), pd.PAPER), dtype=float)[1:]
 
 
-# 05 -- inverse dynamics, exercises 05.1, 05.2 and 05.4 (notebook 05). The circle is the
+# 05 -- inverse dynamics, exercises 05.1, 05.2 and 05.5 (notebook 05). The circle is the
 # paper's (R = 0.5 m, C1 = 1 m) run at the notebook's omega = 1 rad/s (the paper gives none).
 
 _R05, _OMEGA05 = 0.5, 1.0
@@ -86,7 +86,7 @@ def _cart_force_rightmost():
     return _fk_at(0.0)
 
 
-@exercise("05.4", "number", unit="rad/s", rtol=1e-3,
+@exercise("05.5", "number", unit="rad/s", rtol=1e-3,
           hint="section 4: M2(t) = -m2 g (l2/2) sin(gamma2) + m2 (l2/2) R w^2 cos(wt - gamma2); "
                "the second term's peak must reach the size of the first.",
           mistakes=((lambda: math.sqrt(_paper().g / _R05),
@@ -98,7 +98,7 @@ def _cart_force_rightmost():
                        "sin(gamma2) / R)."),
           solution="""
 # Newton-Euler for bar 2 (section 4): the ripple's peak m2 (l2/2) R w^2 equals gravity's m2 g (l2/2) sin(gamma2).
-answer_05_4 = np.sqrt(P.g * np.sin(SIMULATION_1) / 0.5)
+answer_05_5 = np.sqrt(P.g * np.sin(SIMULATION_1) / 0.5)
 # Check by running: the speed at which max M2 over a revolution reaches zero, by inverse dynamics.
 from scipy.optimize import brentq
 
@@ -108,7 +108,7 @@ def max_M2(w):
     return tr.FeedForward(circle, P).batch(np.linspace(0, circle.period, 721))[2].max()
 
 
-assert np.isclose(brentq(max_M2, 1.0, 5.0, xtol=1e-10), answer_05_4, rtol=1e-4)
+assert np.isclose(brentq(max_M2, 1.0, 5.0, xtol=1e-10), answer_05_5, rtol=1e-4)
 """)
 def _motor2_unloads():
     """The angular speed omega* above which the torque M2 reaches zero somewhere on the circle (simulation 1, gamma2 = pi/4, R = 0.5 m)."""
@@ -196,7 +196,7 @@ def _why_simulation_2_leaves_first():
 _SAME05 = ("bar 2 only translates", "gravity is the same", "t = 0 is symmetric", "the motors cancel out")
 
 
-@exercise("05.5", "choice", choices=_SAME05,
+@exercise("05.3", "choice", choices=_SAME05,
           hint="Fk is the only horizontal external force: Fk = sum of m_i times each centre's horizontal "
                "acceleration. Which of those accelerations could depend on gamma2?",
           mistakes=((lambda: "gravity is the same",
@@ -212,11 +212,11 @@ _SAME05 = ("bar 2 only translates", "gravity is the same", "t = 0 is symmetric",
                        "accelerates."),
           solution="""
 # Fk = sum m_i a_x(CM_i); x(t), gamma1(t) do not contain gamma2, and bar 2 keeps its angle: it translates with B.
-answer_05_5 = "bar 2 only translates"
+answer_05_3 = "bar 2 only translates"
 # Check by running: Fk along a revolution is the same in both simulations, M1 is not.
-u_05_5 = [tr.FeedForward(CircleTrajectory(g2, omega=1.0, radius=0.5, c1=1.0, params=P), P).batch(t_rev)
+u_05_3 = [tr.FeedForward(CircleTrajectory(g2, omega=1.0, radius=0.5, c1=1.0, params=P), P).batch(t_rev)
           for g2 in (SIMULATION_1, SIMULATION_2)]
-assert np.allclose(u_05_5[0][0], u_05_5[1][0], atol=1e-9) and not np.allclose(u_05_5[0][1], u_05_5[1][1])
+assert np.allclose(u_05_3[0][0], u_05_3[1][0], atol=1e-9) and not np.allclose(u_05_3[0][1], u_05_3[1][1])
 """)
 def _why_fk_is_the_same():
     """Why the feed-forward cart force is the same in both simulations (exercise 05.2's why)."""
@@ -231,7 +231,7 @@ def _why_fk_is_the_same():
     if not (np.allclose(loads[0][0], loads[1][0], rtol=0, atol=1e-9)
             and np.abs(loads[0][1] - loads[1][1]).max() > 0.1
             and all(np.ptp(c(t)[0][2]) == 0 for c in circles)):
-        raise RuntimeError("the premises of exercise 05.5 no longer hold")
+        raise RuntimeError("the premises of exercise 05.3 no longer hold")
     return "bar 2 only translates"
 
 

@@ -24,7 +24,7 @@ def _chain_bars(n):
 
 
 
-@exercise("07.2", "number", unit="rad/s", rtol=1e-4,
+@exercise("07.3", "number", unit="rad/s", rtol=1e-4,
           hint="two coordinates, x and gamma; the cart is free, so horizontal momentum gives x'' in terms of "
                "gamma''; then the bar's moment about A (inertia m1 l1^2 / 3) with the foot accelerating.",
           mistakes=((lambda: math.sqrt(3 * _chain_bars(1).g / (2 * _chain_bars(1).l[0])),
@@ -40,13 +40,13 @@ def _chain_bars(n):
           solution="""
 # Momentum (free cart): (ma + m1) x'' = -m1 (l1/2) gamma''. Moments about A: (m1 l1^2/3) gamma''
 # + m1 (l1/2) x'' = -m1 g (l1/2) gamma. Eliminate x'': omega^2 = stiffness / effective inertia.
-bar_07_2 = pd.paper_bars(1)
-ma_1, m_1, l_1 = bar_07_2.ma, bar_07_2.m[0], bar_07_2.l[0]
+bar_07_3 = pd.paper_bars(1)
+ma_1, m_1, l_1 = bar_07_3.ma, bar_07_3.m[0], bar_07_3.l[0]
 inertia_1 = m_1 * l_1**2 / 3 - (m_1 * l_1 / 2) ** 2 / (ma_1 + m_1)
-answer_07_2 = float(np.sqrt(m_1 * bar_07_2.g * l_1 / 2 / inertia_1))
+answer_07_3 = float(np.sqrt(m_1 * bar_07_3.g * l_1 / 2 / inertia_1))
 # Check by running: the eigenvalues of the n = 1 chain linearized hanging are 0, 0, +-i omega.
-A1, _ = pd.linearize(pd.hanging(1), bar_07_2)
-assert np.isclose(np.abs(np.linalg.eigvals(A1).imag).max(), answer_07_2)
+A1, _ = pd.linearize(pd.hanging(1), bar_07_3)
+assert np.isclose(np.abs(np.linalg.eigvals(A1).imag).max(), answer_07_3)
 """)
 def _one_bar_swing_frequency():
     """The angular frequency [rad/s] of small swings of the n = 1 chain (paper bar on its free cart) hanging at rest."""
@@ -58,10 +58,10 @@ def _one_bar_swing_frequency():
     return float(np.abs(np.linalg.eigvals(A).imag).max())
 
 
-_F07_PUSH = 1.0  # [N], the push of exercise 07.3
+_F07_PUSH = 1.0  # [N], the push of exercise 07.4
 
 
-@exercise("07.3", "number", unit="m/s^2", rtol=1e-6,
+@exercise("07.4", "number", unit="m/s^2", rtol=1e-6,
           hint="at that instant the bar is upright and at rest: gravity has no moment about A and nothing is "
                "centripetal. With H the horizontal force on the bar's foot: m1 a_G = H, "
                "(m1 l1^2 / 12) gamma'' = H l1 / 2 about its centre, and the foot moves with the cart.",
@@ -80,9 +80,9 @@ _F07_PUSH = 1.0  # [N], the push of exercise 07.3
 # Bar upright at rest: H = m1 a_G (H the push of the cart on the bar's foot), (m1 l1^2 / 12) gamma'' = H l1 / 2,
 # a_G = x'' + (l1 / 2) gamma'' (the foot moves with the cart): a_G = x'' / 4, so Fk = (ma + m1 / 4) x''.
 bar = pd.paper_bars(1)
-answer_07_3 = 1.0 / (bar.ma + bar.m[0] / 4)
+answer_07_4 = 1.0 / (bar.ma + bar.m[0] / 4)
 # Check by running: the chain model's accelerations at that instant.
-assert np.isclose(pd.accelerations(0.0, pd.upright(1), bar, pd.Loads(Fk=1.0))[0], answer_07_3)
+assert np.isclose(pd.accelerations(0.0, pd.upright(1), bar, pd.Loads(Fk=1.0))[0], answer_07_4)
 """)
 def _cart_pole_push():
     """The cart's acceleration x'' of the n = 1 chain (paper bar) upright at rest, the instant Fk = 1 N acts."""
@@ -130,8 +130,8 @@ def _first_bar_inertia_five_bars():
     return float(mass_matrix(np.array(_Q07_1), _chain_bars(5))[1, 1])
 
 
-@exercise("07.4", "number", unit="1/s", rtol=1e-4,
-          hint="linearise the one-bar chain upright as in 07.2: the mass matrix is the same up to the sign of its "
+@exercise("07.5", "number", unit="1/s", rtol=1e-4,
+          hint="linearise the one-bar chain upright as in 07.3: the mass matrix is the same up to the sign of its "
                "coupling entry, which enters squared; gravity's stiffness changes sign.",
           mistakes=((lambda: math.sqrt(3 * _chain_bars(1).g / (2 * _chain_bars(1).l[0])),
                      "that is the bar on a fixed pivot: the free cart slides back under the falling bar, which "
@@ -140,23 +140,23 @@ def _first_bar_inertia_five_bars():
                      "that is a point mass on a massless rod of length l1: the bar's mass is spread along it")),
           explanation=("Upright, M is the hanging one with the sign of its coupling entry m1 l1/2 flipped; it "
                        "enters the effective inertia m1 l1^2/3 - (m1 l1/2)^2/(ma + m1) squared. Gravity's "
-                       "stiffness m1 g l1/2 changes sign, so the swing +-i omega of 07.2 becomes the real pair "
+                       "stiffness m1 g l1/2 changes sign, so the swing +-i omega of 07.3 becomes the real pair "
                        "+-lambda with lambda = omega: the bar falls away at the rate it swings hanging."),
           solution="""
-# Upright: the same effective inertia as hanging (07.2), gravity's stiffness negative: lambda = omega.
-bar_07_4 = pd.paper_bars(1)
-inertia_07_4 = bar_07_4.m[0] * bar_07_4.l[0] ** 2 / 3 - (bar_07_4.m[0] * bar_07_4.l[0] / 2) ** 2 / (bar_07_4.ma + bar_07_4.m[0])
-answer_07_4 = float(np.sqrt(bar_07_4.m[0] * bar_07_4.g * bar_07_4.l[0] / 2 / inertia_07_4))
+# Upright: the same effective inertia as hanging (07.3), gravity's stiffness negative: lambda = omega.
+bar_07_5 = pd.paper_bars(1)
+inertia_07_5 = bar_07_5.m[0] * bar_07_5.l[0] ** 2 / 3 - (bar_07_5.m[0] * bar_07_5.l[0] / 2) ** 2 / (bar_07_5.ma + bar_07_5.m[0])
+answer_07_5 = float(np.sqrt(bar_07_5.m[0] * bar_07_5.g * bar_07_5.l[0] / 2 / inertia_07_5))
 # Check by running: the eigenvalues of the n = 1 chain linearized upright are 0, 0, +-lambda.
-A_07_4, _ = pd.linearize(pd.upright(1), bar_07_4)
-assert np.isclose(np.linalg.eigvals(A_07_4).real.max(), answer_07_4)
+A_07_5, _ = pd.linearize(pd.upright(1), bar_07_5)
+assert np.isclose(np.linalg.eigvals(A_07_5).real.max(), answer_07_5)
 """)
 def _one_bar_fall_rate():
     """The rate lambda [1/s] at which the n = 1 chain (paper bar on its free cart) falls from upright, uncontrolled."""
     from pendulum.model import linearize, upright
 
     # The generated n = 1 model linearized upright: eigenvalues 0, 0, +-lambda.
-    # tests/course/test_exercises_07.py holds it against the hand formula and against 07.2's omega.
+    # tests/course/test_exercises_07.py holds it against the hand formula and against 07.3's omega.
     A, _ = linearize(upright(1), _chain_bars(1))
     return float(np.linalg.eigvals(A).real.max())
 
@@ -164,7 +164,7 @@ def _one_bar_fall_rate():
 _BONE07 = ("only bar 1 turns", "the chain is at rest", "gravity is not in M", "the cart is free")
 
 
-@exercise("07.5", "choice", choices=_BONE07,
+@exercise("07.2", "choice", choices=_BONE07,
           hint="M depends on the state only through cos(gamma_j - gamma_k) between two bars that both turn; "
                "when gamma1 alone changes, which bars turn?",
           mistakes=((lambda: "the chain is at rest",
@@ -181,10 +181,10 @@ _BONE07 = ("only bar 1 turns", "the chain is at rest", "gravity is not in M", "t
                        "turn, off the diagonal."),
           solution="""
 # gamma1 alone turns bar 1 only: the others translate with its tip, at speed l1 gamma1' at every state.
-answer_07_5 = "only bar 1 turns"
+answer_07_2 = "only bar 1 turns"
 # Check by running: at random states M[1, 1] stays, M[1, 2] does not.
-M_07_5 = [pd.mass_matrix(q, bars5) for q in np.random.default_rng(5).uniform(-3, 3, (5, 6))]
-assert np.ptp([M[1, 1] for M in M_07_5]) < 1e-12 and np.ptp([M[1, 2] for M in M_07_5]) > 0.1
+M_07_2 = [pd.mass_matrix(q, bars5) for q in np.random.default_rng(5).uniform(-3, 3, (5, 6))]
+assert np.ptp([M[1, 1] for M in M_07_2]) < 1e-12 and np.ptp([M[1, 2] for M in M_07_2]) > 0.1
 """)
 def _why_the_entry_is_constant():
     """Why M_{gamma1 gamma1} of the five-bar chain is the same at every state (exercise 07.1's why)."""
@@ -194,7 +194,7 @@ def _why_the_entry_is_constant():
     states = np.random.default_rng(5).uniform(-3.0, 3.0, (5, 6))
     M = [mass_matrix(q, _chain_bars(5)) for q in states]
     if not (np.ptp([m[1, 1] for m in M]) < 1e-9 and np.ptp([m[1, 2] for m in M]) > 0.1):
-        raise RuntimeError("the premise of exercise 07.5 no longer holds")
+        raise RuntimeError("the premise of exercise 07.2 no longer holds")
     return "only bar 1 turns"
 
 

@@ -51,7 +51,7 @@ def _fastest_upright_rate():
     return float(np.linalg.eigvals(A).real.max())
 
 
-@exercise("08.2", "number", unit="s", rtol=1e-3,
+@exercise("08.3", "number", unit="s", rtol=1e-3,
           hint="near upright an error grows like exp(lambda t), with lambda the largest eigenvalue of "
                "the upright A (notebook 06).",
           mistakes=((lambda: math.log(1e8), "divide by the growth rate lambda: exp(lambda t) = 1e8"),),
@@ -61,7 +61,7 @@ def _fastest_upright_rate():
           solution="""
 # exp(lambda t) = 0.1 / 1e-9 with lambda the largest eigenvalue of the upright linearisation.
 A_up, _ = pd.linearize(pd.upright(), p)
-answer_08_2 = np.log(0.1 / 1e-9) / np.linalg.eigvals(A_up).real.max()
+answer_08_3 = np.log(0.1 / 1e-9) / np.linalg.eigvals(A_up).real.max()
 """)
 def _time_to_grow():
     """Upright, open loop: time for an error of 1e-9 rad to grow to 0.1 rad [s]."""
@@ -69,7 +69,7 @@ def _time_to_grow():
     return math.log(0.1 / 1e-9) / _fastest_upright_rate()
 
 
-@exercise("08.3", "number", unit="J", rtol=1e-6,
+@exercise("08.4", "number", unit="J", rtol=1e-6,
           hint="no dampers, and at rest at both ends: the work of Fk is the change of potential energy. "
                "How far does each bar's centre rise?",
           mistakes=((lambda: _paper().g * (_paper().m1 * _paper().l1 + _paper().m2 * _paper().l2),
@@ -80,8 +80,8 @@ def _time_to_grow():
                       "-(l1 + l2/2) to +(l1 + l2/2): W = m1 g l1 + m2 g (2 l1 + l2).",
           solution="""
 # Work = change of potential energy (no dampers, at rest at both ends).
-answer_08_3 = p.m1 * p.g * p.l1 + p.m2 * p.g * (2 * p.l1 + p.l2)
-assert np.isclose(answer_08_3, pd.energy(pd.upright(), p) - pd.energy(pd.hanging(), p))
+answer_08_4 = p.m1 * p.g * p.l1 + p.m2 * p.g * (2 * p.l1 + p.l2)
+assert np.isclose(answer_08_4, pd.energy(pd.upright(), p) - pd.energy(pd.hanging(), p))
 """)
 def _swing_up_work():
     """The work Fk does from hanging at rest to upright at rest [J]."""
@@ -90,21 +90,21 @@ def _swing_up_work():
     return p.m1 * p.g * p.l1 + p.m2 * p.g * (2 * p.l1 + p.l2)
 
 
-# 08.4 -- a design exercise (pendulum.course.design): the cart-pole's swing-up duration for a rail and a motor.
+# 08.2 -- a design exercise (pendulum.course.design): the cart-pole's swing-up duration for a rail and a motor.
 
 _RAIL08 = 1.2        # [m], the plan's cart must stay within |x| <= 1.2 m (the rail of pd.swing_up)
 _FMAX08 = 50.0       # [N], the plan's peak |Fk| (the feed-forward; the motor's limit)
 _DURATIONS08 = (0.5, 10.0)   # [s], the durations the check plans (a plan takes well under 10 s in this range)
 
 
-def _run_08_4(design):
+def _run_08_2(design):
     """Design ``T``: the cart-pole's swing-up plan of that duration, planned without limits, then measured."""
     import pendulum as pd
 
     try:
         T = float(design)
     except (TypeError, ValueError):
-        raise InvalidDesign("answer_08_4 must be one number, the duration T [s]") from None
+        raise InvalidDesign("answer_08_2 must be one number, the duration T [s]") from None
     low, high = _DURATIONS08
     if not (math.isfinite(T) and low <= T <= high):
         raise InvalidDesign(f"the duration T must be a number of seconds in [{low:g}, {high:g}], got {design!r}")
@@ -117,7 +117,7 @@ def _run_08_4(design):
     return {"rail": float(np.abs(plan.y[0]).max()), "force": float(np.abs(plan.force).max())}
 
 
-@exercise("08.4", "design", unit="T [s], the plan's duration",
+@exercise("08.2", "design", unit="T [s], the plan's duration",
           hint=("try a few durations with pd.swing_up(bar, duration=T, rail=1.2, force_limit=50) and read what "
                 "fails. A short swing needs a hard push; a long one pumps with wide runs of the cart."),
           explanation=("Any T that meets the specification is right. Below about 1.2 s the plan needs more than "
@@ -125,7 +125,7 @@ def _run_08_4(design):
                        "cart within about 1.1 m; at 5 s and beyond the cart runs more than 1.2 m out (2.0 m at 6 s)."),
           solution="""
 # 1.11 s (the search's choice for 100 N) needs about 60 N: a little longer, and the push falls to about 40 N.
-answer_08_4 = 1.5
+answer_08_2 = 1.5
 """)
 def _swing_up_duration_spec():
     """Design the cart-pole's swing-up duration T: the plan within |x| <= 1.2 m and |Fk| <= 50 N."""
@@ -133,7 +133,7 @@ def _swing_up_duration_spec():
     # tests/course/test_exercises_08.py holds each requirement against durations known to miss it.
     return Specification(
         task="T for the cart-pole's swing-up plan (pd.paper_bars(1)), from hanging at rest to upright at rest at x = 0",
-        answer="T [s]", run=_run_08_4,
+        answer="T [s]", run=_run_08_2,
         requirements=(Requirement("plan's peak |x|", "rail", _RAIL08, "leaves the rail", "m"),
                       Requirement("plan's peak |Fk|", "force", _FMAX08, "saturates", "N")),
         example=1.5)

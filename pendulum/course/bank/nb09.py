@@ -13,8 +13,8 @@ from pendulum.course.exercises import exercise
 
 # 09 -- beyond the paper: the two-wheeled robot (notebook 09-two-wheeled-robot)
 
-_TAU09_1 = 0.5  # [N m], each motor's torque in exercise 09.1
-_V09_2 = 0.5    # [m/s], the forward speed of exercise 09.2
+_TAU09_2 = 0.5  # [N m], each motor's torque in exercise 09.2
+_V09_4 = 0.5    # [m/s], the forward speed of exercise 09.4
 
 
 @lru_cache(maxsize=None)
@@ -40,17 +40,17 @@ def _planar(values, wheel_inertia=True):
     return a, p["I_y"] + p["m_b"] * p["l"] ** 2, p["m_b"] * p["l"]
 
 
-def _start_wrong(rhs_pitch=-2 * _TAU09_1, wheel_inertia=True):
+def _start_wrong(rhs_pitch=-2 * _TAU09_2, wheel_inertia=True):
     a, b, c = _planar(_values(), wheel_inertia)
-    f = np.array([2 * _TAU09_1 / _values()["r"], rhs_pitch])
+    f = np.array([2 * _TAU09_2 / _values()["r"], rhs_pitch])
     return float(np.linalg.solve([[a, c], [c, b]], f)[0])
 
 
-@exercise("09.1", "number", unit="m/s^2", rtol=1e-6,
+@exercise("09.2", "number", unit="m/s^2", rtol=1e-6,
           hint="upright and at rest nothing is centripetal and gravity has no arm: only the torques act. "
                "Each motor pushes its wheel forward and the body backward (the reaction), so the forward "
                "equation gets 2 tau / r and the pitch equation -2 tau; the two are coupled by m_b l.",
-          mistakes=((lambda: 2 * _TAU09_1 / _values()["r"] / (_values()["m_b"] + 2 * _values()["m_w"]),
+          mistakes=((lambda: 2 * _TAU09_2 / _values()["r"] / (_values()["m_b"] + 2 * _values()["m_w"]),
                      "that is a cart pushed by 2 tau / r: the wheels must also be spun up (J_a), and the body "
                      "pitches, which couples back into the forward motion"),
                     (lambda: _start_wrong(rhs_pitch=0.0),
@@ -62,11 +62,11 @@ def _start_wrong(rhs_pitch=-2 * _TAU09_1, wheel_inertia=True):
                        "tips the body back. Solving the two gives v' > 0 and theta'' < 0."),
           solution="""
 # Upright at rest only the torques act: the robot's M u' = f with tau_L = tau_R = 0.5 N m.
-ga_09_1 = rb.method
-rest_09_1 = {s: 0 for s in rb.q + rb.u} | {rb.inputs[0]: 0.5, rb.inputs[1]: 0.5}
-accelerations_09_1 = ga_09_1.mass_matrix.xreplace(values).xreplace(rest_09_1).LUsolve(
-    ga_09_1.forcing.xreplace(values).xreplace(rest_09_1))
-answer_09_1 = float(accelerations_09_1[0])
+ga_09_2 = rb.method
+rest_09_2 = {s: 0 for s in rb.q + rb.u} | {rb.inputs[0]: 0.5, rb.inputs[1]: 0.5}
+accelerations_09_2 = ga_09_2.mass_matrix.xreplace(values).xreplace(rest_09_2).LUsolve(
+    ga_09_2.forcing.xreplace(values).xreplace(rest_09_2))
+answer_09_2 = float(accelerations_09_2[0])
 """)
 def _start_acceleration():
     """The forward acceleration v' [m/s^2] of the robot upright at rest the instant both motors apply 0.5 N m."""
@@ -76,13 +76,13 @@ def _start_acceleration():
 
     rb = two_wheeled_robot()
     ga = rb.method
-    rest = {s: 0 for s in rb.q + rb.u} | dict.fromkeys(rb.inputs, _TAU09_1)
+    rest = {s: 0 for s in rb.q + rb.u} | dict.fromkeys(rb.inputs, _TAU09_2)
     values = rb.values()
     acc = ga.mass_matrix.xreplace(values).xreplace(rest).LUsolve(ga.forcing.xreplace(values).xreplace(rest))
     return float(sm.N(acc[0]))
 
 
-@exercise("09.2", "number", unit="1/s", rtol=1e-6,
+@exercise("09.3", "number", unit="1/s", rtol=1e-6,
           hint="linearize upright at rest with no torque: the forward equation has no stiffness, so "
                "(m_b + 2 m_w + 2 J_a/r^2) v' = -m_b l theta''; put that into the pitch equation "
                "m_b l v' + (I_y + m_b l^2) theta'' = m_b g l theta.",
@@ -98,10 +98,10 @@ def _start_acceleration():
                        "that reduced inertia."),
           solution="""
 # Eliminate v' (no stiffness forward) from the linearized pitch equation: lambda^2 = m_b g l / reduced inertia.
-p_09_2 = {s.name: value for s, value in values.items()}
-a_09_2 = p_09_2["m_b"] + 2 * p_09_2["m_w"] + 2 * p_09_2["J_a"] / p_09_2["r"] ** 2
-reduced_09_2 = p_09_2["I_y"] + p_09_2["m_b"] * p_09_2["l"] ** 2 - (p_09_2["m_b"] * p_09_2["l"]) ** 2 / a_09_2
-answer_09_2 = float(np.sqrt(p_09_2["m_b"] * p_09_2["g"] * p_09_2["l"] / reduced_09_2))
+p_09_3 = {s.name: value for s, value in values.items()}
+a_09_3 = p_09_3["m_b"] + 2 * p_09_3["m_w"] + 2 * p_09_3["J_a"] / p_09_3["r"] ** 2
+reduced_09_3 = p_09_3["I_y"] + p_09_3["m_b"] * p_09_3["l"] ** 2 - (p_09_3["m_b"] * p_09_3["l"]) ** 2 / a_09_3
+answer_09_3 = float(np.sqrt(p_09_3["m_b"] * p_09_3["g"] * p_09_3["l"] / reduced_09_3))
 """)
 def _pitch_growth_rate():
     """The growth rate lambda [1/s] of the robot's unstable pitch mode, upright at rest without control."""
@@ -109,11 +109,11 @@ def _pitch_growth_rate():
     return float(np.linalg.eigvals(A).real.max())
 
 
-#: States of exercise 09.2's controllability test: y, psi, theta, v, omega_psi, omega_theta.
+#: States of exercise 09.4's controllability test: y, psi, theta, v, omega_psi, omega_theta.
 SIDEWAYS_STATES = [1, 2, 3, 6, 7, 8]
 
 
-@exercise("09.3", "array", shape=(2,), rtol=0, atol=0,
+@exercise("09.4", "array", shape=(2,), rtol=0, atol=0,
           hint="count the directions the torques can push the state into, with the sideways position y "
                "among the states: at rest, can any torque move the axle sideways? Moving forward, a small "
                "heading error psi gives y' = v psi.",
@@ -127,12 +127,12 @@ SIDEWAYS_STATES = [1, 2, 3, 6, 7, 8]
                        "reached through psi: rank 6. The sideways position is reached only by driving."),
           solution="""
 # Ranks of [B, AB, ..., A^5 B] on (y, psi, theta, v, omega_psi, omega_theta), at rest and at 0.5 m/s.
-ranks_09_3 = []
+ranks_09_4 = []
 for v0 in (0.0, 0.5):
-    A_09_3, B_09_3 = robot.linearize(np.r_[np.zeros(6), v0, 0.0, 0.0])
+    A_09_4, B_09_4 = robot.linearize(np.r_[np.zeros(6), v0, 0.0, 0.0])
     keep = [1, 2, 3, 6, 7, 8]
-    ranks_09_3.append(np.linalg.matrix_rank(control.ctrb(A_09_3[np.ix_(keep, keep)], B_09_3[keep])))
-answer_09_3 = np.array(ranks_09_3)
+    ranks_09_4.append(np.linalg.matrix_rank(control.ctrb(A_09_4[np.ix_(keep, keep)], B_09_4[keep])))
+answer_09_4 = np.array(ranks_09_4)
 """)
 def _sideways_ranks():
     """The ranks of the controllability matrix of (y, psi, theta, v, omega_psi, omega_theta), linearized at rest
@@ -140,7 +140,7 @@ def _sideways_ranks():
     import control
 
     ranks = []
-    for v0 in (0.0, _V09_2):
+    for v0 in (0.0, _V09_4):
         A, B = _model().linearize(np.r_[np.zeros(6), v0, 0.0, 0.0])
         keep = SIDEWAYS_STATES
         ranks.append(np.linalg.matrix_rank(control.ctrb(A[np.ix_(keep, keep)], B[keep])))
@@ -173,7 +173,7 @@ def _integrable_combination():
     raise RuntimeError(f"the integrable combination {list(weights)} is none of {sorted(_COMBINATIONS)}")
 
 
-@exercise("09.4", "choice", choices=("sum", "difference", "sideways", "none"),
+@exercise("09.1", "choice", choices=("sum", "difference", "sideways", "none"),
           hint="write each combination out: which one loses x' and y', and are the coefficients of what is left "
                "constant (a rate of a function of the coordinates) or do they turn with psi?",
           mistakes=((lambda: "sideways", "the sideways constraint x' sin(psi) - y' cos(psi) = 0 is the one "
@@ -191,9 +191,9 @@ def _integrable_combination():
           solution="""
 # The Frobenius test on the three rolling constraints: the integrable combination's weights (left, right, sideways).
 from pendulum.symbolic.integrability import constraint_matrix, integrable_combinations
-(weights_09_4, form_09_4), = integrable_combinations(constraint_matrix(rb.rolling, rb.q), rb.q)
-answer_09_4 = {(1, 1, 0): "sum", (-1, 1, 0): "difference", (1, -1, 0): "difference",
-               (0, 0, 1): "sideways"}[tuple(int(sm.sign(w)) for w in weights_09_4)]
+(weights_09_1, form_09_1), = integrable_combinations(constraint_matrix(rb.rolling, rb.q), rb.q)
+answer_09_1 = {(1, 1, 0): "sum", (-1, 1, 0): "difference", (1, -1, 0): "difference",
+               (0, 0, 1): "sideways"}[tuple(int(sm.sign(w)) for w in weights_09_1)]
 """)
 def _which_combination_integrates():
     """Which combination of the three rolling constraints (left forward, right forward, sideways) integrates to a

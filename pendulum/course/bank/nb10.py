@@ -46,7 +46,7 @@ def _back_emf_damping():
     return float(m.force(0.0, 0.0) - m.force(0.0, 1.0))
 
 
-@exercise("10.2", "number", unit="rad/s", rtol=1e-6,
+@exercise("10.3", "number", unit="rad/s", rtol=1e-6,
           hint="two successive counts differ by a whole number of counts; one count is 2 pi / counts_per_rev "
                "rad, and the difference is divided by the sample time.",
           mistakes=((lambda: 1 / (_rig().counts_per_rev * _rig().sample_time),
@@ -56,7 +56,7 @@ def _back_emf_damping():
           explanation="The difference of two counts over T is a whole number times q / T with q = 2 pi / 4096 rad "
                       "and T = 5 ms: 0.307 rad/s. A bar at rest reads 0 or +-0.307 rad/s, nothing between.",
           solution="""
-answer_10_2 = 2 * np.pi / pendulum.lab.RIG.counts_per_rev / pendulum.lab.RIG.sample_time
+answer_10_3 = 2 * np.pi / pendulum.lab.RIG.counts_per_rev / pendulum.lab.RIG.sample_time
 """)
 def _velocity_quantum():
     """The smallest non-zero bar speed [rad/s] a difference of two successive counts of RIG can report."""
@@ -64,7 +64,7 @@ def _velocity_quantum():
     return rig.angle_resolution / rig.sample_time
 
 
-@exercise("10.3", "choice", choices=_STABILITY,
+@exercise("10.2", "choice", choices=_STABILITY,
           hint="sampling at T holds each correction for T, and the delay adds T more; compare 2 T with the time "
                "the fastest unstable motion of the paper's bars takes to grow by a factor e (about 0.14 s).",
           explanation="Every state measured exactly, the continuous K sampled at 50 ms with one sample of delay acts "
@@ -72,9 +72,9 @@ def _velocity_quantum():
                       "(section 2's figure): at 50 ms it is unstable. The redesign for the sample time "
                       "(section 6) does better.",
           solution="""
-K_10_3 = pendulum.lab.continuous_gain(pendulum.lab.RIG)
-radius_10_3 = pendulum.lab.sampled_feedback_radius(K_10_3, pendulum.lab.RIG, 0.05, delay=1)
-answer_10_3 = "stable" if radius_10_3 < 1 else "unstable"
+K_10_2 = pendulum.lab.continuous_gain(pendulum.lab.RIG)
+radius_10_2 = pendulum.lab.sampled_feedback_radius(K_10_2, pendulum.lab.RIG, 0.05, delay=1)
+answer_10_2 = "stable" if radius_10_2 < 1 else "unstable"
 """)
 def _continuous_k_at_50ms():
     """Does the continuous K, sampled at 50 ms with one sample of delay and every state measured exactly,
