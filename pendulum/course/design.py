@@ -127,14 +127,18 @@ class Specification:
         measured = dict(self.run(design))
         if measured.get(UNSTABLE):
             return Assessment(measured, (f"unstable ({measured[UNSTABLE]})",))
-        missed = []
+        missed, unmeasured = [], []
         for requirement in self.requirements:
             if requirement.measure not in measured:
                 raise KeyError(f"the run measured no {requirement.measure!r}")  # a course bug, not an answer
             value = measured[requirement.measure]
-            if not requirement.met(value):
+            if math.isnan(float(value)):
+                # A run stopped early (over its budget) measures nothing else: say so rather than print "nan".
+                unmeasured.append(f"{requirement.name} not measured: the run was stopped")
+            elif not requirement.met(value):
                 missed.append(requirement.diagnose(value))
-        return Assessment(measured, tuple(missed))
+        # What was not measured fails too, but only as the reason why when nothing measured fails.
+        return Assessment(measured, tuple(missed) if missed else tuple(unmeasured))
 
 
 def failures(specification, design):

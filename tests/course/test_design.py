@@ -49,6 +49,10 @@ def test_a_specification_judges_every_requirement_and_names_each_miss():
     assert failures(spec, 3.0) == ["too slow (time 3 s, asked <= 2 s)", "not accurate enough (margin 0.333, asked >= 0.5)"]
     assert failures(spec, math.inf)[0] == "too slow (time beyond the run, asked <= 2 s)"
     assert not Requirement("x", "x", 1.0, "bad").met(float("nan"))
+    # A run stopped early measures NaN: not a "nan" in the verdict, and the measured miss alone when there is one.
+    assert failures(spec, math.nan) == ["time not measured: the run was stopped", "margin not measured: the run was stopped"]
+    stopped = _toy(lambda d: {"t": math.inf, "m": math.nan})
+    assert failures(stopped, 1.0) == ["too slow (time beyond the run, asked <= 2 s)"]
     assert spec.describe() == "a toy: time <= 2 s; margin >= 0.5"
     unstable = _toy(lambda d: {UNSTABLE: "it falls"})
     assert unstable.assess(1.0) == Assessment({UNSTABLE: "it falls"}, ("unstable (it falls)",))

@@ -10,6 +10,8 @@ import numpy as np
 from pendulum.analysis import energy
 from pendulum.course import exercises
 
+from _solved import answer
+
 
 def _verdict(id, design):
     return exercises.verdict(id, design)
@@ -20,9 +22,7 @@ def _measured(method, rtol, atol):
 
 
 def test_03_4_the_solution_passes():
-    namespace = {"np": np}
-    exec(exercises.REGISTRY["03.4"].solution, namespace)
-    assert _verdict("03.4", namespace["answer_03_4"]).correct
+    assert _verdict("03.4", answer("03.4")).correct
     spec = exercises.expected("03.4")
     assert spec.assess(spec.example).meets
     run = _measured(*spec.example)   # the notebook's own measure: well inside both bounds
@@ -56,7 +56,7 @@ def test_03_4_too_costly():
 def test_03_4_a_runaway_setting_is_stopped():
     # RK23 at rtol = 1e-13 would need ~1e5 steps: the run stops at four times the budget.
     text = _verdict("03.4", ("RK23", 1e-13, 1e-13)).text
-    assert "too costly" in text, text
+    assert "too costly" in text and "nan" not in text and "not accurate" not in text, text
 
 
 def test_03_4_a_design_the_check_cannot_run_is_named():
@@ -94,9 +94,7 @@ def _modes(b1, b2):
 
 
 def test_04_4_the_solution_passes():
-    namespace = {"np": np}
-    exec(exercises.REGISTRY["04.4"].solution, namespace)
-    assert _verdict("04.4", namespace["answer_04_4"]).correct
+    assert _verdict("04.4", answer("04.4")).correct
     spec = exercises.expected("04.4")
     assert spec.assess(spec.example).meets
     slowest, zeta = _modes(*spec.example)

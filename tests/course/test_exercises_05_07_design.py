@@ -18,6 +18,8 @@ from pendulum.analysis import lqr
 from pendulum.analysis.tracking import SIMULATION_1, SIMULATION_2, CircleTrajectory, FeedForward
 from pendulum.course import exercises as ex
 
+from _solved import answer as _solution
+
 P = pd.PAPER
 
 
@@ -27,10 +29,6 @@ def _loads(omega, g2=SIMULATION_1, n=721):
     return FeedForward(circle, P).batch(np.linspace(0.0, circle.period, n))
 
 
-def _solution(id_, **namespace):
-    namespace = {"np": np, "pd": pd, **namespace}
-    exec(ex.REGISTRY[id_].solution, namespace)
-    return namespace[f"answer_{id_.replace('.', '_')}"]
 
 
 # --------------------------------------------------------------------------- 05.3: why Fk is the same

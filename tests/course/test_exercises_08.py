@@ -9,6 +9,8 @@ from scipy.linalg import expm
 import pendulum as pd
 from pendulum.course import exercises as ex
 
+from _solved import answer
+
 P = pd.PAPER
 
 
@@ -52,9 +54,7 @@ def test_08_4_work_is_the_energy_gained():
 # reason: the plan's own peak |x| and |Fk| (pd.swing_up without limits), far from the bounds.
 
 def test_08_2_the_solution_and_another_duration_pass():
-    namespace = {"np": np, "pd": pd}
-    exec(ex.REGISTRY["08.2"].solution, namespace)
-    assert ex.verdict("08.2", namespace["answer_08_2"]).correct
+    assert ex.verdict("08.2", answer("08.2")).correct
     # A much longer swing (3.6 s, the cart's runs narrow again after 3.2 s) is as right.
     assert ex.verdict("08.2", 3.6).correct
 

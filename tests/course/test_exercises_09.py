@@ -6,6 +6,8 @@ import pytest
 from pendulum.course import exercises as ex
 from pendulum.symbolic.robot import ROBOT_VALUES
 
+from _solved import answer
+
 P = ROBOT_VALUES
 A_FWD = P["m_b"] + 2 * P["m_w"] + 2 * P["J_a"] / P["r"] ** 2      # forward mass, wheels' spin included
 B_PITCH = P["I_y"] + P["m_b"] * P["l"] ** 2                          # body about the axle
@@ -122,9 +124,7 @@ def _smooth_step(s):
 
 
 def test_09_5_the_solution_and_another_ramp_pass():
-    namespace = {"np": np}
-    exec(ex.REGISTRY["09.5"].solution, namespace)
-    assert ex.verdict("09.5", namespace["answer_09_5"]).correct
+    assert ex.verdict("09.5", answer("09.5")).correct
     assert ex.verdict("09.5", 2.0).correct
 
 
