@@ -130,21 +130,49 @@ def test_encoder_counts_as_the_issue_defines_them():
                           round((math.pi + 0.01) * rig.counts_per_rev / (2 * math.pi))]
 
 
-def test_kalman_gain_is_the_converged_time_varying_filter():
+def _converged_filter_gain(rig, process_noise):
     # Another method: iterate the Kalman filter's covariance from P = I until it stops changing;
     # its measurement-update gain must be the steady-state current-estimate gain L.
-    rig = lab.RIG
-    c = lab.digital_lqr(rig)
     Phi, Gamma = lab.discrete_plant(rig)
     d = rig.n + 1
     C = np.hstack([np.eye(d), np.zeros((d, d))])
     q = np.array([rig.cart_resolution] + [2 * math.pi / rig.counts_per_rev] * rig.n)
-    RN, QN = np.diag(q ** 2 / 12), Gamma @ Gamma.T * 1.0 ** 2
+    RN, QN = np.diag(q ** 2 / 12), Gamma @ Gamma.T * process_noise ** 2
     P = np.eye(2 * d)
     for _ in range(20000):
         G = P @ C.T @ np.linalg.inv(C @ P @ C.T + RN)
         P = Phi @ (P - G @ C @ P) @ Phi.T + QN
-    np.testing.assert_allclose(c.L, G, rtol=1e-6, atol=1e-9)
+    return G
+
+
+def test_kalman_gain_is_the_converged_time_varying_filter():
+    c = lab.digital_lqr(lab.RIG)
+    np.testing.assert_allclose(c.L, _converged_filter_gain(lab.RIG, 1.0), rtol=1e-6, atol=1e-9)
+
+
+def test_a_large_process_noise_is_designed_too():
+    # process_noise = 100 V is in the documented range; python-control's absolute symmetry test on
+    # G QN G' refused it (a TypeError from inside dlqe) before the noise rode on G.
+    # The counts are then trusted almost fully and the covariance is nearly singular: the two methods agree to
+    # 1e-5 of the gain's largest entry (about 1), not to 1e-6 of each entry.
+    c = lab.digital_lqr(lab.RIG, process_noise=100.0)
+    assert np.abs(np.linalg.eigvals(c.P)).max() < 1
+    np.testing.assert_allclose(c.L, _converged_filter_gain(lab.RIG, 100.0), rtol=1e-4, atol=1e-5)
+
+
+@pytest.mark.parametrize("cpr, cart, T, noise", [(2 ** 24, 1e-7, 0.05, 1e3), (2 ** 20, 1e-7, 0.05, 1.0),
+                                                  (2 ** 24, 2e-9, 0.2, 1.0), (2 ** 24, 1e-5, 0.005, 100.0)])
+def test_extreme_encoders_give_a_stable_filter_or_a_clear_error(cpr, cart, T, noise):
+    # Fine encoders against a large process noise, all within the documented ranges: scipy's Riccati solver
+    # raised "Reordering of (A, B) failed" from deep inside on these. Now a stable filter, or the package's own
+    # ValueError naming the arguments.
+    rig = dataclasses.replace(lab.RIG, counts_per_rev=cpr, cart_resolution=cart, sample_time=T)
+    try:
+        c = lab.digital_lqr(rig, process_noise=noise)
+    except ValueError as e:
+        assert "Kalman filter" in str(e) and "process_noise" in str(e), e
+    else:
+        assert np.abs(c.poles).max() < 1
 
 
 def test_every_pole_inside_the_unit_circle():

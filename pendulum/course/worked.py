@@ -304,9 +304,10 @@ redesigned for the sample time (`dlqr` on the discretized plant) does better.
     "10.4": r"""
 *Run each sample time in turn.* For each $T$ redesign: discretize the voltage-input plant with a zero-order hold,
 add the delay to the state, `dlqr`, and a Kalman filter on the counts; then run 8 s of the nonlinear loop from the
-tilt and judge it. It balances at 50 ms but not at 100 ms: there a sample and its delay leave the loop blind for
-about 200 ms, longer than the 0.14 s in which the fastest unstable motion grows by a factor $e$. The answer is
-$T = 0.05$ s.
+tilt and judge it. It balances at 50 ms but not at 100 ms. At 100 ms the linearised loop with exact states is
+still stable (section 5's table), but in one sample the fastest unstable motion grows by $e^{7.3 \cdot 0.1}
+\approx 2$: after the tilt the voltage hits its 24 V limit and the bars fall. Stable on the linearised plant is not
+balanced on the rig. The answer is $T = 0.05$ s.
 """,
     "05.3": r"""
 The cart force is the horizontal momentum's rate: $F_k = \sum_i m_i\,\ddot x_{G_i}$ (no other horizontal load acts

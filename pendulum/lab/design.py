@@ -275,13 +275,39 @@ def _kalman(rig, Phi, Gamma, C, process_noise):
     ``dlqe`` returns the predictor's gain ``A P C' (C P C' + RN)^-1`` and ``P``, the
     covariance before a measurement; the estimate after it needs ``P C' (C P C' + RN)^-1``.
     """
+    q = count_scales(rig)
+    RN = np.diag(q ** 2 / 12)  # a rounding to a step q: uniform, variance q^2 / 12
+    # The process noise rides on G with QN = 1: python-control tests G QN G' for symmetry to an absolute
+    # 2e-16, which (G QN) G' misses once its entries are large (process_noise of 100 V on RIG).
+    G = Gamma * process_noise
+    try:
+        P = _dlqe_covariance(Phi, G, C, RN)
+    except (ValueError, TypeError, np.linalg.LinAlgError):
+        # Fine encoders against a large process noise make the Riccati equation ill-conditioned in SI
+        # units; in counts (positions per step q, speeds per q / T) it is often well-posed.
+        D = np.concatenate([q, q / rig.sample_time])
+        try:
+            Pz = _dlqe_covariance(Phi * D[None, :] / D[:, None], G / D[:, None], C * D[None, :] / q[:, None],
+                                  np.eye(q.size) / 12)
+        except (ValueError, TypeError, np.linalg.LinAlgError):
+            raise ValueError(f"the Kalman filter cannot be designed for process_noise = {process_noise:g} V "
+                             f"against encoder steps of {q[0]:.3g} m and {q[-1]:.3g} rad (cart_resolution, "
+                             f"counts_per_rev): its Riccati equation is too ill-conditioned; choose a "
+                             f"process_noise nearer 1 V or coarser encoders") from None
+        P = D[:, None] * Pz * D[None, :]
+    L = P @ C.T @ np.linalg.inv(C @ P @ C.T + RN)
+    if not np.all(np.isfinite(L)) or np.abs(np.linalg.eigvals(Phi - Phi @ L @ C)).max() >= 1:
+        raise ValueError(f"the Kalman filter designed for process_noise = {process_noise:g} V is not stable "
+                         f"(its Riccati equation is too ill-conditioned); choose a process_noise nearer 1 V")
+    return L
+
+
+def _dlqe_covariance(Phi, G, C, RN):
+    """``P`` of ``control.dlqe`` with unit process noise on ``G``."""
     import control
 
-    RN = np.diag(count_scales(rig) ** 2 / 12)  # a rounding to a step q: uniform, variance q^2 / 12
-    QN = np.array([[process_noise ** 2]])
-    L_pred, P, _ = control.dlqe(Phi, Gamma, C, QN, RN)
-    P = np.asarray(P)
-    return P @ C.T @ np.linalg.inv(C @ P @ C.T + RN), np.asarray(L_pred)
+    _, P, _ = control.dlqe(Phi, G, C, np.eye(G.shape[1]), RN)
+    return np.asarray(P)
 
 
 def digital_lqr(rig, *, Q=None, R=None, estimator="kalman", process_noise=1.0, cutoff=None):
@@ -311,6 +337,13 @@ def digital_lqr(rig, *, Q=None, R=None, estimator="kalman", process_noise=1.0, c
     Returns
     -------
     DigitalController
+
+    Raises
+    ------
+    ValueError
+        For an argument out of its range, or when the Kalman filter's Riccati equation is too
+        ill-conditioned to solve (encoders far finer than the process noise, e.g. 2^24 counts a turn
+        against a process noise of 1 kV).
     """
     import control
 
@@ -333,7 +366,7 @@ def digital_lqr(rig, *, Q=None, R=None, estimator="kalman", process_noise=1.0, c
     C = np.hstack([np.eye(d), np.zeros((d, d))])  # the encoders read positions only
     W0 = C.T.copy()  # at rest where the counts say
     if estimator == "kalman":
-        L, _ = _kalman(rig, Phi, Gamma, C, process_noise)
+        L = _kalman(rig, Phi, Gamma, C, process_noise)
         IL = np.eye(nx) - L @ C
         matrices = (W0, IL, L, Kb, Phi @ IL, Phi @ L, Gamma[:, 0])  # x_hat = (I - L C) w + L e
         poles = np.concatenate([E_reg, np.linalg.eigvals(Phi @ IL)])

@@ -65,8 +65,9 @@ def _velocity_quantum():
 
 
 @exercise("10.2", "choice", choices=_STABILITY,
-          hint="sampling at T holds each correction for T, and the delay adds T more; compare 2 T with the time "
-               "the fastest unstable motion of the paper's bars takes to grow by a factor e (about 0.14 s).",
+          hint="sampling at T holds each correction for T, and the delay adds T more: a correction acts on a state "
+               "up to 2 T old. A loop that lags by a large fraction of the 0.14 s in which the fastest unstable "
+               "motion grows by a factor e cannot keep up.",
           explanation="Every state measured exactly, the continuous K sampled at 50 ms with one sample of delay acts "
                       "on information 50-100 ms old. The loop's eigenvalues leave the unit circle at about 35 ms "
                       "(section 2's figure): at 50 ms it is unstable. The redesign for the sample time "
@@ -105,11 +106,14 @@ def balances_at(sample_time):
           hint="redesign for each sample time (dataclasses.replace(pendulum.lab.RIG, sample_time=T), then "
                "pendulum.lab.digital_lqr), run pendulum.lab.closed_loop for 8 s from the tilt and judge with "
                "pendulum.lab.balanced.",
-          mistakes=((lambda: 0.20, "that is the largest time of the list, not the largest that balances: run each"),),
+          mistakes=((lambda: 0.20, "that is the largest time of the list, not the largest that balances: run each"),
+                    (lambda: 0.10, "section 5's linearised loop with exact states is stable at 100 ms, but the rig's "
+                                   "loop also has the counts, the voltage limit and the nonlinear bars: run it")),
           explanation="Redesigned at each sample time, with the delay in the state and the Kalman filter on the "
-                      "counts, the LQR balances the paper's cart from this tilt at 50 ms, and not at 100 ms: "
-                      "there a sample and its delay leave the loop blind for 200 ms, longer than the "
-                      "0.14 s in which the fastest unstable motion grows by a factor e.",
+                      "counts, the LQR balances the paper's cart from this tilt at 50 ms, and not at 100 ms. "
+                      "There the linearised loop with exact states is still stable (section 5's table), but in one "
+                      "sample the fastest unstable motion grows by a factor exp(7.3 x 0.1), about 2: after the "
+                      "tilt the voltage hits its 24 V limit and the bars fall.",
           solution="""
 import dataclasses
 ok_10_4 = []
