@@ -69,7 +69,7 @@ _ARM = _PANEL + """
 const out = panel.content.widgets[arguments[0]].outputArea.node;
 const handle = out.querySelectorAll('.noUi-handle')[arguments[1]];
 const target = out.querySelector('img.widget-image') || out.querySelector('.widget-vbox > .widget-label');
-const rec = window._rec = {t0: null, src: null, decoded: null, painted: null, bytes: null};
+const rec = window._rec = {t0: null, src: null, decoded: null, painted: null, origin: performance.timeOrigin};
 if (window._obs) { window._obs.disconnect(); }
 if (!handle._timed) {
   handle.addEventListener('keydown', () => { if (window._rec.t0 === null) { window._rec.t0 = performance.now(); } },
@@ -106,13 +106,34 @@ def _var(k):
     return f"_box_{k}"
 
 
+# In the kernel: when each moved slider's new value arrives from the browser (``set_state``) and when its
+# handling, the new image sent included, is over [s, epoch]: with the page's clock (performance.timeOrigin
+# + now, the same wall clock on one machine) this splits a press into to the kernel, in it, and back.
+STAMP_CELL = """\
+import time as _time
+_stamps = {}
+def _stamp(name, slider):
+    log = _stamps.setdefault(name, [])
+    set_state = slider.set_state
+    def stamped(state):
+        start = _time.time()
+        set_state(state)
+        log.append((start, _time.time()))
+    slider.set_state = stamped"""
+
+
 def _notebook(path, old=None):
     cells = [nbformat.v4.new_code_cell("import pendulum.viz.widgets"), nbformat.v4.new_code_cell(BASELINE_CELL)]
-    for k, (name, (expr, _)) in enumerate(EXPLORERS.items()):
+    cells[0].source += "\n" + STAMP_CELL
+    cells[1].source = cells[1].source.replace("\nipywidgets.VBox", f"\n_stamp({next(iter(EXPLORERS))!r}, _base_slider)"
+                                                                  "\nipywidgets.VBox")
+    for k, (name, (expr, i)) in enumerate(EXPLORERS.items()):
         if expr:
             if name == OLD:
                 cells[0].source += "\n" + OLD_CELL.format(path=str(old))
-            cells.append(nbformat.v4.new_code_cell(f"{_var(k)} = {expr}\n{_var(k)}"))
+            cells.append(nbformat.v4.new_code_cell(
+                # Two lines, as in the notebooks (the fit below counts the code's height).
+                f"{_var(k)} = {expr}; _stamp({name!r}, {_var(k)}.children[0].children[{i}])\n{_var(k)}"))
     nb = nbformat.v4.new_notebook(cells=cells)
     nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
     nbformat.write(nb, path)
@@ -125,7 +146,8 @@ def _wait(driver, cond, timeout, poll=0.05):
 
 
 def _press(driver, cell, slider, key):
-    """One key press on the slider; returns (to src, to decoded, to painted) [ms] or None if nothing changed."""
+    """One key press on the slider; returns (to src, to decoded, to painted) [ms] and the keydown's and
+    the new src's wall-clock times [ms, epoch], or None if nothing changed."""
     from selenium.webdriver.common.action_chains import ActionChains
     from selenium.webdriver.common.keys import Keys
 
@@ -135,7 +157,8 @@ def _press(driver, cell, slider, key):
         rec = _wait(driver, lambda d: (r := d.execute_script(_RESULT)) and r["painted"] is not None and r, 10)
     except Exception:
         return None
-    return rec["src"] - rec["t0"], rec["decoded"] - rec["t0"], rec["painted"] - rec["t0"]
+    return (rec["src"] - rec["t0"], rec["decoded"] - rec["t0"], rec["painted"] - rec["t0"],
+            rec["origin"] + rec["t0"], rec["origin"] + rec["src"])
 
 
 def _kernel_cell(steps):
@@ -156,12 +179,30 @@ for _name, _box, _i in [{boxes}]:
         _s.value = _v
         _t.append((1e3 * (time.perf_counter() - _c), len(_box.image.value)))
     _kt[_name] = _t
-print(json.dumps(_kt))"""
+print(json.dumps({{"redraw": _kt, "stamps": _stamps}}))"""
 
 
 def _stats(ms):
     ms = [m for m in ms if m is not None]
     return (statistics.median(ms), max(ms), len(ms)) if ms else (float("nan"), float("nan"), 0)
+
+
+def _split(presses, stamps):
+    """Each press's (to kernel, in kernel, back) [ms]: the kernel's stamp that falls between its keydown and src."""
+    out = []
+    for r in presses:
+        if r is None:
+            continue
+        down, src = r[3], r[4]
+        inside = [(a * 1e3, b * 1e3) for a, b in stamps if down <= a * 1e3 <= src]
+        if inside:
+            a, b = inside[-1]
+            out.append((a - down, b - a, src - b))
+    return out
+
+
+def _median3(rows):
+    return tuple(statistics.median(r[k] for r in rows) for k in range(3))
 
 
 def main(argv=None):
@@ -232,6 +273,7 @@ def main(argv=None):
                          "c.outputArea.node.innerText.trim().startsWith('{') ? c.outputArea.node.innerText : null;",
                 last), 240, 0.5)
             kernel = json.loads(out)
+            stamps, kernel = kernel["stamps"], kernel["redraw"]
 
     print(f"Key press to new image, headless Chromium {args.width}x{args.height}, JupyterLab 4 [ms, page clock]")
     print(f"{'':26s} {'steps: median':>13s} {'worst':>6s} {'n':>3s} | {'large: median':>13s} {'worst':>6s} | "
@@ -244,6 +286,14 @@ def main(argv=None):
         ktxt = (f"{statistics.median(t for t, _ in k):8.0f} / {max(t for t, _ in k):5.0f} "
                 f"{statistics.median(b for _, b in k) / 1e3:7.0f}") if k else ""
         print(f"{name:26s} {s_med:13.0f} {s_max:6.0f} {n:3d} | {l_med:13.0f} {l_max:6.0f} | {p_max:21.0f} | {ktxt:>26s}")
+    print("Where a press's time goes [ms, median / worst press]: keydown to the kernel's set_state, "
+          "in the kernel (redraw, image sent), kernel to the new src")
+    for name, rows in results.items():
+        split = _split(rows["steps"] + rows["large"], stamps.get(name, []))
+        if split:
+            (a, b, c), worst = _median3(split), max(split, key=sum)
+            print(f"{name:26s} to kernel {a:4.0f}, in kernel {b:4.0f}, back {c:4.0f} | worst press "
+                  f"{sum(worst):4.0f} = {worst[0]:.0f} + {worst[1]:.0f} + {worst[2]:.0f}")
     for name, rows in results.items():
         if rows.get("image"):
             nw, nh, cw, ch, sw, bottom, wh, dpr, cell_h, view_h = rows["image"]

@@ -97,34 +97,66 @@ def _png(fig):
 
 
 class _Redrawer:
-    """The explorer's image after a move, drawn in two layers.
+    """The explorer's image after a move, redrawing only what the move changed.
 
-    The frames (axes, ticks, tick labels, grids, patches) are drawn once and kept as a
-    background; a move draws only what moves over it: the lines, texts, titles and
-    legends. Most of a full draw is the frames' text, so a move that keeps every
-    axis's limits costs a fraction of one. To make that the common case, an axis
-    keeps its previous limits when the new data fit inside them and span at least
-    half of them (stepping a slider then also compares against one fixed scale),
-    and new limits reach out to the next round tick. Anything else (new limits,
-    new artists) draws the background again.
+    Two layers: the frames (axes, ticks, tick labels, grids, patches), drawn as a
+    background, and what moves over them (the lines, texts, titles and legends).
+    Most of a draw is text, so a move redraws as little of it as it can:
+
+    * an axis whose moving artists show what they showed (``tilt`` leaves the
+      LQR's poles alone) is not drawn at all: its pixels stay;
+    * an axis whose limits and artists stay gets its frame back from the
+      background, and only its moving artists are drawn over it;
+    * an axis with new limits or artists gets its frame drawn again, alone;
+    * a legend is drawn once per place and then pasted (its text is fixed;
+      ``loc="best"`` only chooses among a few places).
+
+    Each axis owns a tile of the image (its tight box, out to halfway to its
+    neighbours); if the tiles overlap, a figure has figure-level artists
+    (a suptitle), or a moving artist leaves its tile, the whole figure is drawn
+    as before: the frames, then every moving artist. To make kept limits the
+    common case, an axis keeps its previous limits when the new data fit inside
+    them and span at least half of them (stepping a slider then also compares
+    against one fixed scale), and new limits reach out to the next round tick.
     """
+
+    #: Legends kept as pixels, at most this many per explorer (places x legends; a handful in practice).
+    SPRITES = 64
 
     def __init__(self, fig):
         self.fig = fig
         self.canvas = _canvas(fig)
         self.limits = None
-        self.key = None
-        self.background = None
-        self.draws = {"full": 0, "fast": 0}  # for tests and benchmarks/widgets.py
+        self.frames = None   # per axis: its limits and artists, as last drawn
+        self.shown = None    # per axis: what its moving artists showed, as last drawn
+        self.tiles = None    # per axis: [its pixels' box, its frame's pixels, its blank pixels], or None
+        self.background = None  # the whole figure's frames
+        self.image = self.pixels = None  # the last image's pixels: a region to restore, an array to compare
+        self.sprites = {}
+        self.draws = {"full": 0, "frame": 0, "fast": 0, "kept": 0}  # for tests and benchmarks/widgets.py
+
+    @staticmethod
+    def _moving_of(ax):
+        out = [*ax.lines, *ax.texts, ax.title, ax._left_title, ax._right_title]
+        if ax.get_legend() is not None:
+            out.append(ax.get_legend())
+        return sorted(out, key=lambda a: a.get_zorder())
 
     def _moving(self):
-        out = []
-        for ax in self.fig.axes:
-            out += [*ax.lines, *ax.texts, ax.title, ax._left_title, ax._right_title]
-            if ax.get_legend() is not None:
-                out.append(ax.get_legend())
-        out += self.fig.texts
-        return sorted(out, key=lambda a: a.get_zorder())
+        return sorted([a for ax in self.fig.axes for a in self._moving_of(ax)] + self.fig.texts,
+                      key=lambda a: a.get_zorder())
+
+    @staticmethod
+    def _showing(a):
+        """What a moving artist shows, as far as an explorer's update changes it (data, text, visibility)."""
+        from matplotlib.legend import Legend
+        from matplotlib.lines import Line2D
+
+        if isinstance(a, Line2D):
+            return a.get_visible(), a.get_xydata().tobytes()
+        if isinstance(a, Legend):
+            return a.get_visible(), tuple(t.get_text() for t in a.texts)
+        return a.get_visible(), a.get_text(), a.get_position(), a.get_color(), a.get_fontsize()
 
     def _keep_limits(self):
         if self.limits is None:
@@ -148,23 +180,149 @@ class _Redrawer:
         self._keep_limits()
         axes = self.fig.axes
         self.limits = [(ax.get_xlim(), ax.get_ylim()) for ax in axes]
-        key = (tuple(self.limits), tuple(id(a) for ax in axes for a in (*ax.lines, *ax.patches, *ax.collections,
-                                                                         *ax.texts, ax.get_legend())))
-        moving = self._moving()
-        if key != self.key:
-            for a in moving:
-                a.set_animated(True)  # left out of the background
-            self.canvas.draw()
-            self.background = self.canvas.copy_from_bbox(self.fig.bbox)
-            self.key = key
-            self.draws["full"] += 1
-        else:
+        frames = [(lim, tuple(id(a) for a in (*ax.lines, *ax.patches, *ax.collections, *ax.texts, ax.get_legend())))
+                  for ax, lim in zip(axes, self.limits)]
+        shown = [[self._showing(a) for a in self._moving_of(ax)] for ax in axes]
+        if self.frames is None or len(frames) != len(self.frames):
+            self._full()
+        elif self.tiles is not None:
+            if not self._by_axes(frames, shown):
+                self._full()
+        elif frames == self.frames:  # the whole figure's frames kept: every moving artist drawn over them
             self.canvas.restore_region(self.background)
+            renderer = self.canvas.get_renderer()
+            for a in self._moving():
+                if a.get_visible():
+                    self._draw(a, renderer)
             self.draws["fast"] += 1
+        else:
+            self._full()
+        self.frames, self.shown = frames, shown
+        self.image = self.canvas.copy_from_bbox(self.fig.bbox)
+        self.pixels = np.array(self.canvas.buffer_rgba())
+        return _encode(self.canvas)
+
+    def _by_axes(self, frames, shown):
+        """Redraw axis by axis what changed; False if anything drawn reached outside its axis's tile."""
+        renderer = self.canvas.get_renderer()
+        self.canvas.restore_region(self.image)  # the canvas may have been drawn since (a savefig)
+        changed = []
+        for ax, tile, frame, was, now, before in zip(self.fig.axes, self.tiles, frames, self.frames, shown, self.shown):
+            box, _, blank = tile
+            if frame != was:
+                for a in self._moving_of(ax):
+                    a.set_animated(True)  # left out of the frame (new artists too)
+                self.canvas.restore_region(blank)
+                ax.draw(renderer)
+                tile[1] = self.canvas.copy_from_bbox(box)
+                self.draws["frame"] += 1
+            elif now != before:
+                self.canvas.restore_region(tile[1])
+                self.draws["fast"] += 1
+            else:
+                self.draws["kept"] += 1
+                continue
+            changed.append(box)
+            for a in self._moving_of(ax):
+                if a.get_visible():
+                    self._draw(a, renderer)
+        # Outside the tiles redrawn, every pixel must be as it was (new tick labels may be wider, a title
+        # longer): one comparison of the pixels, cheaper than the extents of every text.
+        pixels = np.asarray(self.canvas.buffer_rgba())
+        moved = _words(pixels) != _words(self.pixels)  # a pixel's RGBA as one 32-bit word: one comparison
+        H = pixels.shape[0]
+        for box in changed:
+            moved[H - int(box.y1):H - int(box.y0), int(box.x0):int(box.x1)] = False
+        return not moved.any()
+
+    def _full(self):
+        """The whole figure: its frames as the background, the tiles, then every moving artist."""
+        moving = self._moving()
+        for a in moving:
+            a.set_animated(True)
+        self.canvas.draw()
+        self.background = self.canvas.copy_from_bbox(self.fig.bbox)
+        renderer = self.canvas.get_renderer()
+        self.tiles = self._tiles(renderer)
+        if self.tiles is not None:
+            frames = [self.canvas.copy_from_bbox(box) for box in self.tiles]
+            renderer.clear()
+            self.fig.patch.draw(renderer)
+            blanks = [self.canvas.copy_from_bbox(box) for box in self.tiles]
+            for box, frame in zip(self.tiles, frames):
+                self.canvas.restore_region(frame)
+            self.tiles = [[box, frame, blank] for box, frame, blank in zip(self.tiles, frames, blanks)]
+        self.draws["full"] += 1
         for a in moving:
             if a.get_visible():
-                (a.axes or self.fig).draw_artist(a)
-        return _encode(self.canvas)
+                self._draw(a, renderer)
+
+    def _tiles(self, renderer):
+        """Each axis's pixels: its tight box, out to halfway to the next axis or to the figure's edge;
+        None where axis-by-axis redraws are not safe (figure-level artists, overlapping axes)."""
+        from matplotlib.transforms import Bbox
+
+        fig = self.fig
+        if (fig.texts or fig.lines or fig.patches or fig.images or fig.legends or fig.subfigs or fig.artists
+                or fig.patch.get_facecolor()[3] < 1):
+            return None
+        tight = [ax.get_tightbbox(renderer) for ax in fig.axes]
+        W, H = self.canvas.get_width_height(physical=True)
+        tiles = []
+        for i, b in enumerate(tight):
+            x0, y0, x1, y1 = 0.0, 0.0, float(W), float(H)
+            for j, o in enumerate(tight):
+                if j == i:
+                    continue
+                beside, above = o.y0 < b.y1 and b.y0 < o.y1, o.x0 < b.x1 and b.x0 < o.x1
+                if beside and above:
+                    return None
+                if beside:
+                    x0, x1 = (max(x0, (o.x1 + b.x0) / 2), x1) if o.x1 <= b.x0 else (x0, min(x1, (b.x1 + o.x0) / 2))
+                elif above:
+                    y0, y1 = (max(y0, (o.y1 + b.y0) / 2), y1) if o.y1 <= b.y0 else (y0, min(y1, (b.y1 + o.y0) / 2))
+            tiles.append(Bbox.from_extents(math.floor(x0), math.floor(y0), math.floor(x1), math.floor(y1)))
+        for i, a in enumerate(tiles):
+            for b in tiles[i + 1:]:
+                if a.x0 < b.x1 and b.x0 < a.x1 and a.y0 < b.y1 and b.y0 < a.y1:
+                    return None
+        return tiles
+
+    def _draw(self, a, renderer):
+        """Draw a moving artist, a legend from its pixels."""
+        from matplotlib.legend import Legend
+
+        if isinstance(a, Legend):
+            self._paste(a, renderer)
+        else:
+            (a.axes or self.fig).draw_artist(a)
+
+    def _paste(self, legend, renderer):
+        """Draw ``legend`` from its pixels at its place, drawn once per place on a transparent canvas."""
+        from matplotlib.backends.backend_agg import RendererAgg
+
+        at = legend.get_window_extent(renderer)  # loc="best" chooses its place here, as its draw would
+        key = (id(legend), *np.round(at.extents, 2), tuple(t.get_text() for t in legend.texts))
+        if key not in self.sprites:
+            if len(self.sprites) >= self.SPRITES:
+                self.sprites.clear()
+            W, H = self.canvas.get_width_height(physical=True)
+            alone = RendererAgg(W, H, self.fig.dpi)
+            alone.clear()
+            legend.draw(alone)
+            # Two pixels of margin: the frame's antialiased edge.
+            x0, y0 = max(math.floor(at.x0) - 2, 0), max(math.floor(at.y0) - 2, 0)
+            x1, y1 = min(math.ceil(at.x1) + 2, W), min(math.ceil(at.y1) + 2, H)
+            # Rows bottom up, as draw_image takes them (the buffer's run top down).
+            self.sprites[key] = (x0, y0, np.array(np.asarray(alone.buffer_rgba())[H - y1:H - y0, x0:x1][::-1]))
+        x0, y0, pixels = self.sprites[key]
+        gc = renderer.new_gc()
+        renderer.draw_image(gc, x0, y0, pixels)
+        gc.restore()
+
+
+def _words(rgba):
+    return np.ascontiguousarray(rgba).view(np.uint32)[..., 0]
 
 
 def _fit(fig):
@@ -215,8 +373,9 @@ def _explorer(build, sliders, fixed, title="explorer"):
     plt.close(fig)  # off pyplot's list (the inline backend would show it again); it still renders
     _readable_titles(fig)
     layout, _ = _fit(fig)
-    image = widgets.Image(value=_png(fig), format="png", layout=layout)
     redrawer = _Redrawer(fig)
+    # The first image is the redrawer's full draw: the moves after it then redraw only what they change.
+    image = widgets.Image(value=redrawer.png(), format="png", layout=layout)
 
     def redraw(_change=None):
         update(**{name: s.value for name, s in sliders.items()})
@@ -503,6 +662,10 @@ def lqr_figure(q_x=1.0, q_angles=1.0, q_rates=1.0, R=1.0, tilt_deg=10.0, *, t_en
 #: The LQR explorer's titles: the course style's axes size (12 pt), not "small", for a projector.
 _TITLE_SIZE = "medium"
 
+#: :func:`lqr_figure`'s size [in], the explorer's too (900 x 306 px at its 90 dpi): low enough that notebook
+#: 06's explorer cell (code, three rows of sliders, the figure) fits a 768 px laptop screen.
+LQR_SIZE = (10.0, 3.4)
+
 #: The angle axis of :func:`lqr_figure` is clipped here [deg]: a run that falls is
 #: drawn up to the moment a bar passes the horizontal (90 deg), and said to fall.
 ANGLE_CLIP_DEG = 120.0
@@ -578,13 +741,17 @@ def _lqr_build(q_x=1.0, q_angles=1.0, q_rates=1.0, R=1.0, tilt_deg=10.0, *, t_en
 
     paper_poles = closed_loop_poles(PAPER_K, params)
     poles, T, dev, title, fallen = _lqr_data(q_x, q_angles, q_rates, R, tilt_deg, t_end, params, samples)
-    fig, (ax_p, ax_t) = plt.subplots(1, 2, figsize=(10, 3.8), gridspec_kw={"width_ratios": [1, 1.5]})
+    fig, (ax_p, ax_t) = plt.subplots(1, 2, figsize=LQR_SIZE, gridspec_kw={"width_ratios": [1, 1.5]})
     ax_p.plot(paper_poles.real, paper_poles.imag, "x", color="0.5", ms=7, label="paper's K (eq. 24)")
     (pole_marks,) = ax_p.plot(poles.real, poles.imag, "o", color="C3", mfc="none", ms=7, label="this Q, R")
     ax_p.axvline(0, color="k", lw=0.8)
     ax_p.set_xlabel("Re [1/s]")
     ax_p.set_ylabel("Im [1/s]")
     ax_p.grid(True, alpha=0.3)
+    # The limits as a move sets them (relim counts the axvline, the first autoscale did not), so that a
+    # move of the tilt alone keeps them, and with them the pole axis's pixels (see _Redrawer).
+    ax_p.relim()
+    ax_p.autoscale_view()
     ax_p.legend(loc="best", fontsize="small")
     ax_p.set_title(f"slowest pole Re = {_fixed(poles.real.max(), 3)} 1/s", fontsize=_TITLE_SIZE)
     traces = [ax_t.plot(T, dev[0], label="x - 1 [m]")[0],

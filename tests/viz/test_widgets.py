@@ -217,24 +217,94 @@ def _pixels(png):
     return np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), dtype=int)
 
 
+def _complete_draw(fig):
+    """The figure drawn the ordinary way, every artist at once (no layers, no pasted legends)."""
+    for a in fig.findobj():
+        a.set_animated(False)
+    return _pixels(widgets._png(fig))
+
+
+def _same_picture(a, b):
+    # The same picture up to antialiasing at a few edges (a pasted legend's blend rounds differently).
+    return a.shape == b.shape and np.mean(np.abs(a - b) > 8) < 1e-3
+
+
+def _step(control):
+    import ipywidgets
+
+    if hasattr(control, "options"):
+        values = [v for _, v in control.options]
+        control.value = values[(values.index(control.value) + 1) % len(values)]
+    elif isinstance(control, ipywidgets.FloatLogSlider):
+        control.value = min(control.value * control.base ** control.step, control.base ** control.max)
+    else:
+        control.value = min(control.value + control.step, control.max)
+
+
 @pytest.mark.parametrize("explorer, figure", EXPLORERS)
 def test_a_move_draws_what_a_full_draw_draws(explorer, figure):
-    # The fast path (frames kept, only the moving artists drawn over them) must give the image a
-    # complete draw of the same figure gives.
+    # The shortcuts (axes kept, frames restored, frames of one axis redrawn, legends pasted) must give
+    # the image a complete draw of the same figure gives, after each of a sequence of moves.
     box = explorer()
-    slider = box.children[0].children[0]
-    slider.value = min(slider.max, slider.value * 1.1 + 0.05)
-    box.redraw()   # the same values again: the limits stay, so only the moving artists are drawn
-    assert box.redrawer.draws == {"full": 1, "fast": 1}
-    fast = _pixels(bytes(box.image.value))
-    for ax in box.figure.axes:
-        for a in ax.get_children():
-            a.set_animated(False)
-    for a in box.figure.texts:
-        a.set_animated(False)
-    full = _pixels(widgets._png(box.figure))
-    assert fast.shape == full.shape
-    assert np.mean(np.abs(fast - full) > 8) < 1e-3   # the same picture, up to antialiasing at a few edges
+    controls = box.children[0].children
+    for control in (controls[0], controls[-1], controls[-1], controls[0]):
+        _step(control)
+        assert _same_picture(_pixels(bytes(box.image.value)), _complete_draw(box.figure)), control.description
+    box.redraw()  # the same values again: nothing to draw
+    assert _same_picture(_pixels(bytes(box.image.value)), _complete_draw(box.figure))
+    draws = box.redrawer.draws
+    # Most of the five redraws took a shortcut (a move that changes limits of 03's figure, which has a
+    # suptitle and so no tiles, draws it whole).
+    assert draws["fast"] + draws["frame"] + draws["kept"] >= 3, draws
+    plt.close(box.figure)
+
+
+def test_lqr_tilt_move_leaves_the_poles_alone():
+    # The tilt does not change the design: its move keeps the pole axis's pixels as they were, and
+    # redraws the trace axis only (the poles and their legend are not drawn again).
+    box = widgets.lqr_explorer()
+    tilt = dict(zip(_slider_names(widgets.lqr_explorer), box.children[0].children))["tilt_deg"]
+    before = _pixels(bytes(box.image.value))
+    tilt.value = 11.0
+    after = _pixels(bytes(box.image.value))
+    draws = box.redrawer.draws
+    assert draws["kept"] == 1 and draws["full"] == 1, draws
+    height = after.shape[0]
+    (poles, _, _), (traces, _, _) = box.redrawer.tiles
+    rows = slice(height - int(poles.y1), height - int(poles.y0))
+    assert np.array_equal(after[rows, int(poles.x0):int(poles.x1)], before[rows, int(poles.x0):int(poles.x1)])
+    rows = slice(height - int(traces.y1), height - int(traces.y0))
+    assert not np.array_equal(after[rows, int(traces.x0):int(traces.x1)], before[rows, int(traces.x0):int(traces.x1)])
+    assert _same_picture(after, _complete_draw(box.figure))
+    plt.close(box.figure)
+
+
+def test_a_move_that_reaches_into_another_axis_draws_everything():
+    # The safety net: a title grown over the neighbouring axis's tile is caught (its pixels outside its
+    # own tile changed) and the whole figure is drawn, so the neighbour's pixels are not left stale.
+    import ipywidgets
+
+    def build(a=1.0):
+        fig, (left, right) = plt.subplots(1, 2, figsize=(8, 3))
+        (line,) = left.plot([0, 1], [0, 1])
+        right.plot([0, 1], [1, 0])
+        left.set_title("short")
+        fig.tight_layout()
+
+        def update(a):
+            line.set_data([0, 1], [0, a])
+            left.set_title("a title far too long for its axis, " * int(a) if a > 1 else "short")
+
+        return fig, update
+
+    slider = ipywidgets.FloatSlider(value=1.0, min=0.0, max=3.0)
+    box = widgets._explorer(build, {"a": slider}, {})
+    assert box.redrawer.tiles is not None
+    slider.value = 0.5   # the short title: the left axis alone
+    assert box.redrawer.draws == {"full": 1, "frame": 0, "fast": 1, "kept": 1}
+    slider.value = 3.0   # over the right axis: caught, drawn whole
+    assert box.redrawer.draws["full"] == 2
+    assert _same_picture(_pixels(bytes(box.image.value)), _complete_draw(box.figure))
     plt.close(box.figure)
 
 
