@@ -116,9 +116,9 @@ def _stamp(name, slider):
     log = _stamps.setdefault(name, [])
     set_state = slider.set_state
     def stamped(state):
-        start = _time.time()
+        start, cpu = _time.time(), _time.process_time()
         set_state(state)
-        log.append((start, _time.time()))
+        log.append((start, _time.time(), _time.process_time() - cpu))
     slider.set_state = stamped"""
 
 
@@ -188,21 +188,22 @@ def _stats(ms):
 
 
 def _split(presses, stamps):
-    """Each press's (to kernel, in kernel, back) [ms]: the kernel's stamp that falls between its keydown and src."""
+    """Each press's (to kernel, in kernel, back, the kernel's CPU time) [ms]: from the kernel's stamp that falls
+    between its keydown and src. In kernel much longer than its CPU time: the kernel waited for a core."""
     out = []
     for r in presses:
         if r is None:
             continue
         down, src = r[3], r[4]
-        inside = [(a * 1e3, b * 1e3) for a, b in stamps if down <= a * 1e3 <= src]
+        inside = [(a * 1e3, b * 1e3, c * 1e3) for a, b, c in stamps if down <= a * 1e3 <= src]
         if inside:
-            a, b = inside[-1]
-            out.append((a - down, b - a, src - b))
+            a, b, c = inside[-1]
+            out.append((a - down, b - a, src - b, c))
     return out
 
 
-def _median3(rows):
-    return tuple(statistics.median(r[k] for r in rows) for k in range(3))
+def _median4(rows):
+    return tuple(statistics.median(r[k] for r in rows) for k in range(4))
 
 
 def main(argv=None):
@@ -287,13 +288,13 @@ def main(argv=None):
                 f"{statistics.median(b for _, b in k) / 1e3:7.0f}") if k else ""
         print(f"{name:26s} {s_med:13.0f} {s_max:6.0f} {n:3d} | {l_med:13.0f} {l_max:6.0f} | {p_max:21.0f} | {ktxt:>26s}")
     print("Where a press's time goes [ms, median / worst press]: keydown to the kernel's set_state, "
-          "in the kernel (redraw, image sent), kernel to the new src")
+          "in the kernel (redraw, image sent; its CPU time), kernel to the new src")
     for name, rows in results.items():
         split = _split(rows["steps"] + rows["large"], stamps.get(name, []))
         if split:
-            (a, b, c), worst = _median3(split), max(split, key=sum)
-            print(f"{name:26s} to kernel {a:4.0f}, in kernel {b:4.0f}, back {c:4.0f} | worst press "
-                  f"{sum(worst):4.0f} = {worst[0]:.0f} + {worst[1]:.0f} + {worst[2]:.0f}")
+            (a, b, c, cpu), worst = _median4(split), max(split, key=lambda r: sum(r[:3]))
+            print(f"{name:26s} to kernel {a:4.0f}, in kernel {b:4.0f} (CPU {cpu:4.0f}), back {c:4.0f} | worst press "
+                  f"{sum(worst[:3]):4.0f} = {worst[0]:.0f} + {worst[1]:.0f} (CPU {worst[3]:.0f}) + {worst[2]:.0f}")
     for name, rows in results.items():
         if rows.get("image"):
             nw, nh, cw, ch, sw, bottom, wh, dpr, cell_h, view_h = rows["image"]
@@ -301,7 +302,7 @@ def main(argv=None):
             print(f"{name}: image {nw}x{nh} shown {cw}x{ch} (dpr {dpr}), slider {sw} px, image bottom {bottom:.0f} "
                   f"of window {wh}; cell from its code to the image's bottom {cell_h:.0f} px in a notebook view "
                   f"{view_h:.0f} px high: {'fits' if cell_h <= view_h else 'does NOT fit'}")
-    print("raw:", json.dumps(results))
+    print("raw:", json.dumps({"presses": results, "stamps": stamps}))
 
 
 if __name__ == "__main__":

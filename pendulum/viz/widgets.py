@@ -28,6 +28,7 @@ ipywidgets is imported only by the explorers, so the figures need only matplotli
 """
 from __future__ import annotations
 
+import collections
 import functools
 import inspect
 import math
@@ -123,6 +124,10 @@ class _Redrawer:
     #: Legends kept as pixels, at most this many per explorer (places x legends; a handful in practice).
     SPRITES = 64
 
+    #: Axes' frames kept for limits seen before, at most this many per explorer (a tile is about 0.6 MB):
+    #: a slider moved back and forth across a change of limits then finds its frames again.
+    FRAMES = 8
+
     def __init__(self, fig):
         self.fig = fig
         self.canvas = _canvas(fig)
@@ -131,9 +136,10 @@ class _Redrawer:
         self.shown = None    # per axis: what its moving artists showed, as last drawn
         self.tiles = None    # per axis: [its pixels' box, its frame's pixels, its blank pixels], or None
         self.background = None  # the whole figure's frames
+        self.cached = collections.OrderedDict()  # (axis, its frame) -> the tile's frame pixels
         self.image = self.pixels = None  # the last image's pixels: a region to restore, an array to compare
         self.sprites = {}
-        self.draws = {"full": 0, "frame": 0, "fast": 0, "kept": 0}  # for tests and benchmarks/widgets.py
+        self.draws = {"full": 0, "frame": 0, "fast": 0, "kept": 0}  # how each image was made, for the tests
 
     @staticmethod
     def _moving_of(ax):
@@ -180,14 +186,15 @@ class _Redrawer:
         self._keep_limits()
         axes = self.fig.axes
         self.limits = [(ax.get_xlim(), ax.get_ylim()) for ax in axes]
-        frames = [(lim, tuple(id(a) for a in (*ax.lines, *ax.patches, *ax.collections, *ax.texts, ax.get_legend())))
+        # The artists themselves, not their ids: a new artist may get a freed one's id.
+        frames = [(lim, (*ax.lines, *ax.patches, *ax.collections, *ax.texts, ax.get_legend()))
                   for ax, lim in zip(axes, self.limits)]
         shown = [[self._showing(a) for a in self._moving_of(ax)] for ax in axes]
         if self.frames is None or len(frames) != len(self.frames):
-            self._full()
+            self._full(frames)
         elif self.tiles is not None:
             if not self._by_axes(frames, shown):
-                self._full()
+                self._full(frames)
         elif frames == self.frames:  # the whole figure's frames kept: every moving artist drawn over them
             self.canvas.restore_region(self.background)
             renderer = self.canvas.get_renderer()
@@ -196,7 +203,7 @@ class _Redrawer:
                     self._draw(a, renderer)
             self.draws["fast"] += 1
         else:
-            self._full()
+            self._full(frames)
         self.frames, self.shown = frames, shown
         self.image = self.canvas.copy_from_bbox(self.fig.bbox)
         self.pixels = np.array(self.canvas.buffer_rgba())
@@ -207,14 +214,22 @@ class _Redrawer:
         renderer = self.canvas.get_renderer()
         self.canvas.restore_region(self.image)  # the canvas may have been drawn since (a savefig)
         changed = []
-        for ax, tile, frame, was, now, before in zip(self.fig.axes, self.tiles, frames, self.frames, shown, self.shown):
+        for i, (ax, tile, frame, was, now, before) in enumerate(zip(self.fig.axes, self.tiles, frames, self.frames,
+                                                                     shown, self.shown)):
             box, _, blank = tile
-            if frame != was:
+            if frame != was and (i, frame) in self.cached:  # limits seen before: their frame kept
+                self.cached.move_to_end((i, frame))
+                tile[1] = self.cached[(i, frame)]
+                self.canvas.restore_region(tile[1])
+                self.draws["fast"] += 1
+            elif frame != was:
                 for a in self._moving_of(ax):
                     a.set_animated(True)  # left out of the frame (new artists too)
                 self.canvas.restore_region(blank)
                 ax.draw(renderer)
-                tile[1] = self.canvas.copy_from_bbox(box)
+                tile[1] = self.cached[(i, frame)] = self.canvas.copy_from_bbox(box)
+                if len(self.cached) > self.FRAMES:
+                    self.cached.popitem(last=False)
                 self.draws["frame"] += 1
             elif now != before:
                 self.canvas.restore_region(tile[1])
@@ -235,23 +250,25 @@ class _Redrawer:
             moved[H - int(box.y1):H - int(box.y0), int(box.x0):int(box.x1)] = False
         return not moved.any()
 
-    def _full(self):
+    def _full(self, frames):
         """The whole figure: its frames as the background, the tiles, then every moving artist."""
         moving = self._moving()
         for a in moving:
             a.set_animated(True)
         self.canvas.draw()
         self.background = self.canvas.copy_from_bbox(self.fig.bbox)
+        self.cached.clear()  # new tiles
         renderer = self.canvas.get_renderer()
         self.tiles = self._tiles(renderer)
         if self.tiles is not None:
-            frames = [self.canvas.copy_from_bbox(box) for box in self.tiles]
+            pixels = [self.canvas.copy_from_bbox(box) for box in self.tiles]
             renderer.clear()
             self.fig.patch.draw(renderer)
             blanks = [self.canvas.copy_from_bbox(box) for box in self.tiles]
-            for box, frame in zip(self.tiles, frames):
+            for frame in pixels:
                 self.canvas.restore_region(frame)
-            self.tiles = [[box, frame, blank] for box, frame, blank in zip(self.tiles, frames, blanks)]
+            self.tiles = [[box, frame, blank] for box, frame, blank in zip(self.tiles, pixels, blanks)]
+            self.cached.update(((i, key), frame) for i, (key, (_, frame, _)) in enumerate(zip(frames, self.tiles)))
         self.draws["full"] += 1
         for a in moving:
             if a.get_visible():

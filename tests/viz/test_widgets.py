@@ -279,6 +279,19 @@ def test_lqr_tilt_move_leaves_the_poles_alone():
     plt.close(box.figure)
 
 
+def test_lqr_frames_seen_before_are_found_again():
+    # A fall (60 deg) and a recovery (10 deg) have different time axes; back and forth, the fall's frame is
+    # drawn once and then found again, as is the start's (drawn with the first image), and the image is
+    # still what a complete draw gives.
+    box = widgets.lqr_explorer()
+    tilt = dict(zip(_slider_names(widgets.lqr_explorer), box.children[0].children))["tilt_deg"]
+    for value in (60.0, 10.0, 60.0, 10.0, 60.0):
+        tilt.value = value
+    assert box.redrawer.draws["frame"] == 1 and box.redrawer.draws["full"] == 1, box.redrawer.draws
+    assert _same_picture(_pixels(bytes(box.image.value)), _complete_draw(box.figure))
+    plt.close(box.figure)
+
+
 def test_a_move_that_reaches_into_another_axis_draws_everything():
     # The safety net: a title grown over the neighbouring axis's tile is caught (its pixels outside its
     # own tile changed) and the whole figure is drawn, so the neighbour's pixels are not left stale.
