@@ -12,7 +12,7 @@ import pytest  # noqa: E402
 
 import pendulum as pd  # noqa: E402
 from pendulum.analysis import basins  # noqa: E402
-from pendulum.viz import widgets  # noqa: E402
+from pendulum.viz import redraw, widgets  # noqa: E402
 
 EXPLORERS = [(widgets.free_motion_explorer, widgets.free_motion_figure),
              (widgets.circle_speed_explorer, widgets.circle_speed_figure),
@@ -221,7 +221,7 @@ def _complete_draw(fig):
     """The figure drawn the ordinary way, every artist at once (no layers, no pasted legends)."""
     for a in fig.findobj():
         a.set_animated(False)
-    return _pixels(widgets._png(fig))
+    return _pixels(redraw.figure_png(fig))
 
 
 def _same_picture(a, b):
