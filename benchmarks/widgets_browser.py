@@ -9,7 +9,10 @@ the press), and further to the new image decoded (``img.decode()``) and the next
 only sets a ``Label``: the kernel and websocket round trip without any drawing. Then, in the
 kernel, the same moves are made by setting the slider's value, timing the explorer's redraw
 (simulation, Agg draw, PNG encode) and the PNG's size, to split the round trip into kernel
-time and the rest (message, transfer, browser).
+time and the rest (message, transfer, browser). The kernel also stamps (wall clock) when each press's new
+value arrives and when its handling, the new image sent, is over, with the kernel's CPU time: with the
+page's clock this splits every press into to the kernel, in it, and back (and an "in kernel" well above
+its CPU time says the kernel waited for a core: a loaded machine).
 
     python benchmarks/widgets_browser.py                 # screenshots to /tmp/browser-shots/
     python benchmarks/widgets_browser.py --steps 20 --shots DIR
