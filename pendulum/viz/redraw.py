@@ -16,14 +16,32 @@ __all__ = ["figure_canvas", "encode_png", "figure_png", "Redrawer"]
 
 
 def figure_canvas(fig):
-    """The Agg canvas that draws ``fig``: its own, or a new one for a figure of another backend."""
+    """The Agg canvas that draws ``fig``: its own, or a new one for a figure of another backend.
+
+    Parameters
+    ----------
+    fig : Figure
+
+    Returns
+    -------
+    FigureCanvasAgg
+    """
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
     return fig.canvas if isinstance(fig.canvas, FigureCanvasAgg) else FigureCanvasAgg(fig)
 
 
 def encode_png(canvas):
-    """The canvas's pixels as PNG bytes, as drawn (no draw here)."""
+    """The canvas's pixels as PNG bytes, as drawn (no draw here).
+
+    Parameters
+    ----------
+    canvas : FigureCanvasAgg
+
+    Returns
+    -------
+    bytes
+    """
     from PIL import Image
 
     buf = io.BytesIO()
@@ -35,7 +53,16 @@ def encode_png(canvas):
 
 def figure_png(fig):
     """The figure as PNG bytes, at the figure's own dpi: one Agg draw, without
-    ``savefig``'s tight-bbox pass (which draws the figure twice)."""
+    ``savefig``'s tight-bbox pass (which draws the figure twice).
+
+    Parameters
+    ----------
+    fig : Figure
+
+    Returns
+    -------
+    bytes
+    """
     canvas = figure_canvas(fig)
     canvas.draw()
     return encode_png(canvas)
