@@ -38,6 +38,7 @@ from pendulum.checks import check_number
 from pendulum.model import energy, inverse_dynamics, positions
 from pendulum.parameters import PAPER
 from pendulum.simulation import integrate_until, simulate
+from pendulum.viz.redraw import Redrawer
 
 __all__ = ["free_motion_figure", "free_motion_explorer", "circle_speed_figure", "circle_speed_explorer",
            "lqr_figure", "lqr_explorer"]
@@ -67,104 +68,6 @@ EXPLORER_TITLE_PT = 14.0
 
 _KEYS_NOTE = ("Drag a slider, or click it and press the arrow keys for one step at a time; "
               "the figure redraws when the slider is released.")
-
-
-def _canvas(fig):
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-
-    return fig.canvas if isinstance(fig.canvas, FigureCanvasAgg) else FigureCanvasAgg(fig)
-
-
-def _encode(canvas):
-    """The canvas's pixels as PNG bytes, as drawn (no draw here)."""
-    import io
-
-    from PIL import Image
-
-    buf = io.BytesIO()
-    image = Image.frombuffer("RGBA", canvas.get_width_height(), canvas.buffer_rgba(), "raw", "RGBA", 0, 1)
-    # Little compression: the PNG goes to the browser over a local socket, and zlib's default costs time.
-    image.save(buf, format="png", compress_level=1)
-    return buf.getvalue()
-
-
-def _png(fig):
-    """The figure as PNG bytes, at the figure's own dpi: one Agg draw, without
-    ``savefig``'s tight-bbox pass (which draws the figure twice)."""
-    canvas = _canvas(fig)
-    canvas.draw()
-    return _encode(canvas)
-
-
-class _Redrawer:
-    """The explorer's image after a move, drawn in two layers.
-
-    The frames (axes, ticks, tick labels, grids, patches) are drawn once and kept as a
-    background; a move draws only what moves over it: the lines, texts, titles and
-    legends. Most of a full draw is the frames' text, so a move that keeps every
-    axis's limits costs a fraction of one. To make that the common case, an axis
-    keeps its previous limits when the new data fit inside them and span at least
-    half of them (stepping a slider then also compares against one fixed scale),
-    and new limits reach out to the next round tick. Anything else (new limits,
-    new artists) draws the background again.
-    """
-
-    def __init__(self, fig):
-        self.fig = fig
-        self.canvas = _canvas(fig)
-        self.limits = None
-        self.key = None
-        self.background = None
-        self.draws = {"full": 0, "fast": 0}  # for tests and benchmarks/widgets.py
-
-    def _moving(self):
-        out = []
-        for ax in self.fig.axes:
-            out += [*ax.lines, *ax.texts, ax.title, ax._left_title, ax._right_title]
-            if ax.get_legend() is not None:
-                out.append(ax.get_legend())
-        out += self.fig.texts
-        return sorted(out, key=lambda a: a.get_zorder())
-
-    def _keep_limits(self):
-        if self.limits is None:
-            return
-        for ax, old in zip(self.fig.axes, self.limits):
-            for get, put, (low, high) in ((ax.get_xlim, ax.set_xlim, old[0]), (ax.get_ylim, ax.set_ylim, old[1])):
-                lo, hi = get()
-                slack = 1e-9 * (high - low)  # the same data autoscale to limits that differ in the last bits
-                if low - slack <= lo and hi <= high + slack and hi - lo >= 0.5 * (high - low):
-                    put(low, high)
-                elif (ax.get_autoscalex_on() if get == ax.get_xlim else ax.get_autoscaley_on()):
-                    # New limits: out to the next round tick, so that the next step of the slider likely fits.
-                    axis = ax.xaxis if get == ax.get_xlim else ax.yaxis
-                    ticks = axis.get_major_locator().tick_values(lo, hi)
-                    if len(ticks) > 1 and ticks[1] > ticks[0]:
-                        step = ticks[1] - ticks[0]
-                        room = 0.02 * (hi - lo)
-                        put(step * math.floor((lo - room) / step), step * math.ceil((hi + room) / step))
-
-    def png(self):
-        self._keep_limits()
-        axes = self.fig.axes
-        self.limits = [(ax.get_xlim(), ax.get_ylim()) for ax in axes]
-        key = (tuple(self.limits), tuple(id(a) for ax in axes for a in (*ax.lines, *ax.patches, *ax.collections,
-                                                                         *ax.texts, ax.get_legend())))
-        moving = self._moving()
-        if key != self.key:
-            for a in moving:
-                a.set_animated(True)  # left out of the background
-            self.canvas.draw()
-            self.background = self.canvas.copy_from_bbox(self.fig.bbox)
-            self.key = key
-            self.draws["full"] += 1
-        else:
-            self.canvas.restore_region(self.background)
-            self.draws["fast"] += 1
-        for a in moving:
-            if a.get_visible():
-                (a.axes or self.fig).draw_artist(a)
-        return _encode(self.canvas)
 
 
 def _fit(fig):
@@ -205,7 +108,7 @@ def _explorer(build, sliders, fixed, title="explorer"):
     which changes the artists' data in place, and the figure is shown again as a
     PNG (an ``ipywidgets.Image``, drawn at the size it is shown). No new figure,
     no layout pass per move, and the frames are redrawn only when their limits
-    change (:class:`_Redrawer`): ``benchmarks/widgets.py`` times a redraw.
+    change (:class:`pendulum.viz.redraw.Redrawer`): ``benchmarks/widgets.py`` times a redraw.
     ``continuous_update=False`` on every slider, so dragging costs one redraw, on release."""
     import ipywidgets as widgets
     import matplotlib.pyplot as plt
@@ -215,8 +118,9 @@ def _explorer(build, sliders, fixed, title="explorer"):
     plt.close(fig)  # off pyplot's list (the inline backend would show it again); it still renders
     _readable_titles(fig)
     layout, _ = _fit(fig)
-    image = widgets.Image(value=_png(fig), format="png", layout=layout)
-    redrawer = _Redrawer(fig)
+    redrawer = Redrawer(fig)
+    # The first image is the redrawer's full draw: the moves after it then redraw only what they change.
+    image = widgets.Image(value=redrawer.png(), format="png", layout=layout)
 
     def redraw(_change=None):
         update(**{name: s.value for name, s in sliders.items()})
@@ -503,6 +407,10 @@ def lqr_figure(q_x=1.0, q_angles=1.0, q_rates=1.0, R=1.0, tilt_deg=10.0, *, t_en
 #: The LQR explorer's titles: the course style's axes size (12 pt), not "small", for a projector.
 _TITLE_SIZE = "medium"
 
+#: :func:`lqr_figure`'s size [in], the explorer's too (900 x 306 px at its 90 dpi): low enough that notebook
+#: 06's explorer cell (code, three rows of sliders, the figure) fits a 768 px laptop screen.
+LQR_SIZE = (10.0, 3.4)
+
 #: The angle axis of :func:`lqr_figure` is clipped here [deg]: a run that falls is
 #: drawn up to the moment a bar passes the horizontal (90 deg), and said to fall.
 ANGLE_CLIP_DEG = 120.0
@@ -578,13 +486,17 @@ def _lqr_build(q_x=1.0, q_angles=1.0, q_rates=1.0, R=1.0, tilt_deg=10.0, *, t_en
 
     paper_poles = closed_loop_poles(PAPER_K, params)
     poles, T, dev, title, fallen = _lqr_data(q_x, q_angles, q_rates, R, tilt_deg, t_end, params, samples)
-    fig, (ax_p, ax_t) = plt.subplots(1, 2, figsize=(10, 3.8), gridspec_kw={"width_ratios": [1, 1.5]})
+    fig, (ax_p, ax_t) = plt.subplots(1, 2, figsize=LQR_SIZE, gridspec_kw={"width_ratios": [1, 1.5]})
     ax_p.plot(paper_poles.real, paper_poles.imag, "x", color="0.5", ms=7, label="paper's K (eq. 24)")
     (pole_marks,) = ax_p.plot(poles.real, poles.imag, "o", color="C3", mfc="none", ms=7, label="this Q, R")
     ax_p.axvline(0, color="k", lw=0.8)
     ax_p.set_xlabel("Re [1/s]")
     ax_p.set_ylabel("Im [1/s]")
     ax_p.grid(True, alpha=0.3)
+    # The limits as a move sets them (relim counts the axvline, the first autoscale did not), so that a
+    # move of the tilt alone keeps them, and with them the pole axis's pixels (see pendulum.viz.redraw).
+    ax_p.relim()
+    ax_p.autoscale_view()
     ax_p.legend(loc="best", fontsize="small")
     ax_p.set_title(f"slowest pole Re = {_fixed(poles.real.max(), 3)} 1/s", fontsize=_TITLE_SIZE)
     traces = [ax_t.plot(T, dev[0], label="x - 1 [m]")[0],
@@ -602,7 +514,7 @@ def _lqr_build(q_x=1.0, q_angles=1.0, q_rates=1.0, R=1.0, tilt_deg=10.0, *, t_en
         fell_at = T[-1] if fell.get_visible() else None
         ax_t.set_xlim(0.0, t_end if fell_at is None else min(t_end, max(1.0, 2.0 * fell_at)))
         values = np.concatenate([dev[0], np.degrees(dev[1:3]).ravel()])
-        # Up to the next half decade (10.5 -> 15): a slider step then keeps the axis (see _Redrawer).
+        # Up to the next half decade (10.5 -> 15): a slider step then keeps the axis (see pendulum.viz.redraw).
         top = 1.05 * np.max(np.abs(values))
         half = 10.0 ** math.floor(math.log10(top)) / 2 if top > 0 else 1.0
         top = min(half * math.ceil(top / half), ANGLE_CLIP_DEG)
