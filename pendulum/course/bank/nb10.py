@@ -132,3 +132,81 @@ def _largest_sample_time():
     # The package's loop at each time. tests/course/test_exercises_10.py runs the oracle loop (Lagrange's
     # equations by hand) at the answer and at the next time.
     return max(T for T in SAMPLE_TIMES_10_4 if balances_at(T))
+
+
+# 10.5 -- a design exercise (pendulum.course.design): the digital LQR's weights for a 50 Hz controller within 12 V.
+
+SAMPLE_TIME_10_5 = 0.02   # [s], a slow microcontroller's 50 Hz
+LEAN_10_5 = (3.0, 3.0)    # [deg], both bars leaning the same way, at rest, the cart at the centre
+_SETTLE10_5 = 4.5         # [s], the settling time asked (settled: balanced's angle and cart thresholds)
+_VMAX10_5 = 12.0          # [V], a 12 V amplifier's range: a design within it runs the same on one
+_HORIZON10_5 = 8.0        # [s], the run, as 10.4's
+_Q10_5_MAX = 1e8          # the largest weight the check runs; R in _R10_5
+_R10_5 = (1e-6, 1e6)
+
+
+def _run_10_5(design):
+    """Design ``(Q, R)``: digital_lqr for RIG at 20 ms, run on the nonlinear model from both bars leaning 3 degrees."""
+    import dataclasses
+
+    import numpy as np
+
+    from pendulum.course.bank._common import lqr_weights
+    from pendulum.course.design import UNSTABLE, settling_time
+    from pendulum.lab import BALANCE, closed_loop, digital_lqr
+
+    Q, R = lqr_weights(design, "answer_10_5", 6, "x, gamma1, gamma2, xdot, gamma1dot, gamma2dot", _Q10_5_MAX,
+                       _R10_5)
+    rig = dataclasses.replace(_rig(), sample_time=SAMPLE_TIME_10_5)
+    try:
+        controller = digital_lqr(rig, Q=Q, R=R)
+    except (ValueError, ArithmeticError, np.linalg.LinAlgError) as exc:
+        return {UNSTABLE: f"digital_lqr cannot design a stabilising gain for this Q and R ({exc})"}
+    y0 = np.array([0.0, math.pi, math.pi, 0.0, 0.0, 0.0])
+    y0[1:3] += np.radians(LEAN_10_5)
+    # closed_loop takes fixed Runge-Kutta steps (400 samples of 4): the run ends in bounded time for any gain.
+    run = closed_loop(controller, rig, y0, _HORIZON10_5)
+    y = run.y[:, 0]
+    if run.lost[0]:
+        if np.abs(y[0]).max() > rig.rail:
+            return {UNSTABLE: f"the cart left the rail (|x| > {rig.rail:g} m)"}
+        tilt = math.degrees(np.abs(y[1:3] - math.pi).max())
+        return {UNSTABLE: f"a bar fell, {tilt:.0f} degrees from upright when the run gave it up"}
+    deviation = np.vstack([np.abs(y[1:3] - math.pi).max(axis=0), y[0]])
+    return {"settling": settling_time(run.t, deviation, (BALANCE["angle"], BALANCE["cart"])),
+            "volts": float(np.abs(run.volts[0]).max())}
+
+
+@exercise("10.5", "design",
+          unit="(Q, R): Q six weights (x, gamma1, gamma2, xdot, gamma1dot, gamma2dot) or a 6 x 6 matrix, R > 0",
+          hint=("start from pendulum.lab.default_weights and read what fails. At rest the Kalman filter starts from "
+                "the counts with zero speeds, so the first voltage is -K [x0; 0]: the angle gains times the lean. "
+                "A larger R lowers the gains and the voltage and slows the cart's return; q_x / R sets how hard "
+                "the cart is pulled back."),
+          explanation=("Any Q, R that meets the specification is right. The default weights (R = 1) settle in about "
+                       "1.9 s but start with about 13.8 V, the angle gains times the 3 degree lean: "
+                       "-(K_gamma1 + K_gamma2) x 0.052 rad. Raising R to 8 lowers that sum to about 9.2 V and "
+                       "settles in about 3.4 s. Q = I with R = 0.001 also passes (about 8.6 V, 3.2 s); Q = I with "
+                       "R = 1 leaves the cart creeping back (too slow), and the default Q with R = 0.001 bangs "
+                       "between +-24 V and drops the bars."),
+          solution="""
+# The default weights ask 13.8 V at the first sample (the angle gains times the lean): a dearer volt, R = 8.
+Q_10_5, _ = pendulum.lab.default_weights(RIG)
+answer_10_5 = (Q_10_5, 8.0)
+""")
+def _rig_design_spec():
+    """Design Q and R of digital_lqr for RIG at 20 ms: from both bars leaning 3 degrees, settle in 4.5 s within 12 V."""
+    from pendulum.course.design import Requirement, Specification
+    from pendulum.lab import default_weights
+
+    # The specification itself is the expected value (pendulum.course.design): the check runs the design on the
+    # rig's nonlinear loop; tests/course/test_exercises_10.py holds each requirement against designs known to miss
+    # it, on the oracle loop of tests/lab_oracle.py and by the first voltage -K [x0; 0].
+    return Specification(
+        task=("Q and R of pendulum.lab.digital_lqr for RIG at a sample time of 20 ms (a 50 Hz microcontroller): "
+              "both bars leaning 3 degrees the same way, at rest, the cart at the centre, run 8 s; settled = both "
+              "angles within 0.01 rad and the cart within 0.05 m of the centre from then on"),
+        answer="(Q, R)", run=_run_10_5,
+        requirements=(Requirement("settling time", "settling", _SETTLE10_5, "too slow", "s"),
+                      Requirement("peak |V|", "volts", _VMAX10_5, "saturates", "V")),
+        example=(default_weights(_rig())[0], 8.0))
