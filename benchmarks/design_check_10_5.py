@@ -12,13 +12,13 @@ from pendulum.course import exercises as ex
 from _timing import best  # benchmarks/_timing.py, next to this script
 
 BRYSON = lab.default_weights(lab.RIG)[0]
-ANSWERS_10_5 = {"the solution (Bryson's Q, R = 8)": (BRYSON, 8.0), "Q = I, R = 1e-3 (passes)": (np.ones(6), 1e-3),
+ANSWERS_10_5 = {"the solution (Bryson's Q, R = 7)": (BRYSON, 7.0), "Q = I, R = 1e-3 (passes)": (np.ones(6), 1e-3),
                 "Bryson's Q, R = 0.1 (saturates)": (BRYSON, 0.1), "Q = I, R = 1 (too slow)": (np.eye(6), 1.0),
                 "Bryson's Q, R = 1e-3 (unstable)": (BRYSON, 1e-3)}
 
 
 def main():
-    ex.verdict("10.5", ANSWERS_10_5["the solution (Bryson's Q, R = 8)"])  # untimed: imports, the model's code
+    ex.verdict("10.5", ANSWERS_10_5["the solution (Bryson's Q, R = 7)"])  # untimed: imports, the model's code
     baseline = best(lambda: ex.verdict("10.4", 0.05), repeat=3)
     print(f"10.4's check (five 8 s loops), the baseline: {baseline:.2f} s")
     for name, design in ANSWERS_10_5.items():

@@ -314,8 +314,8 @@ balanced on the rig. The answer is $T = 0.05$ s.
 the counts with zero speeds, $\hat x_0 = [x_0;\,0]$, so the first voltage is the angle gains times the lean:
 $$u_0 = -K\hat x_0 = -(K_{\gamma_1} + K_{\gamma_2})\cdot 0.0524\ \mathrm{rad}.$$
 With `default_weights` ($R = 1$) at 20 ms, $K_{\gamma_1} + K_{\gamma_2} = 162 - 427 = -265$ V/rad: $u_0 = 13.8$ V,
-over 12 V, though it settles in about 1.9 s. A dearer volt lowers the gains: $R = 8$ gives $178 - 355 = -177$ V/rad,
-$u_0 = 9.2$ V, and the cart's pull $|K_x|$ falls from 25 to 9 V/m, so it settles later, in about 3.4 s, inside
+over 12 V, though it settles in about 1.9 s. A dearer volt lowers the gains: $R = 7$ gives $177 - 358 = -180$ V/rad,
+$u_0 = 9.4$ V, and the cart's pull $|K_x|$ falls from 25 to 10 V/m, so it settles later, in about 3.1 s, inside
 4.5 s. The bars' gains cannot fall much further: even the cheapest stabilising gain asks about 7 V. With
 $q_x/R$ of 10 or less the cart creeps back too slowly: $Q = I$, $R = 1$ has a closed-loop pole at $|z| = 0.9988$,
 a time constant of $-T/\ln|z| = 16$ s, and never settles in 8 s. Too cheap a volt ($R = 10^{-3}$ with the default

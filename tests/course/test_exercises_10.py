@@ -132,8 +132,8 @@ def test_10_5_the_solution_passes_by_a_margin():
     assert ex.verdict("10.5", (Q, R)).correct
     spec = ex.expected("10.5")
     assert spec.assess(spec.example).meets
-    # Why it can: the first voltage, the angle gains times the lean, is 9.2 V (23 % under 12 V), and the slowest
-    # pole's time constant, 1.4 s, leaves 4.5 s for three of them.
+    # Why it can: the first voltage, the angle gains times the lean, is 9.4 V (22 % under 12 V), and the slowest
+    # pole's time constant, 1.3 s, leaves 4.5 s for three of them.
     assert _first_voltage(Q, R) < 0.8 * VMAX and _slowest_time_constant(Q, R) < SETTLE / 3
     _passes_with_margin(Q, R)
     m = spec.assess((Q, R)).measurements
@@ -143,9 +143,9 @@ def test_10_5_the_solution_passes_by_a_margin():
 @pytest.mark.portable
 def test_10_5_another_valid_design_passes():
     # Q = I with a cheap volt: every error weighed alike; its gain differs from the solution's (the cart's speed
-    # gain -4.8 against -0.1 V s/m). 8.6 V and 3.2 s on the oracle.
+    # gain -4.8 against +0.5 V s/m). 8.6 V and 3.2 s on the oracle.
     other = (np.ones(6), 1e-3)
-    assert not np.allclose(_controller(*other).K, _controller(BRYSON, 8.0).K, rtol=0.05)
+    assert not np.allclose(_controller(*other).K, _controller(BRYSON, 7.0).K, rtol=0.05)
     assert ex.verdict("10.5", other).correct
     _passes_with_margin(*other)
 

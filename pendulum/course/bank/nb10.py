@@ -185,14 +185,14 @@ def _run_10_5(design):
                 "the cart is pulled back."),
           explanation=("Any Q, R that meets the specification is right. The default weights (R = 1) settle in about "
                        "1.9 s but start with about 13.8 V, the angle gains times the 3 degree lean: "
-                       "-(K_gamma1 + K_gamma2) x 0.052 rad. Raising R to 8 lowers that sum to about 9.2 V and "
-                       "settles in about 3.4 s. Q = I with R = 0.001 also passes (about 8.6 V, 3.2 s); Q = I with "
+                       "-(K_gamma1 + K_gamma2) x 0.052 rad. Raising R to 7 lowers it to about 9.4 V and settles "
+                       "in about 3.1 s. Q = I with R = 0.001 also passes (about 8.6 V, 3.2 s); Q = I with "
                        "R = 1 leaves the cart creeping back (too slow), and the default Q with R = 0.001 bangs "
                        "between +-24 V and drops the bars."),
           solution="""
-# The default weights ask 13.8 V at the first sample (the angle gains times the lean): a dearer volt, R = 8.
+# The default weights ask 13.8 V at the first sample (the angle gains times the lean): a dearer volt, R = 7.
 Q_10_5, _ = pendulum.lab.default_weights(RIG)
-answer_10_5 = (Q_10_5, 8.0)
+answer_10_5 = (Q_10_5, 7.0)
 """)
 def _rig_design_spec():
     """Design Q and R of digital_lqr for RIG at 20 ms: from both bars leaning 3 degrees, settle in 4.5 s within 12 V."""
@@ -209,4 +209,4 @@ def _rig_design_spec():
         answer="(Q, R)", run=_run_10_5,
         requirements=(Requirement("settling time", "settling", _SETTLE10_5, "too slow", "s"),
                       Requirement("peak |V|", "volts", _VMAX10_5, "saturates", "V")),
-        example=(default_weights(_rig())[0], 8.0))
+        example=(default_weights(_rig())[0], 7.0))
