@@ -31,7 +31,7 @@ def _loads(omega, g2=SIMULATION_1, n=721):
 
 
 
-# --------------------------------------------------------------------------- 05.3: why Fk is the same
+# --------------------------------------------------------------------------- 05.3: why Fk is the same (and the wrong choices of 05.3 and 07.2)
 
 
 def test_05_3_the_answer_and_its_premise():
@@ -43,11 +43,15 @@ def test_05_3_the_answer_and_its_premise():
     assert ex.verdict("05.3", "Bar 2 only translates").correct
 
 
-@pytest.mark.parametrize("choice, words", [("gravity is the same", "gravity is vertical"),
-                                           ("t = 0 is symmetric", "at every instant"),
-                                           ("the motors cancel out", "equal and opposite pairs")])
-def test_05_3_each_wrong_choice_is_diagnosed(choice, words):
-    v = ex.verdict("05.3", choice)
+@pytest.mark.parametrize("id_, choice, words", [
+    ("05.3", "gravity is the same", "gravity is vertical"),
+    ("05.3", "t = 0 is symmetric", "at every instant"),
+    ("05.3", "the motors cancel out", "equal and opposite pairs"),
+    ("07.2", "the chain is at rest", "never depends on the speeds"),
+    ("07.2", "gravity is not in M", "gravity is not the reason"),
+    ("07.2", "the cart is free", "row and column of x")])
+def test_each_wrong_choice_is_diagnosed(id_, choice, words):
+    v = ex.verdict(id_, choice)
     assert not v.correct and words in v.text, v.text
 
 
@@ -110,14 +114,6 @@ def test_07_2_the_answer_and_its_premise():
     by_hand = bars.m[0] * bars.l[0] ** 2 / 3 + sum(bars.m[1:]) * bars.l[0] ** 2   # bar 1 turns, the rest ride its tip
     for q in np.random.default_rng(11).uniform(-3, 3, (4, 6)):
         assert math.isclose(pd.mass_matrix(q, bars)[1, 1], by_hand, rel_tol=1e-12)
-
-
-@pytest.mark.parametrize("choice, words", [("the chain is at rest", "never depends on the speeds"),
-                                           ("gravity is not in M", "gravity is not the reason"),
-                                           ("the cart is free", "row and column of x")])
-def test_07_2_each_wrong_choice_is_diagnosed(choice, words):
-    v = ex.verdict("07.2", choice)
-    assert not v.correct and words in v.text, v.text
 
 
 # --------------------------------------------------------------------------- 07.6: a triple's weights

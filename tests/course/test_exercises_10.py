@@ -20,6 +20,7 @@ import pendulum.lab as lab
 from _solved import answer
 from lab_oracle import balance_failures, motor_force, oracle_loop
 from pendulum.course import exercises as ex
+from pendulum.course.design import settling_time
 from pendulum.course.bank import nb10
 
 
@@ -115,9 +116,9 @@ def _oracle(Q, R):
     t, ys, _, commanded = oracle_loop(_controller(Q, R), RIG_10_5, nb10.LEAN_10_5)
     if t[-1] < 8.0 - 1e-9:
         return np.abs(commanded).max(), math.inf, True
-    outside = (np.abs(ys[:, 1:3] - math.pi).max(axis=1) > 0.01) | (np.abs(ys[:, 0]) > 0.05)
-    last = int(np.nonzero(outside)[0].max()) if outside.any() else -1
-    settle = math.inf if last == len(t) - 1 else float(t[last + 1])
+    # The oracle is the plant; the settling rule is the course's one (angles 0.01 rad, cart 0.05 m), as the
+    # question states it.
+    settle = settling_time(t, [ys[:, 1] - math.pi, ys[:, 2] - math.pi, ys[:, 0]], [0.01, 0.01, 0.05])
     return float(np.abs(commanded).max()), settle, False
 
 
